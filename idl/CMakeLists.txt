@@ -16,8 +16,8 @@ add_library(tecs_dds
   src/qos.cpp
   src/domain.cpp
   src/endpoints.cpp
+  src/data_listener.cpp
   src/codec.cpp
-  src/telemetry_assembler.cpp
   src/topic_registry.cpp
   src/raw_endpoints.cpp
 )

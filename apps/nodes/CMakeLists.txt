@@ -3,7 +3,7 @@ add_library(tecs_node_common STATIC node_options.cpp responder.cpp)
 target_include_directories(tecs_node_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../common)
 target_link_libraries(tecs_node_common PUBLIC tecs::dds tecs::core CLI11::CLI11)
 
-add_executable(tecs-plant plant_main.cpp plant_node.cpp)
+add_executable(tecs-plant plant_main.cpp plant_node.cpp plant_cycle.cpp plant_drivers.cpp command_inbox.cpp)
 target_link_libraries(tecs-plant PRIVATE tecs_node_common tecs::plant tecs::loop nlohmann_json::nlohmann_json)
 
 add_executable(tecs-reel-controller reel_controller_main.cpp)

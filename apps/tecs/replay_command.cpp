@@ -43,7 +43,7 @@ struct ReplayOptions {
   std::string mode = "lockstep";
   std::vector<std::string> topics;
   std::string answer = "tecs/ReelCommand";
-  std::vector<std::string> wait_readers = {"tecs/SegmentTelemetry", "tecs/NavSample", "tecs/PlantTick"};
+  std::vector<std::string> wait_readers = {"tecs/PlantTick"};  // the nodes read only this one
   std::uint32_t expect_readers = 0;
   double rate = 1.0;
   std::optional<std::int64_t> start, stop;

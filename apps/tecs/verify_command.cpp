@@ -1,8 +1,8 @@
 // `tecs verify FILE --controller NAME`: replays a recording's plant telemetry into a reel
 // controller in this process and compares its commands with the recorded tecs/ReelCommand, tick
-// by tick. The sensors are rebuilt from tecs/SegmentTelemetry (tension, lengths, reel rate,
-// temperature and the planner's feed-forward echo), tecs/NavSample and tecs/PlantTick, decoded
-// by the schema stored in the recording, exactly as the nodes assemble them; the controller is
+// by tick. The sensors are the recorded tecs/PlantTick frames (tension, lengths, reel rate,
+// temperature and the planner's feed-forward echo per segment; positions and velocities per
+// body), decoded by the schema stored in the recording: what the nodes read; the controller is
 // configured from the recorded scenario (tecs/Scenario) or --scenario, activated on the first
 // frame and updated on every tick it answered up to the one before the final tick, as
 // tecs-reel-controller does (in real time a late node skips ticks; so does verify). A
@@ -53,10 +53,8 @@ std::string number(double v) {
   return buf;
 }
 
-struct PartialFrame {
+struct RecordedFrame {
   core::SensorFrame frame;
-  std::vector<bool> segment_in, body_in;
-  bool tick_in = false;
   bool final_tick = false;
 };
 
@@ -84,6 +82,12 @@ class FieldReader {
     if (v.kind == cdr::Value::Kind::unsigned_integer) return v.u;
     if (v.kind == cdr::Value::Kind::signed_integer && v.i >= 0) return static_cast<std::uint64_t>(v.i);
     throw UnusableRecording(file_ + ": " + topic_ + " tick " + std::to_string(tick_) + ": " + path + " is not an index");
+  }
+  //! How many elements a sequence of structs has: path[0].member, path[1].member, ...
+  std::size_t elements(const std::string& path, const std::string& member) const {
+    std::size_t n = 0;
+    while (find_field(fields_, path + "[" + std::to_string(n) + "]." + member)) ++n;
+    return n;
   }
   //! Elements path[0], path[1], ... in order.
   std::vector<double> sequence(const std::string& path) const {
@@ -134,26 +138,10 @@ int run_verify(const VerifyOptions& opt) {
   const std::int64_t period_ns = plant::scenario_timing(scenario->simulation).control_period_ns;
 
   // The recorded ticks: sensors and commands.
-  std::map<std::int64_t, PartialFrame> frames;
+  std::map<std::int64_t, RecordedFrame> frames;
   std::map<std::int64_t, RecordedCommand> commands;
-  auto partial = [&](std::int64_t tick, std::int64_t time_ns) -> PartialFrame& {
-    auto [it, inserted] = frames.try_emplace(tick);
-    PartialFrame& p = it->second;
-    if (inserted) {
-      p.frame.tick = tick;
-      p.frame.time_ns = time_ns;
-      p.frame.segments.resize(n_segments);
-      p.frame.bodies.resize(n_bodies);
-      p.segment_in.assign(n_segments, false);
-      p.body_in.assign(n_bodies, false);
-    } else if (p.frame.time_ns != time_ns) {
-      throw UnusableRecording(opt.file + ": tick " + std::to_string(tick) + " is stamped with two sim times (" +
-                              std::to_string(p.frame.time_ns) + " and " + std::to_string(time_ns) + " ns)");
-    }
-    return p;
-  };
   recording::MessageFilter filter;
-  filter.topics = {"tecs/SegmentTelemetry", "tecs/NavSample", "tecs/PlantTick", "tecs/ReelCommand"};
+  filter.topics = {"tecs/PlantTick", "tecs/ReelCommand"};
   std::map<std::string, std::uint64_t> counts;
   const auto read_error = reader.for_each_message(filter, [&](const recording::MessageView& m) {
     decoders.decode(m, fields);
@@ -161,35 +149,41 @@ int run_verify(const VerifyOptions& opt) {
     ++counts[topic];
     const cdr::StampValue stamp = cdr::read_stamp(m.data);
     const FieldReader r(opt.file, fields, topic, stamp.tick);
-    if (topic == "tecs/SegmentTelemetry") {
-      const std::uint64_t j = r.index("segment");
-      if (j >= n_segments) throw UnusableRecording(opt.file + ": " + topic + " tick " + std::to_string(stamp.tick) + ": segment " + std::to_string(j) + " but the scenario has " + std::to_string(n_segments));
-      PartialFrame& p = partial(stamp.tick, stamp.time_ns);
-      p.frame.segments[j] = {r.real("tension_N"), r.real("deployed_length_m"), r.real("reel_rate_m_per_s"),
-                             r.real("measured_length_m"), r.real("temperature_K"), r.real("feedforward_rate_m_per_s")};
-      p.segment_in[j] = true;
-    } else if (topic == "tecs/NavSample") {
-      const std::uint64_t i = r.index("body");
-      if (i >= n_bodies) throw UnusableRecording(opt.file + ": " + topic + " tick " + std::to_string(stamp.tick) + ": body " + std::to_string(i) + " but the scenario has " + std::to_string(n_bodies));
-      PartialFrame& p = partial(stamp.tick, stamp.time_ns);
-      for (int k = 0; k < 3; ++k) {
-        p.frame.bodies[i].position_m[k] = r.real("position_m[" + std::to_string(k) + "]");
-        p.frame.bodies[i].velocity_m_per_s[k] = r.real("velocity_m_per_s[" + std::to_string(k) + "]");
-      }
-      p.body_in[i] = true;
-    } else if (topic == "tecs/PlantTick") {
-      if (r.index("segment_count") != n_segments || r.index("body_count") != n_bodies) {
+    if (topic == "tecs/PlantTick") {
+      const std::size_t segments = r.elements("segments", "tension_N");
+      const std::size_t bodies = r.elements("bodies", "position_m[0]");
+      if (segments != n_segments || bodies != n_bodies) {
         throw UnusableRecording(opt.file + ": tecs/PlantTick tick " + std::to_string(stamp.tick) + ": " +
-                                std::to_string(r.index("segment_count")) + " segments and " + std::to_string(r.index("body_count")) +
+                                std::to_string(segments) + " segments and " + std::to_string(bodies) +
                                 " bodies, but the scenario has " + std::to_string(n_segments) + " and " + std::to_string(n_bodies) +
                                 " (the wrong --scenario?)");
       }
-      PartialFrame& p = partial(stamp.tick, stamp.time_ns);
-      p.frame.crawler_travel_m = r.real("crawler_travel_m");
-      p.frame.crawler_rate_m_per_s = r.real("crawler_rate_m_per_s");
-      p.frame.orbit_rate_rad_per_s = r.real("orbit_rate_rad_per_s");
-      p.final_tick = r.value("final_tick").b;
-      p.tick_in = true;
+      auto [it, inserted] = frames.try_emplace(stamp.tick);
+      if (!inserted) {
+        throw UnusableRecording(opt.file + ": tecs/PlantTick tick " + std::to_string(stamp.tick) + " is recorded twice");
+      }
+      core::SensorFrame& f = it->second.frame;
+      f.tick = stamp.tick;
+      f.time_ns = stamp.time_ns;
+      f.segments.resize(n_segments);
+      for (std::size_t j = 0; j < n_segments; ++j) {
+        const std::string at = "segments[" + std::to_string(j) + "].";
+        f.segments[j] = {r.real(at + "tension_N"),         r.real(at + "deployed_length_m"),
+                         r.real(at + "reel_rate_m_per_s"), r.real(at + "measured_length_m"),
+                         r.real(at + "temperature_K"),     r.real(at + "feedforward_rate_m_per_s")};
+      }
+      f.bodies.resize(n_bodies);
+      for (std::size_t i = 0; i < n_bodies; ++i) {
+        const std::string at = "bodies[" + std::to_string(i) + "].";
+        for (int k = 0; k < 3; ++k) {
+          f.bodies[i].position_m[k] = r.real(at + "position_m[" + std::to_string(k) + "]");
+          f.bodies[i].velocity_m_per_s[k] = r.real(at + "velocity_m_per_s[" + std::to_string(k) + "]");
+        }
+      }
+      f.crawler_travel_m = r.real("crawler_travel_m");
+      f.crawler_rate_m_per_s = r.real("crawler_rate_m_per_s");
+      f.orbit_rate_rad_per_s = r.real("orbit_rate_rad_per_s");
+      it->second.final_tick = r.value("final_tick").b;
     } else {
       RecordedCommand& c = commands[stamp.tick];
       if (++c.copies == 1) {
@@ -199,7 +193,7 @@ int run_verify(const VerifyOptions& opt) {
     }
   });
   if (read_error && reader.data_complete()) throw UnusableRecording(read_error->to_string());
-  for (const char* t : {"tecs/SegmentTelemetry", "tecs/NavSample", "tecs/PlantTick", "tecs/ReelCommand"}) {
+  for (const char* t : {"tecs/PlantTick", "tecs/ReelCommand"}) {
     if (!counts[t]) throw UnusableRecording(opt.file + ": no " + std::string(t) + " samples");
   }
 
@@ -218,25 +212,12 @@ int run_verify(const VerifyOptions& opt) {
   std::optional<std::string> refusal;
   std::optional<std::int64_t> previous;
   for (auto& [tick, p] : frames) {
-    if (p.tick_in && p.final_tick) break;  // the nodes do not answer the final tick
-    std::string lacking;
-    if (!p.tick_in) lacking += " PlantTick";
-    for (std::size_t j = 0; j < n_segments; ++j) {
-      if (!p.segment_in[j]) lacking += " SegmentTelemetry[segment " + std::to_string(j) + "]";
-    }
-    for (std::size_t i = 0; i < n_bodies; ++i) {
-      if (!p.body_in[i]) lacking += " NavSample[body " + std::to_string(i) + "]";
-    }
-    const bool cut_here = !reader.data_complete() && (!lacking.empty() || !commands.count(tick));
-    if (cut_here) {
+    if (p.final_tick) break;  // the nodes do not answer the final tick
+    if (!reader.data_complete() && !commands.count(tick)) {
       // A recording cut short (recorder killed): its last ticks are partial; verify up to them.
       std::cout << "tecs verify: note: the recording ends at tick " << tick << " (incomplete file): verified up to tick "
                 << previous.value_or(-1) << "\n";
       break;
-    }
-    if (!lacking.empty()) {
-      throw UnusableRecording(opt.file + ": tick " + std::to_string(tick) + " is incomplete: no" + lacking +
-                              " (samples lost in recording?); verified up to tick " + std::to_string(previous.value_or(-1)));
     }
     if (previous && tick != *previous + 1) {
       throw UnusableRecording(opt.file + ": ticks " + std::to_string(*previous + 1) + " to " + std::to_string(tick - 1) +

@@ -22,9 +22,32 @@ std::int64_t monotonic_ns() {
 }
 }  // namespace
 
+TelemetryWriters::TelemetryWriters(const Domain& d, std::size_t segment_count, std::size_t body_count)
+    : segments(d), accel(d), nav(d), tick(d) {
+  for (std::size_t j = 0; j < segment_count; ++j) {
+    tecs_msg_SegmentTelemetry key{};
+    key.segment = static_cast<uint32_t>(j);
+    segments.register_instance(key);
+  }
+  for (std::size_t i = 0; i < body_count; ++i) {
+    tecs_msg_AccelSample accel_key{};
+    accel_key.body = static_cast<uint32_t>(i);
+    accel.register_instance(accel_key);
+    tecs_msg_NavSample nav_key{};
+    nav_key.body = static_cast<uint32_t>(i);
+    nav.register_instance(nav_key);
+  }
+  tick.register_instance(tecs_msg_PlantTick{});
+}
+
 void publish_telemetry(const TelemetryWriters& w, const core::SensorFrame& f,
                        const std::vector<Eigen::Vector3d>& sf, const TickHealth& health, bool final_tick) {
-  for (std::size_t j = 0; j < f.segments.size(); ++j) {
+  // The per-instance topics are volatile: a sample written while no reader is matched reaches
+  // nobody, so it is not made at all (the nodes read PlantTick; recorders and tools these).
+  const bool segments_read = w.segments.matched_readers() > 0;
+  const bool accel_read = w.accel.matched_readers() > 0;
+  const bool nav_read = w.nav.matched_readers() > 0;
+  for (std::size_t j = 0; segments_read && j < f.segments.size(); ++j) {
     const auto& s = f.segments[j];
     tecs_msg_SegmentTelemetry m{};
     m.segment = static_cast<uint32_t>(j);
@@ -46,7 +69,7 @@ void publish_telemetry(const TelemetryWriters& w, const core::SensorFrame& f,
     a.front_m_per_s2 = sf.at(i).x();
     a.side_m_per_s2 = sf.at(i).y();
     a.longitudinal_m_per_s2 = sf.at(i).z();
-    w.accel.write(a);
+    if (accel_read) w.accel.write(a);
     tecs_msg_NavSample n{};
     n.body = static_cast<uint32_t>(i);
     n.stamp.tick = f.tick;
@@ -55,7 +78,7 @@ void publish_telemetry(const TelemetryWriters& w, const core::SensorFrame& f,
       n.position_m[k] = f.bodies[i].position_m[k];
       n.velocity_m_per_s[k] = f.bodies[i].velocity_m_per_s[k];
     }
-    w.nav.write(n);
+    if (nav_read) w.nav.write(n);
   }
   tecs_msg_PlantTick t{};
   t.stamp.tick = f.tick;
@@ -63,8 +86,24 @@ void publish_telemetry(const TelemetryWriters& w, const core::SensorFrame& f,
   t.crawler_travel_m = f.crawler_travel_m;
   t.crawler_rate_m_per_s = f.crawler_rate_m_per_s;
   t.orbit_rate_rad_per_s = f.orbit_rate_rad_per_s;
-  t.segment_count = static_cast<uint32_t>(f.segments.size());
-  t.body_count = static_cast<uint32_t>(f.bodies.size());
+  // The whole frame again, in the one sample the controller nodes read.
+  std::vector<tecs_msg_SegmentState> segments(f.segments.size());
+  for (std::size_t j = 0; j < f.segments.size(); ++j) {
+    const auto& s = f.segments[j];
+    segments[j] = {s.tension_N,     s.deployed_length_m, s.measured_length_m, s.reel_rate_m_per_s,
+                   s.temperature_K, s.feedforward_rate_m_per_s};
+  }
+  std::vector<tecs_msg_BodyState> bodies(f.bodies.size());
+  for (std::size_t i = 0; i < f.bodies.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      bodies[i].position_m[k] = f.bodies[i].position_m[k];
+      bodies[i].velocity_m_per_s[k] = f.bodies[i].velocity_m_per_s[k];
+      bodies[i].specific_force_m_per_s2[k] = sf.at(i)[k];
+    }
+  }
+  // Not owned: the sample is written before the vectors die.
+  t.segments = {static_cast<uint32_t>(segments.size()), static_cast<uint32_t>(segments.size()), segments.data(), false};
+  t.bodies = {static_cast<uint32_t>(bodies.size()), static_cast<uint32_t>(bodies.size()), bodies.data(), false};
   t.late_commands = health.late_commands;
   t.overruns = health.overruns;
   t.max_cycle_ns = health.max_cycle_ns;
@@ -72,10 +111,34 @@ void publish_telemetry(const TelemetryWriters& w, const core::SensorFrame& f,
   t.final_tick = final_tick;
   w.tick.write(t);
   // Each writer queues its own batch: flush them in writing order, the marker last.
-  w.segments.flush();
-  w.accel.flush();
-  w.nav.flush();
+  if (segments_read) w.segments.flush();
+  if (accel_read) w.accel.flush();
+  if (nav_read) w.nav.flush();
   w.tick.flush();
+}
+
+core::SensorFrame frame_from_msg(const tecs_msg_PlantTick& t) {
+  core::SensorFrame f;
+  f.tick = t.stamp.tick;
+  f.time_ns = t.stamp.time_ns;
+  f.segments.resize(t.segments._length);
+  for (std::uint32_t j = 0; j < t.segments._length; ++j) {
+    const tecs_msg_SegmentState& s = t.segments._buffer[j];
+    f.segments[j] = {s.tension_N, s.deployed_length_m, s.reel_rate_m_per_s, s.measured_length_m, s.temperature_K,
+                     s.feedforward_rate_m_per_s};
+  }
+  f.bodies.resize(t.bodies._length);
+  for (std::uint32_t i = 0; i < t.bodies._length; ++i) {
+    const tecs_msg_BodyState& b = t.bodies._buffer[i];
+    for (int k = 0; k < 3; ++k) {
+      f.bodies[i].position_m[k] = b.position_m[k];
+      f.bodies[i].velocity_m_per_s[k] = b.velocity_m_per_s[k];
+    }
+  }
+  f.crawler_travel_m = t.crawler_travel_m;
+  f.crawler_rate_m_per_s = t.crawler_rate_m_per_s;
+  f.orbit_rate_rad_per_s = t.orbit_rate_rad_per_s;
+  return f;
 }
 
 void write_reel_command(const Writer<tecs_msg_ReelCommand>& w, const core::ReelCommand& cmd, std::int64_t time_ns) {

@@ -2,4 +2,3 @@
 # own domain and partition, so ctest -j2 is safe.
 set(DDS_TEST_LIBS tecs::core)
 tecs_add_test(stack_test stack_test.cpp LIBS ${DDS_TEST_LIBS})
-tecs_add_test(telemetry_assembler_test telemetry_assembler_test.cpp LIBS tecs::dds tecs::core)

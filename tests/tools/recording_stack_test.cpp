@@ -2,8 +2,8 @@
 // 1100 s of the paper's crawl (the maneuver starts at 1000 s), then `tecs verify`, `tecs export`
 // against it. The reference values are computed independently of our decoder and of verify:
 // the recorded bytes are deserialized by Cyclone DDS itself (dds_stream_read with the
-// idlc-generated descriptor), assembled by the nodes' own TelemetryAssembler, and fed to the
-// controllers here.
+// idlc-generated descriptor), turned into frames by the nodes' own dds::frame_from_msg, and fed
+// to the controllers here.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -27,7 +27,6 @@
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/domain.hpp"
-#include "tecs/dds/telemetry_assembler.hpp"
 #include "tecs/dds/topics.hpp"
 #include "tecs/plant/plant.hpp"
 #include "tecs/recording/mcap_reader.hpp"
@@ -136,7 +135,7 @@ TEST_F(RecordedStack, RecordsEverySampleOfEveryTopic) {
   EXPECT_EQ(stats["stopped_by"], "the final tick");
 }
 
-// Frames and commands from the recording, by Cyclone's deserializer and the nodes' assembler.
+// Frames and commands from the recording, by Cyclone's deserializer and the nodes' decoding.
 struct Reference {
   std::vector<core::SensorFrame> frames;  // ticks 0..kTicks-1 (the final tick is not answered)
   std::map<std::int64_t, core::ReelCommand> commands;
@@ -144,22 +143,56 @@ struct Reference {
 
 Reference reference_from(const fs::path& mcap, const core::Scenario& s) {
   Reference ref;
-  dds::TelemetryAssembler assembler(s.segments.size(), s.bodies.size());
+  std::map<std::int64_t, core::SensorFrame> frames;
+  std::int64_t final_tick = -1;
+  // The per-instance copies, to hold against the PlantTick of their tick.
+  std::map<std::pair<std::int64_t, std::uint32_t>, tecs_msg_SegmentTelemetry> segments;
+  std::map<std::pair<std::int64_t, std::uint32_t>, tecs_msg_NavSample> navs;
   rec::McapReader r(mcap);
   rec::MessageFilter f;
   f.topics = {"tecs/SegmentTelemetry", "tecs/NavSample", "tecs/PlantTick", "tecs/ReelCommand"};
   r.for_each_message(f, [&](const rec::MessageView& m) {
-    if (m.channel.topic == "tecs/SegmentTelemetry") assembler.add(CycloneSample<tecs_msg_SegmentTelemetry>(m.data).value);
-    if (m.channel.topic == "tecs/NavSample") assembler.add(CycloneSample<tecs_msg_NavSample>(m.data).value);
-    if (m.channel.topic == "tecs/PlantTick") assembler.add(CycloneSample<tecs_msg_PlantTick>(m.data).value);
+    if (m.channel.topic == "tecs/SegmentTelemetry") {
+      const auto& v = CycloneSample<tecs_msg_SegmentTelemetry>(m.data).value;
+      segments[{v.stamp.tick, v.segment}] = v;
+    }
+    if (m.channel.topic == "tecs/NavSample") {
+      const auto& v = CycloneSample<tecs_msg_NavSample>(m.data).value;
+      navs[{v.stamp.tick, v.body}] = v;
+    }
+    if (m.channel.topic == "tecs/PlantTick") {
+      const CycloneSample<tecs_msg_PlantTick> t(m.data);
+      if (t.value.final_tick) final_tick = t.value.stamp.tick;
+      else frames[t.value.stamp.tick] = dds::frame_from_msg(t.value);
+    }
     if (m.channel.topic == "tecs/ReelCommand") {
       const CycloneSample<tecs_msg_ReelCommand> c(m.data);
       ref.commands[c.value.stamp.tick] = dds::from_msg(c.value);
     }
-    while (auto frame = assembler.take_complete()) {
-      if (!assembler.last_was_final()) ref.frames.push_back(*frame);
-    }
   });
+  EXPECT_EQ(final_tick, kTicks);
+  std::int64_t checked = 0;
+  for (const auto& [tick, frame] : frames) {
+    EXPECT_EQ(frame.segments.size(), s.segments.size());
+    EXPECT_EQ(frame.bodies.size(), s.bodies.size());
+    for (std::uint32_t j = 0; j < frame.segments.size(); ++j) {
+      const auto it = segments.find({tick, j});
+      if (it == segments.end()) continue;
+      EXPECT_EQ(it->second.tension_N, frame.segments[j].tension_N) << "tick " << tick;
+      EXPECT_EQ(it->second.measured_length_m, frame.segments[j].measured_length_m) << "tick " << tick;
+      EXPECT_EQ(it->second.feedforward_rate_m_per_s, frame.segments[j].feedforward_rate_m_per_s) << "tick " << tick;
+      ++checked;
+    }
+    for (std::uint32_t i = 0; i < frame.bodies.size(); ++i) {
+      const auto it = navs.find({tick, i});
+      if (it == navs.end()) continue;
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(it->second.position_m[k], frame.bodies[i].position_m[k]) << "tick " << tick;
+      ++checked;
+    }
+    ref.frames.push_back(frame);
+  }
+  // The per-instance topics are recorded for every tick (RecordsEverySampleOfEveryTopic).
+  EXPECT_EQ(checked, kTicks * static_cast<std::int64_t>(s.segments.size() + s.bodies.size()));
   return ref;
 }
 

@@ -22,17 +22,22 @@ struct TickHealth {
 };
 
 struct TelemetryWriters {
-  explicit TelemetryWriters(const Domain& d) : segments(d), accel(d), nav(d), tick(d) {}
+  //! Registers the scenario's instances up front: segments 0..segment_count-1, bodies 0..body_count-1.
+  TelemetryWriters(const Domain& d, std::size_t segment_count, std::size_t body_count);
   Writer<tecs_msg_SegmentTelemetry> segments;
   Writer<tecs_msg_AccelSample> accel;
   Writer<tecs_msg_NavSample> nav;
   Writer<tecs_msg_PlantTick> tick;  //!< written last: the tick is complete
 };
 
-//! Writes one tick: every segment, accelerometer and navigation sample, then the PlantTick.
+//! Writes one tick: every segment, accelerometer and navigation sample, then the PlantTick,
+//! which carries the whole frame as well.
 void publish_telemetry(const TelemetryWriters& w, const core::SensorFrame& frame,
                        const std::vector<Eigen::Vector3d>& specific_force_sbrf_m_per_s2, const TickHealth& health,
                        bool final_tick);
+
+//! The sensor frame a PlantTick carries (what the controllers take); its final_tick aside.
+core::SensorFrame frame_from_msg(const tecs_msg_PlantTick& t);
 
 void write_reel_command(const Writer<tecs_msg_ReelCommand>& w, const core::ReelCommand& cmd, std::int64_t time_ns);
 core::ReelCommand from_msg(const tecs_msg_ReelCommand& m);

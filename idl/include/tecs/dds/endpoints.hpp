@@ -40,6 +40,13 @@ class Writer {
   void write(const T& sample) const {
     check(dds_write(writer_.get(), &sample), std::string("dds_write ") + TopicTraits<T>::name);
   }
+  //! Registers the instance whose key `key_sample` holds, so that writing it does not create
+  //! and free Cyclone's instance record every time (a write with no reader keeps nothing).
+  void register_instance(const T& key_sample) const {
+    dds_instance_handle_t handle = 0;
+    check(dds_register_instance(writer_.get(), &handle, &key_sample),
+          std::string("dds_register_instance ") + TopicTraits<T>::name);
+  }
   //! Sends what batched writes have queued (see enable_write_batching).
   void flush() const { dds_write_flush(writer_.get()); }
   //! Readers currently matched.

@@ -1,0 +1,148 @@
+#include "plant_drivers.hpp"
+
+#include <cerrno>
+#include <chrono>
+#include <condition_variable>
+#include <ctime>
+#include <exception>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+
+namespace tecs::nodes {
+
+std::int64_t monotonic_now_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000LL + ts.tv_nsec;
+}
+
+namespace {
+
+void sleep_until_ns(std::int64_t t_ns, const volatile std::sig_atomic_t* stop) {
+  timespec ts{};
+  ts.tv_sec = t_ns / 1'000'000'000LL;
+  ts.tv_nsec = t_ns % 1'000'000'000LL;
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR && !*stop) {
+  }
+}
+
+// What the receive thread (running the ticks) and the supervising thread share, under lock.
+struct LockstepState {
+  std::mutex lock;
+  std::condition_variable changed;  // the run ended (last tick done, or an error)
+  bool stopping = false;            // the supervisor has ended the run: run no more ticks
+  bool done = false;
+  std::optional<std::string> error;
+  std::int64_t cycle_start_ns = 0;  // when the current tick's telemetry went out
+};
+
+}  // namespace
+
+std::string run_lockstep(const DriverContext& c) {
+  LockstepState state;
+  std::optional<CommandInbox> inbox;
+  // On DDS's receive thread, when the last command of the current tick has come in.
+  auto on_complete = [&](const CommandInbox::Commands& in) {
+    std::lock_guard<std::mutex> hold(state.lock);
+    if (state.stopping || state.done || state.error) return;
+    try {
+      c.cycle.advance(in, state.cycle_start_ns, 0);
+      if (c.cycle.done()) {
+        state.done = true;
+        state.changed.notify_one();
+        return;
+      }
+      state.cycle_start_ns = monotonic_now_ns();
+      inbox->expect(c.cycle.tick());
+      c.cycle.publish(false);
+    } catch (const std::exception& e) {
+      state.error = e.what();
+      state.changed.notify_one();
+    }
+  };
+  inbox.emplace(c.reel_commands, c.crawler_commands, c.want_reel, c.want_crawler, on_complete);
+
+  std::string result = "completed";
+  {
+    std::unique_lock<std::mutex> held(state.lock);
+    state.cycle_start_ns = monotonic_now_ns();
+    inbox->expect(c.cycle.tick());
+    c.cycle.publish(false);
+    std::int64_t watched_tick = c.cycle.tick();
+    std::int64_t watched_since = monotonic_now_ns();
+    bool reported = false;
+    while (!state.done) {
+      state.changed.wait_for(held, std::chrono::milliseconds(50));
+      if (state.error) {
+        result = "failed: " + *state.error;
+        break;
+      }
+      if (state.done) break;
+      if (*c.stop) {
+        result = "interrupted at tick " + std::to_string(c.cycle.tick());
+        break;
+      }
+      const std::int64_t now = monotonic_now_ns();
+      if (c.cycle.tick() != watched_tick) {
+        if (reported) std::cerr << "tecs-plant: commands for tick " << watched_tick << " arrived; running again\n";
+        watched_tick = c.cycle.tick();
+        watched_since = now;
+        reported = false;
+        continue;
+      }
+      // The same tick for 50 ms or more: who has not answered?
+      const CommandInbox::Commands in = inbox->arrived();
+      const std::string peer = (c.want_reel && !in.reel) ? "reel-controller" : "crawler";
+      const bool gone =
+          (peer == "reel-controller" ? c.reel_commands.matched_writers() : c.crawler_commands.matched_writers()) == 0;
+      const double waited_s = static_cast<double>(now - watched_since) * 1e-9;
+      if ((gone || waited_s > 1.0) && !reported) {
+        const std::string what = "waiting for " + peer + " since tick " + std::to_string(watched_tick) +
+                                 (gone ? ": the peer is gone (waiting for a replacement)" : "");
+        std::cerr << "tecs-plant: " << what << "\n";
+        dds::write_status(c.status, "plant", watched_tick, dds::NodeState::waiting, what);
+        reported = true;
+      }
+      if (waited_s > c.peer_timeout_s) {
+        const std::string why = "lost peer " + peer + ": no command for tick " + std::to_string(watched_tick) + " within " +
+                                std::to_string(c.peer_timeout_s) + " s";
+        std::cerr << "tecs-plant: error: " << why << "\n";
+        result = "failed: " + why;
+        break;
+      }
+    }
+    state.stopping = true;  // a callback waiting for the lock returns at once
+  }
+  inbox->detach();  // outside the lock: a callback in progress may need it to return
+  if (state.error) std::cerr << "tecs-plant: error: " << *state.error << "\n";
+  return result;
+}
+
+std::string run_realtime(const DriverContext& c, std::vector<std::int64_t>& period_errors_ns) {
+  CommandInbox inbox(c.reel_commands, c.crawler_commands, c.want_reel, c.want_crawler);
+  try {
+    while (!c.cycle.done()) {
+      if (*c.stop) return "interrupted at tick " + std::to_string(c.cycle.tick());
+      const std::int64_t deadline = c.start_ns + c.cycle.tick() * c.control_period_ns;
+      sleep_until_ns(deadline, c.stop);
+      const std::int64_t cycle_start = monotonic_now_ns();
+      c.cycle.set_period_error(cycle_start - deadline);
+      period_errors_ns.push_back(cycle_start - deadline);
+      inbox.expect(c.cycle.tick());
+      c.cycle.publish(false);
+      // The commands answering this tick, until 90 % of the period has gone.
+      const std::int64_t answer_by = deadline + c.control_period_ns - c.control_period_ns / 10;
+      const CommandInbox::Commands in = inbox.wait_until(answer_by);
+      if (*c.stop) return "interrupted at tick " + std::to_string(c.cycle.tick());
+      c.cycle.advance(in, cycle_start, deadline + c.control_period_ns);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "tecs-plant: error: " << e.what() << "\n";
+    return std::string("failed: ") + e.what();
+  }
+  return "completed";
+}
+
+}  // namespace tecs::nodes

@@ -1,0 +1,39 @@
+#pragma once
+// The plant node's two time modes, each driving a PlantCycle from its first tick to the end.
+//   lockstep:  the tick advances when every wanted command has come in, on DDS's receive
+//              thread (the inbox's listener); the calling thread only supervises: it reports
+//              a peer that is gone or slow, and gives up after the peer timeout.
+//   real-time: the calling thread paces ticks by absolute sleeps on CLOCK_MONOTONIC; a command
+//              not in by 90 % of the period is late and the last one is held.
+
+#include <csignal>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "command_inbox.hpp"
+#include "plant_cycle.hpp"
+
+namespace tecs::nodes {
+
+struct DriverContext {
+  PlantCycle& cycle;
+  const dds::Reader<tecs_msg_ReelCommand>& reel_commands;
+  const dds::Reader<tecs_msg_CrawlerCommand>& crawler_commands;
+  const dds::Writer<tecs_msg_NodeStatus>& status;
+  bool want_reel = true;
+  bool want_crawler = true;
+  double peer_timeout_s = 10.0;
+  std::int64_t control_period_ns = 0;
+  std::int64_t start_ns = 0;            //!< when tick 0 is due [CLOCK_MONOTONIC ns]
+  const volatile std::sig_atomic_t* stop = nullptr;  //!< set by a signal handler
+};
+
+//! Both return "completed", "interrupted at tick K" or "failed: WHY".
+std::string run_lockstep(const DriverContext& c);
+//! period_errors_ns: the wake-up error of every tick [ns].
+std::string run_realtime(const DriverContext& c, std::vector<std::int64_t>& period_errors_ns);
+
+std::int64_t monotonic_now_ns();
+
+}  // namespace tecs::nodes

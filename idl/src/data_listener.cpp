@@ -1,0 +1,23 @@
+#include "tecs/dds/data_listener.hpp"
+
+#include "tecs/dds/dds_error.hpp"
+
+namespace tecs::dds {
+
+DataListener::DataListener(dds_entity_t reader, std::function<void()> on_data)
+    : reader_(reader), on_data_(std::move(on_data)) {
+  dds_listener_t* listener = dds_create_listener(this);
+  dds_lset_data_available(listener, &DataListener::invoke);
+  const dds_return_t rc = dds_set_listener(reader_, listener);
+  dds_delete_listener(listener);  // dds_set_listener copied it
+  check(rc, "dds_set_listener (data available)");
+}
+
+DataListener::~DataListener() {
+  // Blocks until a callback in progress has returned; none starts after.
+  dds_set_listener(reader_, nullptr);
+}
+
+void DataListener::invoke(dds_entity_t, void* self) { static_cast<DataListener*>(self)->on_data_(); }
+
+}  // namespace tecs::dds
