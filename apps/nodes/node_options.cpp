@@ -1,5 +1,7 @@
 #include "node_options.hpp"
 
+#include "cpu_affinity.hpp"
+
 #include <ctime>
 
 namespace tecs::nodes {
@@ -13,6 +15,21 @@ void add_node_options(CLI::App& app, NodeOptions& o) {
   app.add_option("--peer-timeout", o.peer_timeout_s, "Seconds a silent peer is waited for before it is lost")
       ->check(CLI::PositiveNumber);
   app.add_option("--match-timeout", o.match_timeout_s, "Seconds to wait for peers at start-up")->check(CLI::PositiveNumber);
+  add_cpus_option(app, o.cpus);
+}
+
+void add_cpus_option(CLI::App& app, std::vector<int>& cpus) {
+  app.add_option("--cpus", cpus, "Run this node (every thread, DDS's too) on these CPUs only, e.g. 1 or 0,1")
+      ->delimiter(',')
+      ->check(CLI::Range(0, 1023));
+  // Applied at once, before the node creates its DDS participant (and its threads).
+  app.callback([&cpus] {
+    try {
+      run_on_cpus(cpus);
+    } catch (const std::runtime_error& e) {
+      throw CLI::ValidationError(std::string(e.what()));
+    }
+  });
 }
 
 std::int64_t monotonic_ns() {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -19,10 +20,13 @@ struct NodeOptions {
   std::optional<std::string> dds_config;
   double peer_timeout_s = 10.0;   //!< a peer silent this long is lost [s]
   double match_timeout_s = 30.0;  //!< peers not matched within this at start-up [s]
+  std::vector<int> cpus;          //!< run on these CPUs only (empty: wherever the OS puts it)
 };
 
-//! Adds the common options to a node's CLI11 app.
+//! Adds the common options to a node's CLI11 app; --cpus is applied as it is parsed.
 void add_node_options(CLI::App& app, NodeOptions& options);
+//! --cpus alone (the recorder's), applied as it is parsed.
+void add_cpus_option(CLI::App& app, std::vector<int>& cpus);
 
 //! The monotonic clock [ns].
 std::int64_t monotonic_ns();

@@ -22,7 +22,11 @@ int main(int argc, char** argv) {
   app.add_flag("--no-reel-controller", opt.without_reel_controller, "Do not wait for reel commands (open loop reels)");
   app.add_flag("--no-crawler", opt.without_crawler, "Do not wait for crawler commands");
   app.add_option("--expect-peers", opt.expected_telemetry_readers,
-                 "tecs/PlantTick readers to wait for before the first tick (default: one per command source); those beyond the command sources (recorders) must also match the per-instance telemetry topics");
+                 "tecs/PlantTick readers to wait for before the first tick (default: one per command source)");
+  app.add_option("--expect-instance-readers", opt.expected_instance_readers,
+                 "Readers of the per-instance telemetry topics (SegmentTelemetry, AccelSample, NavSample) to wait for "
+                 "before the first tick (a recorder of them; default 0)")
+      ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   try {
     return tecs::nodes::run_plant_node(opt);

@@ -51,13 +51,13 @@ int run_plant_node(const PlantNodeOptions& opt) {
       opt.expected_telemetry_readers >= 0 ? opt.expected_telemetry_readers : (want_reel ? 1 : 0) + (want_crawler ? 1 : 0));
   dds::write_status(status, "plant", -1, dds::NodeState::starting, "waiting for peers");
   const std::int64_t match_deadline = monotonic_now_ns() + static_cast<std::int64_t>(opt.node.match_timeout_s * 1e9);
-  // The nodes read only tecs/PlantTick; the readers beyond one per command source (recorders,
-  // tools) read the per-instance topics too, and must have matched them as well.
-  const std::uint32_t command_sources = (want_reel ? 1u : 0u) + (want_crawler ? 1u : 0u);
-  const std::uint32_t keyed_readers_needed = readers_needed > command_sources ? readers_needed - command_sources : 0u;
+  // The nodes read only tecs/PlantTick; a recorder of the per-instance topics must have matched
+  // those too.
+  const std::uint32_t keyed_readers_needed = static_cast<std::uint32_t>(opt.expected_instance_readers);
   auto peers_matched = [&] {
     return telemetry.tick.matched_readers() >= readers_needed &&
            telemetry.segments.matched_readers() >= keyed_readers_needed &&
+           telemetry.accel.matched_readers() >= keyed_readers_needed &&
            telemetry.nav.matched_readers() >= keyed_readers_needed && (!want_reel || reel_commands.matched_writers() > 0) &&
            (!want_crawler || crawler_commands.matched_writers() > 0);
   };
@@ -68,7 +68,8 @@ int run_plant_node(const PlantNodeOptions& opt) {
       if (want_reel && reel_commands.matched_writers() == 0) missing += " reel-controller";
       if (want_crawler && crawler_commands.matched_writers() == 0) missing += " crawler";
       if (telemetry.tick.matched_readers() < readers_needed) missing += " (tecs/PlantTick readers)";
-      if (telemetry.segments.matched_readers() < keyed_readers_needed || telemetry.nav.matched_readers() < keyed_readers_needed)
+      if (telemetry.segments.matched_readers() < keyed_readers_needed || telemetry.accel.matched_readers() < keyed_readers_needed ||
+          telemetry.nav.matched_readers() < keyed_readers_needed)
         missing += " (per-instance telemetry readers)";
       std::cerr << "tecs-plant: error: peers not matched within " << opt.node.match_timeout_s << " s:" << missing
                 << " (domain " << domain.id() << ", partition " << domain.partition() << ")\n";

@@ -13,7 +13,8 @@ struct PlantNodeOptions {
   std::string mode = "lockstep";
   bool without_reel_controller = false;
   bool without_crawler = false;
-  int expected_telemetry_readers = -1;  //!< -1: one per command source
+  int expected_telemetry_readers = -1;  //!< tecs/PlantTick readers before tick 0; -1: one per command source
+  int expected_instance_readers = 0;    //!< readers of the per-instance telemetry topics before tick 0
 };
 
 //! Returns the exit status: 0 completed, 1 failed (a peer lost, bad input), 2 stopped by a signal.

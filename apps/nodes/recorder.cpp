@@ -132,6 +132,7 @@ void add_recorder_options(CLI::App& app, RecorderOptions& o) {
                "Command topics answer every tick (lockstep): a tick without a command counts as a lost sample");
   app.add_flag("!--no-stop-on-final", o.stop_on_final_tick, "Keep recording after a sample with final_tick = true");
   app.add_flag("--quiet", o.quiet, "Only errors and losses on stderr");
+  add_cpus_option(app, o.cpus);
 }
 
 int run_recorder(const RecorderOptions& opt) {

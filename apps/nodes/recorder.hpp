@@ -59,6 +59,7 @@ struct RecorderOptions {
   std::uint64_t chunk_size_bytes = 1024 * 1024;
   double flush_interval_s = 1.0;          //!< close a chunk at least this often (wall time) [s]
   bool quiet = false;
+  std::vector<int> cpus;  //!< run on these CPUs only (empty: wherever the OS puts it)
   std::string name = "tecs-recorder";     //!< in messages
 };
 

@@ -4,10 +4,11 @@ add_executable(tecs
   sim_command.cpp
   run_command.cpp
   launch_command.cpp
+  node_placement.cpp
   analyze_command.cpp
 )
 target_include_directories(tecs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
-target_link_libraries(tecs PRIVATE tecs::core tecs::plant tecs::loop tecs::controllers tecs::analysis tecs::dds nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(tecs PRIVATE tecs_node_common tecs::core tecs::plant tecs::loop tecs::controllers tecs::analysis tecs::dds nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)
 
 # Recording tools (need the MCAP library): record, export, verify, replay.
 if(TECS_WITH_RECORDING)

@@ -6,6 +6,9 @@
 // implementation — another binary, another host, a bench box — answers on the same topics.
 // Every topic is recorded to OUT/recording.mcap by a tecs-recorder node unless --no-record;
 // the plant waits for the recorder's telemetry readers (--expect-peers) before its first tick.
+// The per-instance telemetry topics repeat what tecs/PlantTick carries: recorded only with
+// --record-instances.
+// --pin / --cpu NODE=CPUS place the nodes on CPUs (node_placement.hpp).
 #include <algorithm>
 #include <chrono>
 #include <csignal>
@@ -13,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -26,8 +30,11 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "cpu_affinity.hpp"
+#include "node_placement.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/dds/domain.hpp"
+#include "tecs/dds/topic_registry.hpp"
 
 extern char** environ;
 
@@ -51,7 +58,16 @@ struct LaunchOptions {
   std::string controller;
   double peer_timeout_s = 10.0;
   bool no_record = false;
+  bool pin = false;
+  std::vector<std::string> cpu;  // NODE=CPUS
+  bool record_instances = false;  // the per-instance telemetry topics too
 };
+
+// The per-instance telemetry topics: the same values as tecs/PlantTick, one sample per segment
+// or body; recorded only with --record-instances.
+bool per_instance_topic(const std::string& name) {
+  return name == "tecs/SegmentTelemetry" || name == "tecs/AccelSample" || name == "tecs/NavSample";
+}
 
 struct Child {
   std::string node;
@@ -97,6 +113,7 @@ int launch(const LaunchOptions& opt) {
                                static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count() % 1000003);
   const std::uint32_t domain = dds::domain_for_run(run_id);
   const std::string partition = "tecs-" + std::to_string(getpid()) + "-" + std::to_string(run_id % 1000003);
+  const std::map<std::string, std::string> cpus = node_placement(opt.pin, opt.cpu, nodes::available_cpus());
   const fs::path out = opt.out.empty() ? fs::path("out") / scenario.name : fs::path(opt.out);
   fs::create_directories(out);
   const fs::path bin = self_dir();
@@ -118,8 +135,10 @@ int launch(const LaunchOptions& opt) {
       // Telemetry readers before the first tick: the reel controller, the crawler planner (also
       // when left out: their replacements read it too) and the recorder.
       if (record) a.insert(a.end(), {"--expect-peers", std::to_string(1 + (has_crawler ? 1 : 0) + 1)});
+      if (record && opt.record_instances) a.insert(a.end(), {"--expect-instance-readers", "1"});
     }
     if (node == "reel-controller" && !opt.controller.empty()) a.insert(a.end(), {"--controller", opt.controller});
+    if (cpus.count(node)) a.insert(a.end(), {"--cpus", cpus.at(node)});
     return a;
   };
 
@@ -127,6 +146,7 @@ int launch(const LaunchOptions& opt) {
   std::signal(SIGTERM, on_signal);
   std::vector<Child> children;
   nlohmann::json launch_record = {{"scenario", opt.scenario}, {"domain", domain}, {"partition", partition}, {"mode", opt.mode}};
+  if (!cpus.empty()) launch_record["cpus"] = cpus;
   std::cout << "tecs launch: " << scenario.name << " on DDS domain " << domain << ", partition " << partition << " ("
             << opt.mode << ")" << std::endl;
   for (const auto& node : kNodes) {
@@ -147,7 +167,12 @@ int launch(const LaunchOptions& opt) {
                                   "--wait-for", "tecs/ReelCommand", "--first-tick", "0"};
     if (has_crawler) a.insert(a.end(), {"--wait-for", "tecs/CrawlerCommand"});
     if (opt.mode == "lockstep") a.push_back("--commands-every-tick");
+    a.push_back("--topics");
+    for (const auto& t : dds::all_topics()) {
+      if (opt.record_instances || !per_instance_topic(t.name)) a.push_back(t.name);
+    }
     if (!opt.dds_config.empty()) a.insert(a.end(), {"--dds-config", opt.dds_config});
+    if (cpus.count("recorder")) a.insert(a.end(), {"--cpus", cpus.at("recorder")});
     children.push_back({"recorder", spawn(a)});
     launch_record["nodes"]["recorder"] = {{"pid", children.back().pid}, {"command", quoted(a)}};
   }
@@ -230,6 +255,13 @@ CommandRunner add_launch_command(CLI::App& app) {
   cmd->add_option("--controller", opt->controller, "Reel controller implementation for the reel-controller node");
   cmd->add_option("--peer-timeout", opt->peer_timeout_s, "Seconds a silent peer is waited for")->check(CLI::PositiveNumber);
   cmd->add_flag("--no-record", opt->no_record, "Do not record the run (default: every topic to OUT/recording.mcap)");
+  cmd->add_flag("--record-instances", opt->record_instances,
+                "Record the per-instance telemetry topics too (SegmentTelemetry, AccelSample, NavSample: what "
+                "tecs/PlantTick carries, one sample per segment or body; about twice the recorder's cost)");
+  cmd->add_flag("--pin", opt->pin,
+                "Pin the nodes to CPUs: plant and crawler on the last CPU, reel controller and recorder on the one before "
+                "(the fastest lockstep layout on two CPUs)");
+  cmd->add_option("--cpu", opt->cpu, "NODE=CPUS: run a node on these CPUs (e.g. plant=1, recorder=0,1); repeatable, over --pin");
   return [opt] { return launch(*opt); };
 }
 

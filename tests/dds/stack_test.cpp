@@ -125,6 +125,41 @@ TEST(Stack, RealTimeModeReportsItsPeriodAndJitter) {
 }
 
 // A wrong scenario is refused before any process starts, naming the file and line.
+// --pin places the nodes on CPUs (the plant and the planner together, the controller on the
+// other CPU): the launch says where, every node is told, and lockstep is still a pure function
+// of the scenario.
+TEST(Stack, PinnedLockstepGivesTheSameResult) {
+  const fs::path dir = fresh_dir("stack_pinned");
+  const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 1050.0);
+  ASSERT_EQ(run_logged(kTecs + " run " + scenario.string() + " --quiet --out " + (dir / "in_process").string(), dir / "run.log"), 0)
+      << read_text(dir / "run.log");
+  ASSERT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --pin --no-record --out " + (dir / "stack").string(),
+                       dir / "launch.log"),
+            0)
+      << read_text(dir / "launch.log");
+  EXPECT_TRUE(read_text(dir / "in_process/timeseries.csv") == read_text(dir / "stack/timeseries.csv"));
+  const auto launch = read_json(dir / "stack/launch.json");
+  ASSERT_TRUE(launch.contains("cpus")) << launch.dump();
+  EXPECT_EQ(launch["cpus"]["plant"], launch["cpus"]["crawler"]);
+  for (const char* node : {"plant", "reel-controller", "crawler"}) {
+    const std::string command = launch["nodes"][node]["command"];
+    EXPECT_NE(command.find(" --cpus " + launch["cpus"][node].get<std::string>()), std::string::npos) << command;
+  }
+}
+
+// A node asked to run on a CPU that is not there says so, naming the CPUs it may use.
+TEST(Stack, ANodeOnACpuThatIsNotThereSaysSo) {
+  const fs::path dir = fresh_dir("stack_bad_cpu");
+  const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 10.0);
+  EXPECT_NE(run_logged(kTecs + " launch " + scenario.string() + " --no-record --cpu reel-controller=1023 --peer-timeout 5 --out " +
+                           (dir / "stack").string(),
+                       dir / "launch.log"),
+            0);
+  const std::string log = read_text(dir / "launch.log");
+  EXPECT_NE(log.find("CPU 1023 is not available"), std::string::npos) << log;
+  EXPECT_NE(log.find("node reel-controller"), std::string::npos) << log;
+}
+
 TEST(Stack, ABadScenarioStartsNothing) {
   const fs::path dir = fresh_dir("stack_bad");
   const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 100.0, "mass_kg: 306000", "mass_kg: -1");

@@ -23,7 +23,9 @@ TEST(RecordingRate, AThousandHertzStackIsRecordedWithNoLoss) {
   }
   std::ofstream(scenario) << yaml;
   const std::string tecs = (bin_dir() / "tecs").string();
-  ASSERT_EQ(run_logged(tecs + " launch " + scenario.string() + " --out " + (dir / "stack").string(), dir / "launch.log", 180), 0)
+  ASSERT_EQ(run_logged(tecs + " launch " + scenario.string() + " --record-instances --out " + (dir / "stack").string(),
+                       dir / "launch.log", 180),
+            0)
       << read_text(dir / "launch.log");
   const auto stats = nlohmann::json::parse(read_text(dir / "stack/recording.json"));
   EXPECT_EQ(stats["lost"], 0);

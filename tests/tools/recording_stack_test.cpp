@@ -69,7 +69,9 @@ class RecordedStack : public ::testing::Test {
     // makes its own recording, in a folder of its own.
     dir = fresh_dir("recording_stack_" + std::to_string(getpid()));
     scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 1100.0);
-    launch_status = run_logged(kTecs + " launch " + scenario.string() + " --out " + (dir / "stack").string(), dir / "launch.log", 60);
+    // --record-instances: the per-instance telemetry topics too, to hold them against the rest.
+    launch_status = run_logged(kTecs + " launch " + scenario.string() + " --record-instances --out " + (dir / "stack").string(),
+                               dir / "launch.log", 60);
     mcap = dir / "stack/recording.mcap";
   }
   void SetUp() override { ASSERT_EQ(launch_status, 0) << read_text(dir / "launch.log"); }
@@ -468,7 +470,9 @@ TEST(RecordingLaunch, ARealTimeRunIsRecordedAndVerifies) {
   const auto stats = read_json(dir / "stack/recording.json");
   EXPECT_EQ(stats["lost"], 0);
   EXPECT_EQ(stats["topics"]["tecs/PlantTick"]["messages"], 501);
-  EXPECT_EQ(stats["topics"]["tecs/NavSample"]["messages"], 4 * 501);
+  // By default the per-instance topics are left out: PlantTick carries their values.
+  for (const char* t : {"tecs/SegmentTelemetry", "tecs/AccelSample", "tecs/NavSample"}) EXPECT_FALSE(stats["topics"].contains(t)) << t;
+  for (const char* t : {"tecs/ReelCommand", "tecs/CrawlerCommand", "tecs/NodeStatus", "tecs/Scenario"}) EXPECT_TRUE(stats["topics"].contains(t)) << t;
   const fs::path report = dir / "verify.json";
   EXPECT_EQ(run_logged(kTecs + " verify " + (dir / "stack/recording.mcap").string() + " --controller paper --report " + report.string(),
                        dir / "verify.log", 30),

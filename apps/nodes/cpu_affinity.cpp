@@ -1,0 +1,45 @@
+#include "cpu_affinity.hpp"
+
+#include <sched.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+namespace tecs::nodes {
+
+std::vector<int> available_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0) {
+    throw std::runtime_error(std::string("sched_getaffinity: ") + std::strerror(errno));
+  }
+  std::vector<int> cpus;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (CPU_ISSET(c, &set)) cpus.push_back(c);
+  }
+  return cpus;
+}
+
+void run_on_cpus(const std::vector<int>& cpus, const std::string& option) {
+  if (cpus.empty()) return;
+  const std::vector<int> allowed = available_cpus();
+  std::string allowed_text;
+  for (int c : allowed) allowed_text += (allowed_text.empty() ? "" : ",") + std::to_string(c);
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  for (int c : cpus) {
+    bool ok = false;
+    for (int a : allowed) ok = ok || a == c;
+    if (!ok) {
+      throw std::runtime_error(option + ": CPU " + std::to_string(c) + " is not available (this process may use CPUs " +
+                               allowed_text + ")");
+    }
+    CPU_SET(c, &set);
+  }
+  if (sched_setaffinity(0, sizeof set, &set) != 0) {
+    throw std::runtime_error(option + ": sched_setaffinity: " + std::strerror(errno));
+  }
+}
+
+}  // namespace tecs::nodes

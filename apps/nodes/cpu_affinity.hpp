@@ -1,0 +1,18 @@
+#pragma once
+// CPU placement of a node process: `--cpus 0,1` restricts the process (the thread that asks and
+// every thread it starts after, so DDS's threads too) to those CPUs, as a flight computer's
+// rate groups are given their cores. Call it before the DDS domain is created.
+
+#include <string>
+#include <vector>
+
+namespace tecs::nodes {
+
+//! Restricts this process to `cpus` (none: leaves it as it is). Throws std::runtime_error naming
+//! `option` and the CPUs this process may use when one is not among them.
+void run_on_cpus(const std::vector<int>& cpus, const std::string& option = "--cpus");
+
+//! The CPUs this process may run on, lowest first.
+std::vector<int> available_cpus();
+
+}  // namespace tecs::nodes

@@ -1,0 +1,80 @@
+// CPU placement of the nodes: `tecs launch --pin` / `--cpu NODE=CPUS` (node_placement) and a
+// node's own `--cpus` (run_on_cpus). The launch itself, pinned, is in stack_test.
+#include <gtest/gtest.h>
+
+#include <sched.h>
+
+#include <stdexcept>
+
+#include "cpu_affinity.hpp"
+#include "node_placement.hpp"
+
+namespace tecs::testing {
+namespace {
+
+using Placement = std::map<std::string, std::string>;
+
+TEST(NodePlacement, NothingAskedLeavesEveryNodeToTheOs) { EXPECT_TRUE(apps::node_placement(false, {}, {0, 1}).empty()); }
+
+// Two CPUs: the plant and the planner share the last one, the controller and recorder the other.
+TEST(NodePlacement, PinOnTwoCpus) {
+  EXPECT_EQ(apps::node_placement(true, {}, {0, 1}),
+            (Placement{{"plant", "1"}, {"crawler", "1"}, {"reel-controller", "0"}, {"recorder", "0"}}));
+}
+
+// The CPUs the launcher may use, not 0..n-1: a launcher restricted to CPUs 2, 5 and 7.
+TEST(NodePlacement, PinUsesTheLastTwoCpusTheLauncherMayUse) {
+  EXPECT_EQ(apps::node_placement(true, {}, {2, 5, 7}),
+            (Placement{{"plant", "7"}, {"crawler", "7"}, {"reel-controller", "5"}, {"recorder", "5"}}));
+}
+
+TEST(NodePlacement, PinOnOneCpuPutsEverythingThere) {
+  EXPECT_EQ(apps::node_placement(true, {}, {3}),
+            (Placement{{"plant", "3"}, {"crawler", "3"}, {"reel-controller", "3"}, {"recorder", "3"}}));
+}
+
+TEST(NodePlacement, CpuOptionsOverridePin) {
+  const auto p = apps::node_placement(true, {"recorder=0,1", "plant=0"}, {0, 1});
+  EXPECT_EQ(p.at("recorder"), "0,1");
+  EXPECT_EQ(p.at("plant"), "0");
+  EXPECT_EQ(p.at("crawler"), "1");
+  EXPECT_EQ(apps::node_placement(false, {"crawler=1"}, {0, 1}), (Placement{{"crawler", "1"}}));
+}
+
+TEST(NodePlacement, BadEntriesAreNamed) {
+  for (const char* bad : {"planner=1", "plant", "plant=", "plant=a", "plant=0,,1", "plant=1,", "plant=-1"}) {
+    try {
+      apps::node_placement(false, {bad}, {0, 1});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("--cpu ") + bad), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The process really runs where it asked; a CPU it may not use is refused, naming the ones it may.
+TEST(RunOnCpus, RestrictsTheProcessAndNamesWhatIsAllowed) {
+  const std::vector<int> before = nodes::available_cpus();
+  ASSERT_FALSE(before.empty());
+  nodes::run_on_cpus({before.back()});
+  EXPECT_EQ(nodes::available_cpus(), std::vector<int>{before.back()});
+  try {
+    nodes::run_on_cpus({before.back() + 1}, "--cpus");
+    ADD_FAILURE() << "CPU " << before.back() + 1 << " was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("--cpus: CPU " + std::to_string(before.back() + 1) + " is not available"),
+              std::string::npos)
+        << e.what();
+  }
+  // Back to where the test started (the process may use all of them again).
+  cpu_set_t all;
+  CPU_ZERO(&all);
+  for (int c : before) CPU_SET(c, &all);
+  ASSERT_EQ(sched_setaffinity(0, sizeof all, &all), 0);
+  EXPECT_EQ(nodes::available_cpus(), before);
+  nodes::run_on_cpus({});  // none asked: nothing changes
+  EXPECT_EQ(nodes::available_cpus(), before);
+}
+
+}  // namespace
+}  // namespace tecs::testing
