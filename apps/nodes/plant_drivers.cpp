@@ -10,6 +10,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include <sys/prctl.h>
+
 namespace tecs::nodes {
 
 std::int64_t monotonic_now_ns() {
@@ -121,6 +123,9 @@ std::string run_lockstep(const DriverContext& c) {
 }
 
 std::string run_realtime(const DriverContext& c, std::vector<std::int64_t>& period_errors_ns) {
+  // The kernel may defer a timer of an ordinary thread by its timer slack (50 us by default) to
+  // batch wake-ups; the rate group wants its deadline, so it asks for the least (1 ns).
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
   CommandInbox inbox(c.reel_commands, c.crawler_commands, c.want_reel, c.want_crawler);
   try {
     while (!c.cycle.done()) {

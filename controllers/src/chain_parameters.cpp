@@ -40,35 +40,37 @@ ChainParameters chain_parameters(const core::Scenario& sc) {
 }
 
 void validate_sensors(const core::SensorFrame& f, const ChainParameters& chain) {
-  const std::string at = "tick " + std::to_string(f.tick) + ": ";
+  // Every name below is built only for the error it goes into: this runs on every tick.
+  auto at = [&] { return "tick " + std::to_string(f.tick) + ": "; };
   if (f.segments.size() != chain.segment_count() || f.bodies.size() != chain.body_count()) {
-    throw ControlError(at + "sensor frame has " + std::to_string(f.segments.size()) + " segments and " +
+    throw ControlError(at() + "sensor frame has " + std::to_string(f.segments.size()) + " segments and " +
                        std::to_string(f.bodies.size()) + " bodies; the chain has " +
                        std::to_string(chain.segment_count()) + " and " + std::to_string(chain.body_count()));
   }
   for (std::size_t j = 0; j < f.segments.size(); ++j) {
     const auto& s = f.segments[j];
-    const std::string name = "segments[" + std::to_string(j) + "].";
-    require_finite(s.tension_N, f.tick, name + "tension_N");
-    require_finite(s.deployed_length_m, f.tick, name + "deployed_length_m");
-    require_finite(s.reel_rate_m_per_s, f.tick, name + "reel_rate_m_per_s");
-    require_finite(s.measured_length_m, f.tick, name + "measured_length_m");
-    require_finite(s.temperature_K, f.tick, name + "temperature_K");
-    require_finite(s.feedforward_rate_m_per_s, f.tick, name + "feedforward_rate_m_per_s");
+    auto name = [j](const char* member) { return "segments[" + std::to_string(j) + "]." + member; };
+    require_finite(s.tension_N, f.tick, [&] { return name("tension_N"); });
+    require_finite(s.deployed_length_m, f.tick, [&] { return name("deployed_length_m"); });
+    require_finite(s.reel_rate_m_per_s, f.tick, [&] { return name("reel_rate_m_per_s"); });
+    require_finite(s.measured_length_m, f.tick, [&] { return name("measured_length_m"); });
+    require_finite(s.temperature_K, f.tick, [&] { return name("temperature_K"); });
+    require_finite(s.feedforward_rate_m_per_s, f.tick, [&] { return name("feedforward_rate_m_per_s"); });
     if (!(s.deployed_length_m > 0.0)) {
-      throw ControlError(at + name + "deployed_length_m must be > 0 m, got " + std::to_string(s.deployed_length_m));
+      throw ControlError(at() + name("deployed_length_m") + " must be > 0 m, got " + std::to_string(s.deployed_length_m));
     }
   }
   for (std::size_t i = 0; i < f.bodies.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
-      require_finite(f.bodies[i].position_m[k], f.tick, "bodies[" + std::to_string(i) + "].position_m");
-      require_finite(f.bodies[i].velocity_m_per_s[k], f.tick, "bodies[" + std::to_string(i) + "].velocity_m_per_s");
+      require_finite(f.bodies[i].position_m[k], f.tick, [&] { return "bodies[" + std::to_string(i) + "].position_m"; });
+      require_finite(f.bodies[i].velocity_m_per_s[k], f.tick,
+                     [&] { return "bodies[" + std::to_string(i) + "].velocity_m_per_s"; });
     }
   }
   require_finite(f.crawler_travel_m, f.tick, "crawler_travel_m");
   require_finite(f.crawler_rate_m_per_s, f.tick, "crawler_rate_m_per_s");
   require_finite(f.orbit_rate_rad_per_s, f.tick, "orbit_rate_rad_per_s");
-  if (!(f.orbit_rate_rad_per_s > 0.0)) throw ControlError(at + "orbit_rate_rad_per_s must be > 0");
+  if (!(f.orbit_rate_rad_per_s > 0.0)) throw ControlError(at() + "orbit_rate_rad_per_s must be > 0");
 }
 
 }  // namespace tecs::controllers

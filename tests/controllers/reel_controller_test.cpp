@@ -61,6 +61,25 @@ TEST(ReelController, RefusesNonFiniteSensors) {
     EXPECT_NE(std::string(e.what()).find("tick 42"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("bodies[3].position_m"), std::string::npos) << e.what();
   }
+  // A segment's field is named with its index (the names are made only for the error).
+  bad = rest;
+  bad.tick = 7;
+  bad.time_ns = 700'000'000;
+  bad.segments[1].temperature_K = NAN;
+  try {
+    c->update(bad.time_ns, 100'000'000, bad);
+    FAIL();
+  } catch (const ControlError& e) {
+    EXPECT_NE(std::string(e.what()).find("tick 7: segments[1].temperature_K is not finite"), std::string::npos) << e.what();
+  }
+  bad.segments[1].temperature_K = rest.segments[1].temperature_K;
+  bad.segments[0].deployed_length_m = 0.0;
+  try {
+    c->update(bad.time_ns, 100'000'000, bad);
+    FAIL();
+  } catch (const ControlError& e) {
+    EXPECT_NE(std::string(e.what()).find("tick 7: segments[0].deployed_length_m must be > 0 m"), std::string::npos) << e.what();
+  }
   bad = rest;
   bad.segments.pop_back();
   EXPECT_THROW(c->update(0, 100'000'000, bad), ControlError);

@@ -3,9 +3,11 @@
 // sensor, a maneuver it cannot fly, a call out of lifecycle order. The message names the tick
 // and the field.
 
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace tecs::controllers {
 
@@ -16,5 +18,12 @@ class ControlError : public std::runtime_error {
 
 //! Throws ControlError "tick K: WHAT is not finite (VALUE)" unless value is finite.
 void require_finite(double value, std::int64_t tick, const std::string& what);
+//! The same with the name made by describe() only when the value is not finite: a check on
+//! every tick builds no string.
+template <typename Describe>
+  requires std::is_invocable_r_v<std::string, const Describe&>
+void require_finite(double value, std::int64_t tick, const Describe& describe) {
+  if (!std::isfinite(value)) require_finite(value, tick, describe());
+}
 
 }  // namespace tecs::controllers

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tecs/controllers/chain_parameters.hpp"
 #include "tecs/core/scenario.hpp"
 #include "tecs/core/signals.hpp"
 
@@ -36,6 +37,7 @@ class ReelController {
   enum class State { unconfigured, configured, active };
   State state_ = State::unconfigured;
   core::Scenario scenario_;
+  ChainParameters chain_;  // of scenario_, for checking each frame
 };
 
 //! "paper": the paper's laws (PD tension dampers tuned to each segment, Coriolis damping of
