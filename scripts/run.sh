@@ -21,7 +21,8 @@ for scenario in "${scenarios[@]}"; do
   name=$(basename "$scenario" .yaml)
   out="$top/out/$name"
   echo "== $name: through the stack (tecs launch), then tecs analyze"
-  "$tecs" launch "$scenario" --out "$out"
+  # --pin: the nodes on CPUs in the layout measured fastest for lockstep (docs/dds.md).
+  "$tecs" launch "$scenario" --out "$out" --pin
   "$tecs" analyze "$out"
   reports+=("$out/analysis/report.html")
 done
