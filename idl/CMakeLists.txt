@@ -4,7 +4,9 @@ find_package(CycloneDDS REQUIRED)
 
 idlc_generate(TARGET tecs_idl_types FILES tecs.idl WARNINGS no-implicit-extensibility)
 
-# The loopback configuration is built into the binaries from the shipped file.
+# The loopback configuration is built into the binaries from the shipped file (a change to it,
+# or to tecs.idl, re-runs the configuration).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS cyclonedds-loopback.xml tecs.idl)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds-loopback.xml TECS_LOOPBACK_XML)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/loopback_config.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/loopback_config.hpp @ONLY)

@@ -19,5 +19,17 @@
       </Peers>
       <LeaseDuration>2s</LeaseDuration>
     </Discovery>
+    <!-- A reliable writer throttles (waits for acknowledgements) once its unacknowledged data
+         passes WhcHigh. The nodes write on Cyclone's receive thread, which is the thread that
+         would process those acknowledgements; so WhcHigh is set above the most a writer can
+         hold (1000 samples per instance, docs/dds.md) and it never throttles: a reader that
+         falls behind (a stalled recorder) loses samples, counted, and the loop goes on. -->
+    <Internal>
+      <Watermarks>
+        <WhcHigh>8MB</WhcHigh>
+        <WhcHighInit>8MB</WhcHighInit>
+        <WhcAdaptive>false</WhcAdaptive>
+      </Watermarks>
+    </Internal>
   </Domain>
 </CycloneDDS>

@@ -10,6 +10,7 @@
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <string>
 
 #include "tecs/core/signals.hpp"
 #include "tecs/dds/codec.hpp"
@@ -26,7 +27,7 @@ class CommandInbox {
     std::optional<core::CrawlerCommand> crawler;
   };
   //! Called once per expected tick, on DDS's receive thread, with no lock of the inbox held
-  //! (so it may call expect()).
+  //! (so it may call expect()). What it throws goes to error().
   using OnComplete = std::function<void(const Commands&)>;
 
   CommandInbox(const dds::Reader<tecs_msg_ReelCommand>& reel, const dds::Reader<tecs_msg_CrawlerCommand>& crawler,
@@ -35,11 +36,13 @@ class CommandInbox {
   //! From now on keep the commands answering `tick` (others are dropped). Call before the
   //! tick's telemetry is written, so that no answer can come before it is expected.
   void expect(std::int64_t tick);
-  //! Waits until every wanted command of the expected tick is in, or until `until` (on
-  //! CLOCK_MONOTONIC, as monotonic_ns()). Returns what has arrived.
+  //! Waits until every wanted command of the expected tick is in, a listener failed (error()),
+  //! or until `until` (on CLOCK_MONOTONIC, as monotonic_ns()). Returns what has arrived.
   Commands wait_until(std::int64_t until_monotonic_ns);
   //! What has arrived for the expected tick so far.
   Commands arrived();
+  //! A failure in a listener (taking a command failed, on_complete threw), if one happened.
+  std::optional<std::string> error();
   //! Detaches the listeners, waiting for a call in progress; none comes after.
   void detach();
   //! Whether every wanted command is in.
@@ -51,6 +54,7 @@ class CommandInbox {
   // Takes from one reader into commands_; calls on_complete_ if that completed the tick.
   template <typename Message, typename Command>
   void take(const dds::Reader<Message>& reader, std::optional<Command> Commands::*slot);
+  void fail(const std::string& what);
 
   const dds::Reader<tecs_msg_ReelCommand>& reel_;
   const dds::Reader<tecs_msg_CrawlerCommand>& crawler_;
@@ -61,6 +65,7 @@ class CommandInbox {
   std::int64_t expected_ = -1;
   bool delivered_ = false;  // on_complete_ has had the expected tick's commands
   Commands commands_;
+  std::optional<std::string> error_;
   // Last, so that they detach before the rest goes.
   std::optional<dds::DataListener> reel_listener_;
   std::optional<dds::DataListener> crawler_listener_;

@@ -42,7 +42,41 @@ struct LockstepState {
 
 }  // namespace
 
+namespace {
+
+// Lockstep with no command source at all (no reel controller, no crawler): nothing answers a
+// tick, so the main thread runs the ticks back to back, open loop.
+std::string run_open_loop(const DriverContext& c) {
+  try {
+    while (!c.cycle.done()) {
+      if (*c.stop) return "interrupted at tick " + std::to_string(c.cycle.tick());
+      const std::int64_t cycle_start = monotonic_now_ns();
+      c.cycle.publish(false);
+      c.cycle.advance({}, cycle_start, 0);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "tecs-plant: error: " << e.what() << "\n";
+    return std::string("failed: ") + e.what();
+  }
+  return "completed";
+}
+
+// Who has not answered the tick the plant waits on, and whether DDS says it is gone.
+struct Missing {
+  std::string peer;
+  bool gone = false;
+};
+Missing missing_peer(const DriverContext& c, const CommandInbox::Commands& in) {
+  Missing m;
+  m.peer = (c.want_reel && !in.reel) ? "reel-controller" : "crawler";
+  m.gone = (m.peer == "reel-controller" ? c.reel_commands.matched_writers() : c.crawler_commands.matched_writers()) == 0;
+  return m;
+}
+
+}  // namespace
+
 std::string run_lockstep(const DriverContext& c) {
+  if (!c.want_reel && !c.want_crawler) return run_open_loop(c);
   LockstepState state;
   std::optional<CommandInbox> inbox;
   // On DDS's receive thread, when the last command of the current tick has come in.
@@ -69,56 +103,62 @@ std::string run_lockstep(const DriverContext& c) {
   std::string result = "completed";
   {
     std::unique_lock<std::mutex> held(state.lock);
-    state.cycle_start_ns = monotonic_now_ns();
-    inbox->expect(c.cycle.tick());
-    c.cycle.publish(false);
-    std::int64_t watched_tick = c.cycle.tick();
-    std::int64_t watched_since = monotonic_now_ns();
-    bool reported = false;
-    while (!state.done) {
-      state.changed.wait_for(held, std::chrono::milliseconds(50));
-      if (state.error) {
-        result = "failed: " + *state.error;
-        break;
+    try {
+      state.cycle_start_ns = monotonic_now_ns();
+      inbox->expect(c.cycle.tick());
+      c.cycle.publish(false);
+      std::int64_t watched_tick = c.cycle.tick();
+      std::int64_t watched_since = monotonic_now_ns();
+      bool reported = false;
+      while (!state.done) {
+        state.changed.wait_for(held, std::chrono::milliseconds(50));
+        if (!state.error) {
+          if (auto e = inbox->error()) state.error = *e;
+        }
+        if (state.error) {
+          result = "failed: " + *state.error;
+          break;
+        }
+        if (state.done) break;
+        if (*c.stop) {
+          result = "interrupted at tick " + std::to_string(c.cycle.tick());
+          break;
+        }
+        const std::int64_t now = monotonic_now_ns();
+        if (c.cycle.tick() != watched_tick) {
+          if (reported) std::cerr << "tecs-plant: commands for tick " << watched_tick << " arrived; running again\n";
+          watched_tick = c.cycle.tick();
+          watched_since = now;
+          reported = false;
+          continue;
+        }
+        // The same tick for 50 ms or more: who has not answered?
+        const Missing m = missing_peer(c, inbox->arrived());
+        const double waited_s = static_cast<double>(now - watched_since) * 1e-9;
+        if ((m.gone || waited_s > 1.0) && !reported) {
+          const std::string what = "waiting for " + m.peer + " since tick " + std::to_string(watched_tick) +
+                                   (m.gone ? ": the peer is gone (waiting for a replacement)" : "");
+          std::cerr << "tecs-plant: " << what << "\n";
+          // Said with the lock released: the peer's answer may be waiting for it.
+          held.unlock();
+          dds::write_status(c.status, "plant", watched_tick, dds::NodeState::waiting, what);
+          held.lock();
+          reported = true;
+        }
+        if (waited_s > c.peer_timeout_s) {
+          result = "failed: lost peer " + m.peer + ": no command for tick " + std::to_string(watched_tick) + " within " +
+                   std::to_string(c.peer_timeout_s) + " s";
+          break;
+        }
       }
-      if (state.done) break;
-      if (*c.stop) {
-        result = "interrupted at tick " + std::to_string(c.cycle.tick());
-        break;
-      }
-      const std::int64_t now = monotonic_now_ns();
-      if (c.cycle.tick() != watched_tick) {
-        if (reported) std::cerr << "tecs-plant: commands for tick " << watched_tick << " arrived; running again\n";
-        watched_tick = c.cycle.tick();
-        watched_since = now;
-        reported = false;
-        continue;
-      }
-      // The same tick for 50 ms or more: who has not answered?
-      const CommandInbox::Commands in = inbox->arrived();
-      const std::string peer = (c.want_reel && !in.reel) ? "reel-controller" : "crawler";
-      const bool gone =
-          (peer == "reel-controller" ? c.reel_commands.matched_writers() : c.crawler_commands.matched_writers()) == 0;
-      const double waited_s = static_cast<double>(now - watched_since) * 1e-9;
-      if ((gone || waited_s > 1.0) && !reported) {
-        const std::string what = "waiting for " + peer + " since tick " + std::to_string(watched_tick) +
-                                 (gone ? ": the peer is gone (waiting for a replacement)" : "");
-        std::cerr << "tecs-plant: " << what << "\n";
-        dds::write_status(c.status, "plant", watched_tick, dds::NodeState::waiting, what);
-        reported = true;
-      }
-      if (waited_s > c.peer_timeout_s) {
-        const std::string why = "lost peer " + peer + ": no command for tick " + std::to_string(watched_tick) + " within " +
-                                std::to_string(c.peer_timeout_s) + " s";
-        std::cerr << "tecs-plant: error: " << why << "\n";
-        result = "failed: " + why;
-        break;
-      }
+    } catch (const std::exception& e) {  // the first publish, a DDS status call
+      result = std::string("failed: ") + e.what();
     }
+    if (!held.owns_lock()) held.lock();
     state.stopping = true;  // a callback waiting for the lock returns at once
   }
   inbox->detach();  // outside the lock: a callback in progress may need it to return
-  if (state.error) std::cerr << "tecs-plant: error: " << *state.error << "\n";
+  if (result.rfind("failed: ", 0) == 0) std::cerr << "tecs-plant: error: " << result.substr(8) << "\n";
   return result;
 }
 
@@ -140,6 +180,7 @@ std::string run_realtime(const DriverContext& c, std::vector<std::int64_t>& peri
       // The commands answering this tick, until 90 % of the period has gone.
       const std::int64_t answer_by = deadline + c.control_period_ns - c.control_period_ns / 10;
       const CommandInbox::Commands in = inbox.wait_until(answer_by);
+      if (auto e = inbox.error()) throw std::runtime_error(*e);
       if (*c.stop) return "interrupted at tick " + std::to_string(c.cycle.tick());
       c.cycle.advance(in, cycle_start, deadline + c.control_period_ns);
     }

@@ -77,7 +77,13 @@ int respond_to_ticks(const std::string& node, const NodeOptions& opt, const core
   std::int64_t reported_tick = -1;
   int exit_status = 2;
   {
-    dds::DataListener listener(ticks.handle(), on_tick);
+    // A failure to take (a DDS error) ends the run like a bad tick does.
+    auto on_error = [&](const std::string& what) {
+      std::lock_guard<std::mutex> hold(progress.lock);
+      if (!progress.error) progress.error = "taking tecs/PlantTick: " + what;
+      progress.changed.notify_one();
+    };
+    dds::DataListener listener(ticks.handle(), on_tick, on_error);
     on_tick();  // what arrived before the listener was attached
     std::unique_lock<std::mutex> held(progress.lock);
     while (!g_stop) {

@@ -217,6 +217,7 @@ void write_status(const Writer<tecs_msg_NodeStatus>& w, const std::string& node,
   s.state = static_cast<int32_t>(state);
   s.message = const_cast<char*>(message.c_str());
   w.write(s);
+  w.flush();  // at once, also in a process that batches its writes (the plant)
 }
 
 }  // namespace tecs::dds

@@ -2,7 +2,11 @@
 // tecs-crawler processes started by `tecs launch` (or by the test), each run on its own domain.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <csignal>
+#include <thread>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -158,6 +162,59 @@ TEST(Stack, ANodeOnACpuThatIsNotThereSaysSo) {
   const std::string log = read_text(dir / "launch.log");
   EXPECT_NE(log.find("CPU 1023 is not available"), std::string::npos) << log;
   EXPECT_NE(log.find("node reel-controller"), std::string::npos) << log;
+}
+
+// With no command source at all (tecs-plant --no-reel-controller --no-crawler), lockstep runs
+// open loop: the same as the plant alone (`tecs sim`), bit for bit.
+TEST(Stack, APlantWithNoPeersRunsOpenLoop) {
+  const fs::path dir = fresh_dir("stack_open_loop");
+  const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 600.0);
+  ASSERT_EQ(run_logged(kTecs + " sim " + scenario.string() + " --quiet --out " + (dir / "sim").string(), dir / "sim.log"), 0)
+      << read_text(dir / "sim.log");
+  ASSERT_EQ(run_logged((bin_dir() / "tecs-plant").string() + " " + scenario.string() + " --domain " +
+                           std::to_string(200 + getpid() % 20) + " --partition open-loop-" + std::to_string(getpid()) +
+                           " --no-reel-controller --no-crawler --out " + (dir / "plant").string(),
+                       dir / "plant.log", 60),
+            0)
+      << read_text(dir / "plant.log");
+  EXPECT_TRUE(read_text(dir / "sim/timeseries.csv") == read_text(dir / "plant/timeseries.csv"));
+  EXPECT_EQ(read_json(dir / "plant/rate_group.json")["ticks"], 6000);
+}
+
+// A recorder that stalls (SIGSTOP for 2 s mid-run) does not hold the control loop: the plant
+// completes, and every tick is either in the recording or counted lost, and a loss makes the
+// launch end with errors naming the recorder.
+TEST(Stack, AStalledRecorderDoesNotStopTheLoopAndItsLossIsCounted) {
+  const fs::path dir = fresh_dir("stack_stalled_recorder");
+  const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 4000.0);
+  Background launcher(kTecs + " launch " + scenario.string() + " --out " + (dir / "stack").string(), dir / "launch.log");
+  ASSERT_TRUE(eventually([&] { return fs::exists(dir / "stack/launch.json"); }, 30.0));
+  const fs::path csv = dir / "stack/timeseries.csv";
+  ASSERT_TRUE(eventually([&] { return fs::exists(csv) && line_count(csv) > 5; }, 60.0)) << read_text(dir / "launch.log");
+  const pid_t recorder = read_json(dir / "stack/launch.json")["nodes"]["recorder"]["pid"].get<int>();
+  ASSERT_EQ(kill(recorder, SIGSTOP), 0);
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  ASSERT_EQ(kill(recorder, SIGCONT), 0);
+  ASSERT_TRUE(launcher.wait_for(120.0)) << read_text(dir / "launch.log");
+  EXPECT_EQ(read_json(dir / "stack/rate_group.json")["ticks"], 40000);
+  EXPECT_NE(read_text(dir / "stack/summary.json").find("\"completed\""), std::string::npos);
+  const auto stats = read_json(dir / "stack/recording.json");
+  const auto& tick_topic = stats["topics"]["tecs/PlantTick"];
+  const std::string stopped_by = stats["stopped_by"];
+  RecordProperty("plant_ticks_lost_by_the_stalled_recorder", std::to_string(tick_topic["lost"].get<std::int64_t>()));
+  RecordProperty("recorder_stopped_by", stopped_by);
+  const std::string log = read_text(dir / "launch.log");
+  if (stopped_by == "the final tick") {
+    // It saw the end: every tick is in the file or counted lost.
+    EXPECT_EQ(tick_topic["messages"].get<std::int64_t>() + tick_topic["lost"].get<std::int64_t>(), 40001) << stats.dump(2);
+    if (stats["lost"].get<std::int64_t>() > 0) {
+      EXPECT_NE(launcher.exit_code(), 0);
+      EXPECT_NE(log.find("node recorder"), std::string::npos) << log;
+    }
+  } else {
+    // Still catching up when the launcher stopped it: that is said, naming the recorder.
+    EXPECT_NE(log.find("node recorder"), std::string::npos) << log;
+  }
 }
 
 TEST(Stack, ABadScenarioStartsNothing) {
