@@ -74,6 +74,7 @@ struct Child {
   pid_t pid = 0;
   bool running = true;
   int status = 0;
+  bool forced = false;  // still running at the end of the grace period: sent SIGTERM
 };
 
 fs::path self_dir() { return fs::read_symlink("/proc/self/exe").parent_path(); }
@@ -203,6 +204,13 @@ int launch(const LaunchOptions& opt) {
         c.status = status;
         launch_record["nodes"][c.node]["exit"] = describe(status);
         const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        if (c.forced && c.node == "recorder" && !g_signal && exit_status == 0) {
+          // It had not seen the final tick: the recording ends early, and its tail is not even
+          // counted as lost (the recorder cannot know how many ticks it missed).
+          std::cerr << "tecs launch: the recorder had not caught up when it was stopped: " << (out / "recording.mcap").string()
+                    << " ends before the final tick (see recording.json)\n";
+          exit_status = 1;
+        }
         if (!stopping && (!ok || c.node == "plant")) {
           if (!ok) {
             std::cerr << "tecs launch: node " << c.node << " (pid " << c.pid << ") died: " << describe(status)
@@ -224,7 +232,9 @@ int launch(const LaunchOptions& opt) {
       stop_all(SIGTERM);
       stop_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
       for (auto& c : children) {
-        if (c.running) std::cerr << "tecs launch: node " << c.node << " (pid " << c.pid << ") did not stop; sent SIGTERM\n";
+        if (!c.running) continue;
+        std::cerr << "tecs launch: node " << c.node << " (pid " << c.pid << ") did not stop; sent SIGTERM\n";
+        c.forced = true;
       }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -181,6 +181,16 @@ TEST(Stack, APlantWithNoPeersRunsOpenLoop) {
   EXPECT_EQ(read_json(dir / "plant/rate_group.json")["ticks"], 6000);
 }
 
+// Waits until the launch in dir/stack has its plant running (more than `rows` rows in its time
+// series) and returns its recorder's pid; 0 if that does not happen within a minute.
+pid_t running_recorder(const fs::path& dir, std::size_t rows) {
+  const fs::path csv = dir / "stack/timeseries.csv";
+  if (!eventually([&] { return fs::exists(dir / "stack/launch.json") && fs::exists(csv) && line_count(csv) > rows; }, 60.0)) {
+    return 0;
+  }
+  return read_json(dir / "stack/launch.json")["nodes"]["recorder"]["pid"].get<int>();
+}
+
 // A recorder that stalls (SIGSTOP for 2 s mid-run) does not hold the control loop: the plant
 // completes, and every tick is either in the recording or counted lost, and a loss makes the
 // launch end with errors naming the recorder.
@@ -188,10 +198,8 @@ TEST(Stack, AStalledRecorderDoesNotStopTheLoopAndItsLossIsCounted) {
   const fs::path dir = fresh_dir("stack_stalled_recorder");
   const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 4000.0);
   Background launcher(kTecs + " launch " + scenario.string() + " --out " + (dir / "stack").string(), dir / "launch.log");
-  ASSERT_TRUE(eventually([&] { return fs::exists(dir / "stack/launch.json"); }, 30.0));
-  const fs::path csv = dir / "stack/timeseries.csv";
-  ASSERT_TRUE(eventually([&] { return fs::exists(csv) && line_count(csv) > 5; }, 60.0)) << read_text(dir / "launch.log");
-  const pid_t recorder = read_json(dir / "stack/launch.json")["nodes"]["recorder"]["pid"].get<int>();
+  const pid_t recorder = running_recorder(dir, 5);
+  ASSERT_GT(recorder, 0) << read_text(dir / "launch.log");
   ASSERT_EQ(kill(recorder, SIGSTOP), 0);
   std::this_thread::sleep_for(std::chrono::seconds(2));
   ASSERT_EQ(kill(recorder, SIGCONT), 0);
@@ -212,9 +220,31 @@ TEST(Stack, AStalledRecorderDoesNotStopTheLoopAndItsLossIsCounted) {
       EXPECT_NE(log.find("node recorder"), std::string::npos) << log;
     }
   } else {
-    // Still catching up when the launcher stopped it: that is said, naming the recorder.
-    EXPECT_NE(log.find("node recorder"), std::string::npos) << log;
+    // Still catching up when the launcher stopped it: that is said, and the launch fails.
+    EXPECT_NE(log.find("the recorder had not caught up"), std::string::npos) << log;
+    EXPECT_NE(launcher.exit_code(), 0);
   }
+}
+
+// A recorder that cannot catch up before the launcher stops it (stopped here until well after
+// the plant ended) fails the launch, saying the recording ends early: its missing tail could
+// not even be counted as lost.
+TEST(Stack, ARecorderThatCannotCatchUpFailsTheLaunch) {
+  const fs::path dir = fresh_dir("stack_recorder_behind");
+  const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 1000.0);
+  Background launcher(kTecs + " launch " + scenario.string() + " --out " + (dir / "stack").string(), dir / "launch.log");
+  const pid_t recorder = running_recorder(dir, 2);
+  ASSERT_GT(recorder, 0) << read_text(dir / "launch.log");
+  ASSERT_EQ(kill(recorder, SIGSTOP), 0);
+  // The plant ends; the launcher waits 5 s for the others, then sends SIGTERM (pending while stopped).
+  const bool sent = eventually([&] { return read_text(dir / "launch.log").find("did not stop; sent SIGTERM") != std::string::npos; }, 60.0);
+  kill(recorder, SIGCONT);
+  ASSERT_TRUE(sent) << read_text(dir / "launch.log");
+  ASSERT_TRUE(launcher.wait_for(30.0)) << read_text(dir / "launch.log");
+  EXPECT_EQ(launcher.exit_code(), 1);
+  const std::string log = read_text(dir / "launch.log");
+  EXPECT_NE(log.find("the recorder had not caught up when it was stopped"), std::string::npos) << log;
+  EXPECT_NE(read_text(dir / "stack/summary.json").find("\"completed\""), std::string::npos);
 }
 
 TEST(Stack, ABadScenarioStartsNothing) {
