@@ -1,21 +1,13 @@
 #include "plant_cycle.hpp"
 
 #include <algorithm>
-#include <ctime>
 
 #include <unistd.h>
 
+#include "node_options.hpp"
 #include "tecs/loop/signal_mapping.hpp"
 
 namespace tecs::nodes {
-
-namespace {
-std::int64_t now_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000LL + ts.tv_nsec;
-}
-}  // namespace
 
 PlantCycle::PlantCycle(const core::Scenario& scenario, plant::Plant& plant, plant::RunOutput& output,
                        const dds::TelemetryWriters& telemetry, const dds::Writer<tecs_msg_NodeStatus>& status,
@@ -46,13 +38,13 @@ void PlantCycle::publish(bool final_tick) {
 
 void PlantCycle::advance(const CommandInbox::Commands& in, std::int64_t cycle_start_ns, std::int64_t overrun_after_ns) {
   const std::int64_t k = plant_.tick();
-  if ((want_reel_ && !in.reel) || (want_crawler_ && !in.crawler)) ++health_.late_commands;
+  if (!CommandInbox::complete(in, want_reel_, want_crawler_)) ++health_.late_commands;
   if (in.reel) last_reel_ = *in.reel;
   if (in.crawler) last_crawler_ = *in.crawler;
   in_force_ = last_crawler_;
   plant_.apply(loop::combine(last_reel_, want_crawler_ ? last_crawler_ : in_force_));
   plant_.step();
-  const std::int64_t end = now_ns();
+  const std::int64_t end = monotonic_ns();
   health_.max_cycle_ns = std::max(health_.max_cycle_ns, end - cycle_start_ns);
   if (overrun_after_ns > 0 && end > overrun_after_ns) ++health_.overruns;
   if (plant_.tick() % plant_.timing().ticks_per_output == 0) {

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <condition_variable>
 #include <ctime>
+
+#include "node_options.hpp"
 #include <exception>
 #include <iostream>
 #include <mutex>
@@ -13,12 +15,6 @@
 #include <sys/prctl.h>
 
 namespace tecs::nodes {
-
-std::int64_t monotonic_now_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000LL + ts.tv_nsec;
-}
 
 namespace {
 
@@ -40,17 +36,13 @@ struct LockstepState {
   std::int64_t cycle_start_ns = 0;  // when the current tick's telemetry went out
 };
 
-}  // namespace
-
-namespace {
-
 // Lockstep with no command source at all (no reel controller, no crawler): nothing answers a
 // tick, so the main thread runs the ticks back to back, open loop.
 std::string run_open_loop(const DriverContext& c) {
   try {
     while (!c.cycle.done()) {
       if (*c.stop) return "interrupted at tick " + std::to_string(c.cycle.tick());
-      const std::int64_t cycle_start = monotonic_now_ns();
+      const std::int64_t cycle_start = monotonic_ns();
       c.cycle.publish(false);
       c.cycle.advance({}, cycle_start, 0);
     }
@@ -90,7 +82,7 @@ std::string run_lockstep(const DriverContext& c) {
         state.changed.notify_one();
         return;
       }
-      state.cycle_start_ns = monotonic_now_ns();
+      state.cycle_start_ns = monotonic_ns();
       inbox->expect(c.cycle.tick());
       c.cycle.publish(false);
     } catch (const std::exception& e) {
@@ -104,11 +96,11 @@ std::string run_lockstep(const DriverContext& c) {
   {
     std::unique_lock<std::mutex> held(state.lock);
     try {
-      state.cycle_start_ns = monotonic_now_ns();
+      state.cycle_start_ns = monotonic_ns();
       inbox->expect(c.cycle.tick());
       c.cycle.publish(false);
       std::int64_t watched_tick = c.cycle.tick();
-      std::int64_t watched_since = monotonic_now_ns();
+      std::int64_t watched_since = monotonic_ns();
       bool reported = false;
       while (!state.done) {
         state.changed.wait_for(held, std::chrono::milliseconds(50));
@@ -124,7 +116,7 @@ std::string run_lockstep(const DriverContext& c) {
           result = "interrupted at tick " + std::to_string(c.cycle.tick());
           break;
         }
-        const std::int64_t now = monotonic_now_ns();
+        const std::int64_t now = monotonic_ns();
         if (c.cycle.tick() != watched_tick) {
           if (reported) std::cerr << "tecs-plant: commands for tick " << watched_tick << " arrived; running again\n";
           watched_tick = c.cycle.tick();
@@ -172,7 +164,7 @@ std::string run_realtime(const DriverContext& c, std::vector<std::int64_t>& peri
       if (*c.stop) return "interrupted at tick " + std::to_string(c.cycle.tick());
       const std::int64_t deadline = c.start_ns + c.cycle.tick() * c.control_period_ns;
       sleep_until_ns(deadline, c.stop);
-      const std::int64_t cycle_start = monotonic_now_ns();
+      const std::int64_t cycle_start = monotonic_ns();
       c.cycle.set_period_error(cycle_start - deadline);
       period_errors_ns.push_back(cycle_start - deadline);
       inbox.expect(c.cycle.tick());

@@ -34,6 +34,4 @@ std::string run_lockstep(const DriverContext& c);
 //! period_errors_ns: the wake-up error of every tick [ns].
 std::string run_realtime(const DriverContext& c, std::vector<std::int64_t>& period_errors_ns);
 
-std::int64_t monotonic_now_ns();
-
 }  // namespace tecs::nodes

@@ -50,7 +50,7 @@ int run_plant_node(const PlantNodeOptions& opt) {
   const std::uint32_t readers_needed = static_cast<std::uint32_t>(
       opt.expected_telemetry_readers >= 0 ? opt.expected_telemetry_readers : (want_reel ? 1 : 0) + (want_crawler ? 1 : 0));
   dds::write_status(status, "plant", -1, dds::NodeState::starting, "waiting for peers");
-  const std::int64_t match_deadline = monotonic_now_ns() + static_cast<std::int64_t>(opt.node.match_timeout_s * 1e9);
+  const std::int64_t match_deadline = monotonic_ns() + static_cast<std::int64_t>(opt.node.match_timeout_s * 1e9);
   // The nodes read only tecs/PlantTick; a recorder of the per-instance topics must have matched
   // those too.
   const std::uint32_t keyed_readers_needed = static_cast<std::uint32_t>(opt.expected_instance_readers);
@@ -63,7 +63,7 @@ int run_plant_node(const PlantNodeOptions& opt) {
   };
   while (!peers_matched()) {
     if (g_stop) return 2;
-    if (monotonic_now_ns() > match_deadline) {
+    if (monotonic_ns() > match_deadline) {
       std::string missing;
       if (want_reel && reel_commands.matched_writers() == 0) missing += " reel-controller";
       if (want_crawler && crawler_commands.matched_writers() == 0) missing += " crawler";
@@ -80,7 +80,7 @@ int run_plant_node(const PlantNodeOptions& opt) {
 
   const auto& timing = plant.timing();
   output.write(plant.measure());
-  const std::int64_t start_ns = monotonic_now_ns() + 20'000'000;
+  const std::int64_t start_ns = monotonic_ns() + 20'000'000;
   PlantCycle cycle(scenario, plant, output, telemetry, status, want_reel, want_crawler, start_ns);
   const DriverContext context{cycle,     reel_commands,           crawler_commands, status,   want_reel,
                               want_crawler, opt.node.peer_timeout_s, timing.control_period_ns, start_ns, &g_stop};
@@ -89,7 +89,7 @@ int run_plant_node(const PlantNodeOptions& opt) {
   cycle.finish_progress();
   if (status_text == "completed") cycle.publish(true);  // the final tick: the nodes may stop
   const dds::TickHealth& health = cycle.health();
-  const double wall_s = static_cast<double>(monotonic_now_ns() - start_ns) * 1e-9;
+  const double wall_s = static_cast<double>(monotonic_ns() - start_ns) * 1e-9;
   output.finish(plant.measure(), plant.integrator().stats(), plant.initial_equilibrium(), wall_s, status_text,
                 plant.models_not_applied());
 
