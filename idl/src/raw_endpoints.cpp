@@ -43,6 +43,12 @@ const ddsi_sertype* probe_sertype(const Domain& domain, const TopicInfo& t, dds_
   Qos qos(t.profile);
   dds_qset_reliability(qos.get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(qos.get(), DDS_DURABILITY_VOLATILE);
+  // The probe is seen on the network and deleted at once. Cyclone 0.10, when a remote writer
+  // with a finite AUTOMATIC lease goes away while the participant has others of the same lease,
+  // renews the participant's lease for (new shortest - old shortest) = 0 s, so every peer would
+  // drop this whole process and find it again only at its next participant announcement
+  // (1.6 s later; docs/dds.md, "Discovery"). An infinite lease keeps the probe out of that.
+  dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
   Entity reader(check(dds_create_reader(sub.get(), topic, qos.get(), nullptr), "dds_create_reader (sertype probe) " + t.name));
   Entity writer(check(dds_create_writer(pub.get(), topic, qos.get(), nullptr), "dds_create_writer (sertype probe) " + t.name));
   // Zeroes are a valid sample of every TECS type: numbers 0, empty sequences, strings null

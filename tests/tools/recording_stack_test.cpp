@@ -394,7 +394,7 @@ TEST_F(RecordedStack, ReplayIntoAControllerNodeGivesTheRecordedAnswers) {
                   dir / "hil_node.log");
   const int status = run_logged(kTecs + " replay " + mcap.string() + " --domain " + domain + " --partition " + partition,
                                 dir / "hil_replay.log", 60);
-  EXPECT_EQ(status, 0) << read_text(dir / "hil_replay.log");
+  EXPECT_EQ(status, 0) << read_text(dir / "hil_replay.log") << "\nthe node's log:\n" << read_text(dir / "hil_node.log");
   EXPECT_NE(read_text(dir / "hil_replay.log").find("answers: 11000 tecs/ReelCommand, 11000 identical to the recording"),
             std::string::npos)
       << read_text(dir / "hil_replay.log");
@@ -415,8 +415,48 @@ TEST_F(RecordedStack, ReplayNamesTheFirstDifferentAnswer) {
   EXPECT_NE(log.find("answers: 21 tecs/ReelCommand, 0 identical to the recording; first difference: tick 0, tecs/ReelCommand "
                      "reel_rate_m_per_s[0]: recorded 1.1185235269898899e-13, answered 0"),
             std::string::npos)
-      << log;
+      << log << "\nthe node's log:\n"
+      << read_text(dir / "hil_passive_node.log");
 }  // the node (no final tick with --stop) is stopped by pid here
+
+// A process that makes raw writers (tecs replay) stays known to its peers while it does. Each
+// raw writer is made with a probe writer that is deleted at once; with a finite liveliness lease
+// on the probe, Cyclone 0.10 made every peer drop the whole process on that deletion (its lease
+// renewed for 0 s) and find it again only at the next participant announcement, 1.6 s later:
+// lockstep replays then took 1.9 s instead of 0.2 s, or lost their first tick. Watched here on
+// the built-in participant topic: the replay's participant never goes away while it runs.
+TEST_F(RecordedStack, PeersDoNotLoseAReplayWhileItMakesItsWriters) {
+  const auto [domain, partition] = private_run("probe");
+  dds::Domain watcher(static_cast<std::uint32_t>(std::stoul(domain)), dds::default_config_xml(), partition);
+  dds::Entity participants(dds_create_reader(watcher.participant(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr));
+  ASSERT_GT(participants.get(), 0);
+  dds_guid_t own{};
+  ASSERT_EQ(dds_get_guid(watcher.participant(), &own), DDS_RETCODE_OK);
+  // No unit under test: the replay makes its writers, waits 4 s for a match and gives up.
+  Background replay(kTecs + " replay " + mcap.string() + " --domain " + domain + " --partition " + partition + " --match-timeout 4",
+                    dir / "probe_replay.log");
+  // Per remote participant: the times it was seen new (an instance seen going and coming back
+  // is new again; samples are taken, so the instance is not kept in between).
+  std::map<std::string, int> seen_new;
+  auto watch = [&] {
+    void* samples[16] = {nullptr};
+    dds_sample_info_t infos[16];
+    const dds_return_t n = dds_take(participants.get(), samples, infos, 16, 16);
+    for (int i = 0; i < n; ++i) {
+      const auto* p = static_cast<const dds_builtintopic_participant_t*>(samples[i]);
+      if (!infos[i].valid_data || infos[i].instance_state != DDS_ALIVE_INSTANCE_STATE) continue;
+      if (std::equal(std::begin(p->key.v), std::end(p->key.v), std::begin(own.v))) continue;
+      if (infos[i].view_state == DDS_NEW_VIEW_STATE) ++seen_new[std::string(reinterpret_cast<const char*>(p->key.v), sizeof p->key.v)];
+    }
+    if (n > 0) dds_return_loan(participants.get(), samples, n);
+  };
+  while (!replay.wait_for(0.02)) watch();
+  watch();
+  EXPECT_EQ(replay.exit_code(), 1) << read_text(dir / "probe_replay.log");
+  EXPECT_NE(read_text(dir / "probe_replay.log").find("not matched within 4 s"), std::string::npos) << read_text(dir / "probe_replay.log");
+  ASSERT_EQ(seen_new.size(), 1u) << "the watcher saw " << seen_new.size() << " other participants";
+  EXPECT_EQ(seen_new.begin()->second, 1) << "the replay's participant was dropped and found again while it ran";
+}
 
 // Every topic replayed as fast as DDS takes it into `tecs record` on another domain: the new
 // recording holds the same samples, byte for byte, at the same log times (the heartbeats are
