@@ -99,6 +99,7 @@ environment:
   tether_drag: false                  # the paper's drag acts on the lumped masses only
   thermal: true                       # Eq. (2): sun, albedo, Earth IR; the terminator shocks
   shadow_model: conical               # umbra and penumbra (the paper does not say which it used)
+  density_update: tick                # drag density held over each 0.1 s tick: < 1e-3 of any level the paper shows
   f107_sfu: 150                       # not in the paper: moderate solar activity
   f107_81day_mean_sfu: 150            # not in the paper
   kp: 3                               # not in the paper: moderate geomagnetic activity

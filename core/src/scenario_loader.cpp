@@ -256,6 +256,8 @@ Environment read_environment(const YamlNode& node) {
   e.tether_drag = m.boolean_or("tether_drag", e.tether_drag);
   e.thermal = m.boolean_or("thermal", e.thermal);
   e.shadow_model = m.choice_or("shadow_model", e.shadow_model, {{"cylindrical", Shadow::cylindrical}, {"conical", Shadow::conical}});
+  e.density_update = m.choice_or("density_update", e.density_update,
+                                 {{"tick", Environment::DensityUpdate::tick}, {"evaluation", Environment::DensityUpdate::evaluation}});
   // Space weather: the range of observed daily F10.7 (the Jacchia models were fit to 70-250 sfu).
   const Bounds solar_flux = Bounds::closed(50.0, 400.0);
   e.f107_sfu = m.number_or("f107_sfu", e.f107_sfu, solar_flux, "sfu");

@@ -26,14 +26,27 @@ double AerodynamicDrag::density_at(std::size_t body, const ForceContext& c) cons
   }
 }
 
+bool AerodynamicDrag::needs_density(std::size_t i) const {
+  const std::size_t n = bodies_.size();
+  return bodies_[i].drag_area_m2 > 0.0 || (!segments_.empty() && ((i > 0 && segments_[i - 1].drag_diameter_m > 0.0) ||
+                                                                  (i + 1 < n && segments_[i].drag_diameter_m > 0.0)));
+}
+
+void AerodynamicDrag::hold_environment(const ForceContext& c) {
+  if (c.positions_m.size() != bodies_.size()) throw std::invalid_argument("AerodynamicDrag: wrong body count");
+  held_density_.resize(bodies_.size());
+  for (std::size_t i = 0; i < bodies_.size(); ++i) held_density_[i] = needs_density(i) ? density_at(i, c) : 0.0;
+}
+
 void AerodynamicDrag::add_forces(const ForceContext& c, std::span<Eigen::Vector3d> forces_N) const {
   const std::size_t n = bodies_.size();
   if (c.positions_m.size() != n || forces_N.size() != n) throw std::invalid_argument("AerodynamicDrag: wrong body count");
   for (std::size_t i = 0; i < n; ++i) {
-    const bool needed = bodies_[i].drag_area_m2 > 0.0 ||
-                        (!segments_.empty() && ((i > 0 && segments_[i - 1].drag_diameter_m > 0.0) ||
-                                                (i + 1 < n && segments_[i].drag_diameter_m > 0.0)));
-    density_scratch_[i] = needed ? density_at(i, c) : 0.0;
+    if (!held_density_.empty()) {
+      density_scratch_[i] = held_density_[i];
+    } else {
+      density_scratch_[i] = needs_density(i) ? density_at(i, c) : 0.0;
+    }
     flow_scratch_[i] = c.velocities_m_per_s[i] - corotating_air_velocity(c.positions_m[i]);
     const double q = 0.5 * density_scratch_[i] * bodies_[i].drag_area_m2;
     if (q > 0.0) forces_N[i] -= q * flow_scratch_[i].norm() * flow_scratch_[i];

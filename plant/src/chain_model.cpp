@@ -106,6 +106,16 @@ void ChainModel::evaluate(double t_s, const Eigen::VectorXd& x, ChainEvaluation&
   }
 }
 
+void ChainModel::hold_environment(double t_s, const Eigen::VectorXd& x) {
+  if (external_forces_.empty()) return;
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    positions_scratch_[i] = position(x, i);
+    velocities_scratch_[i] = velocity(x, i);
+  }
+  const ForceContext context{t_s, positions_scratch_, velocities_scratch_};
+  for (const auto& f : external_forces_) f->hold_environment(context);
+}
+
 void ChainModel::derivative(double t_s, const Eigen::VectorXd& x, Eigen::VectorXd& dxdt) const {
   evaluate(t_s, x, scratch_);
   const std::size_t n = bodies_.size();

@@ -90,7 +90,12 @@ Plant::Plant(const core::Scenario& scenario)
       commands_(actuators_->zero_commands()),
       terminator_(scenario.environment.shadow_model) {
   model_->set_natural_length_source(actuators_.get());
+  hold_environment();
   watch_terminator(0.0);
+}
+
+void Plant::hold_environment() {
+  if (scenario_.environment.density_update == core::Environment::DensityUpdate::tick) model_->hold_environment(time_s(), state_);
 }
 
 void Plant::watch_terminator(double t_s) {
@@ -126,6 +131,7 @@ void Plant::set_state(const Eigen::VectorXd& state) {
   if (state.size() != state_.size()) throw std::invalid_argument("Plant::set_state: wrong state size");
   state_ = state;
   integrator_->reset();
+  hold_environment();
   terminator_.start(time_s(), environment_->shadow_margins(center_of_mass_m(state_), time_s()));  // a new history
 }
 
@@ -143,6 +149,7 @@ void Plant::step() {
                                std::to_string(i) + "); the integrator step is too large for these dynamics");
     }
   }
+  hold_environment();  // the start of the next tick, and what measure() reads
   watch_terminator(t1);
 }
 

@@ -492,6 +492,7 @@ TEST(ScenarioLoader, EnvironmentRangesAreChecked) {
   refused("earth_ir_temperature_K: -3", "earth_ir_temperature_K", "must be in [0, 400] K, got -3");
   refused("kp: \"3\"", "kp", "number");
   refused("shadow_model: conic", "shadow_model", "must be one of cylindrical, conical, got 'conic'; did you mean 'conical'?");
+  refused("density_update: step", "density_update", "must be one of tick, evaluation, got 'step'");
   refused("f107: 150", "f107", "unknown key; did you mean 'f107_sfu'?");
 }
 
@@ -502,6 +503,7 @@ void expect_same_environment(const Environment& got, const Environment& want) {
   EXPECT_EQ(got.tether_drag, want.tether_drag);
   EXPECT_EQ(got.thermal, want.thermal);
   EXPECT_EQ(got.shadow_model, want.shadow_model);
+  EXPECT_EQ(got.density_update, want.density_update);
   EXPECT_EQ(got.f107_sfu, want.f107_sfu);
   EXPECT_EQ(got.f107_mean_sfu, want.f107_mean_sfu);
   EXPECT_EQ(got.kp, want.kp);
@@ -515,6 +517,7 @@ void expect_same_environment(const Environment& got, const Environment& want) {
 TEST(ScenarioLoader, EnvironmentKeysAndDefaults) {
   Environment documented;
   documented.shadow_model = Environment::ShadowModel::conical;
+  documented.density_update = Environment::DensityUpdate::tick;
   documented.f107_sfu = documented.f107_mean_sfu = 150.0;
   documented.kp = 3.0;
   documented.tether_drag_coefficient = 2.2;
@@ -524,12 +527,13 @@ TEST(ScenarioLoader, EnvironmentKeysAndDefaults) {
   expect_same_environment(parse_scenario(kBase, "test.yaml").environment, documented);
 
   const std::string section =
-      "environment:\n  drag: true\n  tether_drag: true\n  thermal: true\n  shadow_model: cylindrical\n"
+      "environment:\n  drag: true\n  tether_drag: true\n  thermal: true\n  shadow_model: cylindrical\n  density_update: evaluation\n"
       "  f107_sfu: 80\n  f107_81day_mean_sfu: 90\n  kp: 5.3\n  tether_drag_coefficient: 2.6\n"
       "  solar_flux_W_m2: 1367\n  earth_albedo: 0.35\n  earth_ir_temperature_K: 250\norbit:\n";
   Environment written = documented;
   written.drag = written.tether_drag = written.thermal = true;
   written.shadow_model = Environment::ShadowModel::cylindrical;
+  written.density_update = Environment::DensityUpdate::evaluation;
   written.f107_sfu = 80.0;
   written.f107_mean_sfu = 90.0;
   written.kp = 5.3;

@@ -10,6 +10,7 @@
 
 #include "test_systems.hpp"
 #include "tecs/core/orbit_geometry.hpp"
+#include "tecs/core/scenario_loader.hpp"
 #include "tecs/plant/aerodynamic_drag.hpp"
 #include "tecs/plant/earth_rotation.hpp"
 
@@ -76,6 +77,75 @@ TEST(AerodynamicDrag, OpposesTheRelativeVelocityAlongTheOrbit) {
   ChainEvaluation ev;
   off.model().evaluate(0.0, off.state(), ev);
   EXPECT_EQ(ev.nongravitational_force_N[0].norm(), 0.0);
+}
+
+// Held (environment.density_update: tick, the default): the density of the tick's start state
+// is used until the next tick, so at that state the force is the fresh one, bit for bit, and
+// elsewhere it is 1/2 rho_held Cd A |v_rel| v_rel: the fresh force times rho_held / rho_there
+// (1e-12 relative: the same arithmetic in another order).
+TEST(AerodynamicDrag, HeldDensityIsTheTickStartsUntilTheNextTick) {
+  core::Scenario fresh_sc = station_alone();
+  fresh_sc.environment.density_update = core::Environment::DensityUpdate::evaluation;
+  const Plant held(station_alone());
+  const Plant fresh(fresh_sc);
+  ChainEvaluation a, b;
+  held.model().evaluate(0.0, held.state(), a);
+  fresh.model().evaluate(0.0, fresh.state(), b);
+  EXPECT_EQ(a.nongravitational_force_N[0], b.nongravitational_force_N[0]);
+
+  Eigen::VectorXd moved = held.state();
+  moved.head<3>() *= (kR + 20e3) / kR;  // 20 km higher: the air is about 1.5 times thinner
+  const double t_s = 0.05;
+  held.model().evaluate(t_s, moved, a);
+  fresh.model().evaluate(t_s, moved, b);
+  const double rho_held = held.environment().air_density_kg_per_m3(held.model().position(held.state(), 0), 0.0);
+  const double rho_there = fresh.environment().air_density_kg_per_m3(moved.head<3>(), t_s);
+  ASSERT_GT(rho_held / rho_there, 1.2);
+  EXPECT_NEAR(a.nongravitational_force_N[0].norm() / b.nongravitational_force_N[0].norm(), rho_held / rho_there,
+              1e-12 * rho_held / rho_there);
+  EXPECT_NEAR(a.nongravitational_force_N[0].normalized().dot(b.nongravitational_force_N[0].normalized()), 1.0, 1e-12);
+}
+
+// The shipped station keeping (drag on every body, here on the tethers too) for one orbit at
+// 10 Hz, the density held over each tick against evaluated at every RK4 stage. The accelerations
+// on the Station and the elevator differ by less than 1e-3 of the smallest level the paper
+// reports for each component (Figs. 4 and 5: Station front and side 1e-8 g, longitudinal dc
+// 3.6e-7 g; elevator front 1e-7 g, side 1e-8 g, longitudinal harmonic 1e-6 g), so no figure
+// could show it. Measured over three orbits: at most 4e-10 g (the elevator's longitudinal; the
+// Station's at most 6e-12 g), the same order as halving the RK4 step (2e-10 g).
+TEST(AerodynamicDrag, HoldingTheDensityOverATickIsInvisibleInThePapersFigures) {
+  core::Scenario held_sc = core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml");
+  held_sc.environment.tether_drag = true;
+  ASSERT_EQ(held_sc.environment.density_update, core::Environment::DensityUpdate::tick);  // the default
+  core::Scenario fresh_sc = held_sc;
+  fresh_sc.environment.density_update = core::Environment::DensityUpdate::evaluation;
+  Plant held(held_sc), fresh(fresh_sc);
+  constexpr double g0 = 9.80665;
+  struct Watched {
+    std::string body;
+    double front_g, side_g, longitudinal_g;  // 1e-3 of the paper's level
+  };
+  const std::vector<Watched> watched = {{"station", 1e-11, 1e-11, 3.6e-10}, {"elevator", 1e-10, 1e-11, 1e-9}};
+  std::vector<Eigen::Vector3d> worst(watched.size(), Eigen::Vector3d::Zero());
+  const int ticks_per_orbit = 56000;  // 5600 s, the orbit at 450 km (94 min)
+  for (int k = 1; k <= ticks_per_orbit; ++k) {
+    held.step();
+    fresh.step();
+    if (k % 10 != 0) continue;  // every second
+    const Measurements a = held.measure(), b = fresh.measure();
+    for (std::size_t w = 0; w < watched.size(); ++w) {
+      const std::size_t i = held_sc.body_index(watched[w].body).value();
+      const Eigen::Vector3d d = (a.bodies[i].specific_force_sbrf_m_per_s2 - b.bodies[i].specific_force_sbrf_m_per_s2).cwiseAbs() / g0;
+      worst[w] = worst[w].cwiseMax(d);
+    }
+  }
+  for (std::size_t w = 0; w < watched.size(); ++w) {
+    EXPECT_LT(worst[w].x(), watched[w].front_g) << watched[w].body << " front";
+    EXPECT_LT(worst[w].y(), watched[w].side_g) << watched[w].body << " side";
+    EXPECT_LT(worst[w].z(), watched[w].longitudinal_g) << watched[w].body << " longitudinal";
+    EXPECT_GT(worst[w].z(), 0.0) << "the two runs should differ at all";
+    RecordProperty(watched[w].body + "_max_difference_g", std::to_string(worst[w].maxCoeff()));
+  }
 }
 
 // A segment feels only the flow across it, half of its load on each end: along the flow it

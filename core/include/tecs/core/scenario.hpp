@@ -80,6 +80,13 @@ struct Environment {
   bool tether_drag = false;                      //!< aerodynamic drag on the segments
   bool thermal = false;                          //!< Eq. (2) thermal model of the segments
 
+  //! When the air density of the drag models is evaluated: once per control tick, at the
+  //! tick's start state, and held over the tick (the default); or afresh at every derivative
+  //! evaluation. Held, its relative error over a tick is the density's change in one control
+  //! period, about 1e-4 at 10 Hz (docs/physics.md, "Drag").
+  enum class DensityUpdate { tick, evaluation };
+  DensityUpdate density_update = DensityUpdate::tick;
+
   //! Earth's shadow: a cylinder (no penumbra) or the umbra and penumbra cones.
   enum class ShadowModel { cylindrical, conical };
   ShadowModel shadow_model = ShadowModel::conical;

@@ -10,7 +10,11 @@
 //    j+1, length L) goes half to each end, each half evaluated at its own end:
 //    F_end = (L/2) q(rho_end, v_rel,end) -- the trapezoidal rule for the distributed load, and
 //    the consistent nodal load of linear shape functions.
-// Densities are computed once per body per evaluation and shared by both parts.
+// Densities are computed once per body per evaluation and shared by both parts; once
+// hold_environment has been called (the plant does at the start of every tick unless
+// environment.density_update is `evaluation`), the densities of that state are used instead,
+// until the next call: within one control period the density changes by about 1e-4 of itself
+// (docs/physics.md, "Drag").
 
 #include <memory>
 #include <vector>
@@ -36,16 +40,20 @@ class AerodynamicDrag final : public ExternalForce {
                   std::vector<SegmentDragProperties> segments);
 
   void add_forces(const ForceContext& context, std::span<Eigen::Vector3d> forces_N) const override;
+  void hold_environment(const ForceContext& at_tick_start) override;
   std::string name() const override { return "aerodynamic_drag"; }
 
  private:
   //! The density at a body; a height below the model's floor is an error naming the body.
   double density_at(std::size_t body, const ForceContext& context) const;
+  //! Whether body i feels drag at all (its own area, or a segment with a diameter next to it).
+  bool needs_density(std::size_t body) const;
 
   std::shared_ptr<const EnvironmentModel> environment_;
   std::vector<BodyDragProperties> bodies_;
   std::vector<SegmentDragProperties> segments_;
   mutable std::vector<double> density_scratch_;
+  std::vector<double> held_density_;  //!< per body [kg/m^3]; empty: evaluated every time
   mutable std::vector<Eigen::Vector3d> flow_scratch_;
 };
 

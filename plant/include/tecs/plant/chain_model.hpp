@@ -89,6 +89,10 @@ class ChainModel final : public OdeSystem {
   void set_segment_heating(std::unique_ptr<SegmentHeating> heating);
   bool has_segment_heating() const { return heating_ != nullptr; }
 
+  //! Every external force holds its slowly varying inputs at (t_s, x) until the next call
+  //! (ExternalForce::hold_environment); the plant calls it at the start of each tick.
+  void hold_environment(double t_s, const Eigen::VectorXd& x);
+
   void derivative(double t_s, const Eigen::VectorXd& x, Eigen::VectorXd& dxdt) const override;
   void evaluate(double t_s, const Eigen::VectorXd& x, ChainEvaluation& out) const;
 

@@ -21,6 +21,9 @@ class ExternalForce {
   virtual ~ExternalForce() = default;
   //! Adds this model's force on each body [N, ECI] to forces_N.
   virtual void add_forces(const ForceContext& context, std::span<Eigen::Vector3d> forces_N) const = 0;
+  //! The state at the start of a control tick: a model may evaluate its slowly varying inputs
+  //! (the air density) here and hold them until the next call. Never called: none are held.
+  virtual void hold_environment(const ForceContext& /*at_tick_start*/) {}
   virtual std::string name() const = 0;
 };
 

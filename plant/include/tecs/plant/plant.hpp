@@ -67,6 +67,9 @@ class Plant {
   Eigen::Vector3d center_of_mass_m(const Eigen::VectorXd& x) const;
   //! Samples the CM's shadow margins for the terminator events (behind the terminator plane only).
   void watch_terminator(double t_s);
+  //! environment.density_update `tick`: the drag's densities at the current state, held over
+  //! the tick that starts here (ChainModel::hold_environment).
+  void hold_environment();
 
   core::Scenario scenario_;
   Timing timing_;
