@@ -1,11 +1,7 @@
 #include "plant_drivers.hpp"
 
-#include <cerrno>
 #include <chrono>
 #include <condition_variable>
-#include <ctime>
-
-#include "node_options.hpp"
 #include <exception>
 #include <iostream>
 #include <mutex>
@@ -14,17 +10,12 @@
 
 #include <sys/prctl.h>
 
+#include "deadline_wait.hpp"
+#include "node_options.hpp"
+
 namespace tecs::nodes {
 
 namespace {
-
-void sleep_until_ns(std::int64_t t_ns, const volatile std::sig_atomic_t* stop) {
-  timespec ts{};
-  ts.tv_sec = t_ns / 1'000'000'000LL;
-  ts.tv_nsec = t_ns % 1'000'000'000LL;
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR && !*stop) {
-  }
-}
 
 // What the receive thread (running the ticks) and the supervising thread share, under lock.
 struct LockstepState {
@@ -159,11 +150,12 @@ std::string run_realtime(const DriverContext& c, std::vector<std::int64_t>& peri
   // batch wake-ups; the rate group wants its deadline, so it asks for the least (1 ns).
   prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
   CommandInbox inbox(c.reel_commands, c.crawler_commands, c.want_reel, c.want_crawler);
+  const std::int64_t spin_ns = spin_window_ns(c.control_period_ns);
   try {
     while (!c.cycle.done()) {
       if (*c.stop) return "interrupted at tick " + std::to_string(c.cycle.tick());
       const std::int64_t deadline = c.start_ns + c.cycle.tick() * c.control_period_ns;
-      sleep_until_ns(deadline, c.stop);
+      wait_until_deadline(deadline, spin_ns, c.stop);
       const std::int64_t cycle_start = monotonic_ns();
       c.cycle.set_period_error(cycle_start - deadline);
       period_errors_ns.push_back(cycle_start - deadline);

@@ -3,5 +3,6 @@
 set(DDS_TEST_LIBS tecs::core)
 tecs_add_test(stack_test stack_test.cpp LIBS ${DDS_TEST_LIBS})
 tecs_add_test(cpu_placement_test cpu_placement_test.cpp LIBS tecs_node_common)
+tecs_add_test(deadline_wait_test deadline_wait_test.cpp LIBS tecs_node_common)
 target_sources(cpu_placement_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/tecs/node_placement.cpp)
 target_include_directories(cpu_placement_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/tecs)
