@@ -1,8 +1,9 @@
 // Environment speed benchmark (issue 3): the paper's 20-orbit station keeping
 // (scenarios/station_keeping.yaml, 112,300 s) with every environment model on -- J2, drag on
-// the bodies and on the tether segments (the Jacchia-Roberts density of every body at every
-// derivative evaluation, no caching across evaluations), the scenario's shadow model, and the
-// Eq. (2) thermal model of each segment integrated with the dynamics -- RK4 at 0.1 s, 10 Hz
+// the bodies and on the tether segments (the Jacchia-Roberts density of every body, evaluated as
+// the scenario's environment.density_update says: the shipped file holds it over each tick),
+// the scenario's shadow model, and the Eq. (2) thermal model of each segment integrated with
+// the dynamics -- RK4 at 0.1 s, 10 Hz
 // control ticks with held commands, derived outputs every output interval. Reports simulated
 // seconds per wall second: median, min and max of several runs, on one core.
 //

@@ -18,6 +18,7 @@ void wait_until_deadline(std::int64_t deadline_ns, std::int64_t spin_ns, const v
   ts.tv_nsec = static_cast<long>(wake_ns % 1'000'000'000LL);
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR && !*stop) {
   }
+  // A plain spin on the clock (vDSO, no system call): at most spin_ns, once per period.
   while (!*stop && monotonic_ns() < deadline_ns) {
   }
 }

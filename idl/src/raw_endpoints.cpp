@@ -47,7 +47,7 @@ const ddsi_sertype* probe_sertype(const Domain& domain, const TopicInfo& t, dds_
   // with a finite AUTOMATIC lease goes away while the participant has others of the same lease,
   // renews the participant's lease for (new shortest - old shortest) = 0 s, so every peer would
   // drop this whole process and find it again only at its next participant announcement
-  // (1.6 s later; docs/dds.md, "Discovery"). An infinite lease keeps the probe out of that.
+  // (1.6 s later; docs/dds.md, "Network"). An infinite lease keeps the probe out of that.
   dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
   Entity reader(check(dds_create_reader(sub.get(), topic, qos.get(), nullptr), "dds_create_reader (sertype probe) " + t.name));
   Entity writer(check(dds_create_writer(pub.get(), topic, qos.get(), nullptr), "dds_create_writer (sertype probe) " + t.name));

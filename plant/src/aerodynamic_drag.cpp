@@ -34,8 +34,17 @@ bool AerodynamicDrag::needs_density(std::size_t i) const {
 
 void AerodynamicDrag::hold_environment(const ForceContext& c) {
   if (c.positions_m.size() != bodies_.size()) throw std::invalid_argument("AerodynamicDrag: wrong body count");
-  held_density_.resize(bodies_.size());
-  for (std::size_t i = 0; i < bodies_.size(); ++i) held_density_[i] = needs_density(i) ? density_at(i, c) : 0.0;
+  next_density_.resize(bodies_.size());
+  try {
+    for (std::size_t i = 0; i < bodies_.size(); ++i) next_density_[i] = needs_density(i) ? density_at(i, c) : 0.0;
+  } catch (const std::domain_error&) {
+    // A body below the model's floor: nothing is held from here on, so the evaluation that
+    // needs that density (the next step's, or a measurement's) fails, naming the body, before
+    // any state is built on it -- as without the hold.
+    held_density_.clear();
+    return;
+  }
+  held_density_.swap(next_density_);
 }
 
 void AerodynamicDrag::add_forces(const ForceContext& c, std::span<Eigen::Vector3d> forces_N) const {

@@ -107,25 +107,29 @@ TEST(AerodynamicDrag, HeldDensityIsTheTickStartsUntilTheNextTick) {
 }
 
 // The shipped station keeping (drag on every body, here on the tethers too) for one orbit at
-// 10 Hz, the density held over each tick against evaluated at every RK4 stage. The accelerations
-// on the Station and the elevator differ by less than 1e-3 of the smallest level the paper
-// reports for each component (Figs. 4 and 5: Station front and side 1e-8 g, longitudinal dc
-// 3.6e-7 g; elevator front 1e-7 g, side 1e-8 g, longitudinal harmonic 1e-6 g), so no figure
-// could show it. Measured over three orbits: at most 4e-10 g (the elevator's longitudinal; the
-// Station's at most 6e-12 g), the same order as halving the RK4 step (2e-10 g).
-TEST(AerodynamicDrag, HoldingTheDensityOverATickIsInvisibleInThePapersFigures) {
+// 10 Hz, the density held over each tick against evaluated at every derivative evaluation, with
+// each integrator (dopri45 reuses its last stage and abm4 its history across ticks, so there a
+// tick's start sees the previous hold too). The accelerations on the Station and the elevator
+// differ by less than 1e-3 of the smallest level the paper reports for each component (Figs. 4
+// and 5: Station front and side 1e-8 g, longitudinal dc 3.6e-7 g; elevator front 1e-7 g, side
+// 1e-8 g, longitudinal harmonic 1e-6 g), so no figure could show it. Measured: at most 2.3e-10 g
+// (the elevator's longitudinal, RK4; 4e-10 g over three orbits, the same order as halving the
+// RK4 step, 2e-10 g); the Station's at most 4e-12 g.
+struct Watched {
+  std::string body;
+  Eigen::Vector3d limit_g;  // front, side, longitudinal: 1e-3 of the paper's level
+};
+
+//! Per watched body, the largest |held - evaluated| of each SBRF component over one orbit [g].
+std::vector<Eigen::Vector3d> held_against_evaluated(core::IntegratorSettings::Method method, const std::vector<Watched>& watched) {
   core::Scenario held_sc = core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml");
   held_sc.environment.tether_drag = true;
-  ASSERT_EQ(held_sc.environment.density_update, core::Environment::DensityUpdate::tick);  // the default
+  held_sc.simulation.integrator.method = method;
+  EXPECT_EQ(held_sc.environment.density_update, core::Environment::DensityUpdate::tick);  // the default
   core::Scenario fresh_sc = held_sc;
   fresh_sc.environment.density_update = core::Environment::DensityUpdate::evaluation;
   Plant held(held_sc), fresh(fresh_sc);
   constexpr double g0 = 9.80665;
-  struct Watched {
-    std::string body;
-    double front_g, side_g, longitudinal_g;  // 1e-3 of the paper's level
-  };
-  const std::vector<Watched> watched = {{"station", 1e-11, 1e-11, 3.6e-10}, {"elevator", 1e-10, 1e-11, 1e-9}};
   std::vector<Eigen::Vector3d> worst(watched.size(), Eigen::Vector3d::Zero());
   const int ticks_per_orbit = 56000;  // 5600 s, the orbit at 450 km (94 min)
   for (int k = 1; k <= ticks_per_orbit; ++k) {
@@ -139,12 +143,23 @@ TEST(AerodynamicDrag, HoldingTheDensityOverATickIsInvisibleInThePapersFigures) {
       worst[w] = worst[w].cwiseMax(d);
     }
   }
-  for (std::size_t w = 0; w < watched.size(); ++w) {
-    EXPECT_LT(worst[w].x(), watched[w].front_g) << watched[w].body << " front";
-    EXPECT_LT(worst[w].y(), watched[w].side_g) << watched[w].body << " side";
-    EXPECT_LT(worst[w].z(), watched[w].longitudinal_g) << watched[w].body << " longitudinal";
-    EXPECT_GT(worst[w].z(), 0.0) << "the two runs should differ at all";
-    RecordProperty(watched[w].body + "_max_difference_g", std::to_string(worst[w].maxCoeff()));
+  return worst;
+}
+
+TEST(AerodynamicDrag, HoldingTheDensityOverATickIsInvisibleInThePapersFigures) {
+  using Method = core::IntegratorSettings::Method;
+  const std::vector<Watched> watched = {{"station", {1e-11, 1e-11, 3.6e-10}}, {"elevator", {1e-10, 1e-11, 1e-9}}};
+  for (const auto& [method, name] : std::vector<std::pair<Method, std::string>>{
+           {Method::rk4, "rk4"}, {Method::dopri45, "dopri45"}, {Method::abm4, "abm4"}}) {
+    const std::vector<Eigen::Vector3d> worst = held_against_evaluated(method, watched);
+    for (std::size_t w = 0; w < watched.size(); ++w) {
+      const char* axis[] = {"front", "side", "longitudinal"};
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_LT(worst[w][c], watched[w].limit_g[c]) << name << ": " << watched[w].body << " " << axis[c];
+      }
+      EXPECT_GT(worst[w].z(), 0.0) << name << ": the two runs should differ at all";
+      RecordProperty(name + "_" + watched[w].body + "_max_difference_g", std::to_string(worst[w].maxCoeff()));
+    }
   }
 }
 
@@ -197,6 +212,26 @@ TEST(AerodynamicDrag, BodyBelowTheModelsFloorIsNamed) {
     EXPECT_NE(what.find("body 1 (low) at t = 12.5"), std::string::npos) << what;
     EXPECT_NE(what.find("below the model's 90 km floor"), std::string::npos) << what;
   }
+}
+
+// Held: a tick start below the floor holds nothing (no throw there), and the evaluation that
+// needs the density names the body, as without the hold.
+TEST(AerodynamicDrag, BodyBelowTheFloorAtATicksStartIsNamedByTheNextEvaluation) {
+  const auto env = std::make_shared<const EnvironmentModel>(station_alone());
+  AerodynamicDrag drag(env, {{10.0, "high"}, {10.0, "low"}}, {});
+  const Eigen::Vector3d up[2] = {{kR, 0, 0}, {kR - 10e3, 0, 0}};
+  const Eigen::Vector3d down[2] = {{kR, 0, 0}, {core::kEarthEquatorialRadius_m + 80e3, 0, 0}};
+  const Eigen::Vector3d v[2] = {{0, 7600, 0}, {0, 7600, 0}};
+  Eigen::Vector3d f[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  drag.hold_environment({0.0, up, v});
+  EXPECT_NO_THROW(drag.hold_environment({12.5, down, v}));
+  try {
+    drag.add_forces({12.5, down, v}, f);
+    FAIL() << "a body at 80 km was accepted";
+  } catch (const std::domain_error& e) {
+    EXPECT_NE(std::string(e.what()).find("body 1 (low) at t = 12.5"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(drag.add_forces({12.5, up, v}, f));  // evaluated afresh, not the earlier hold
 }
 
 }  // namespace

@@ -430,13 +430,13 @@ TEST_F(RecordedStack, PeersDoNotLoseAReplayWhileItMakesItsWriters) {
   dds::Domain watcher(static_cast<std::uint32_t>(std::stoul(domain)), dds::default_config_xml(), partition);
   dds::Entity participants(dds_create_reader(watcher.participant(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr));
   ASSERT_GT(participants.get(), 0);
-  dds_guid_t own{};
-  ASSERT_EQ(dds_get_guid(watcher.participant(), &own), DDS_RETCODE_OK);
   // No unit under test: the replay makes its writers, waits 4 s for a match and gives up.
   Background replay(kTecs + " replay " + mcap.string() + " --domain " + domain + " --partition " + partition + " --match-timeout 4",
                     dir / "probe_replay.log");
-  // Per remote participant: the times it was seen new (an instance seen going and coming back
-  // is new again; samples are taken, so the instance is not kept in between).
+  // Per participant of the replay's process (Cyclone announces its pid as the property __Pid;
+  // another test's process may share the domain): the times it was seen new. An instance seen
+  // going and coming back is new again (samples are taken, so the instance is not kept).
+  const std::string replay_pid = std::to_string(replay.pid());
   std::map<std::string, int> seen_new;
   auto watch = [&] {
     void* samples[16] = {nullptr};
@@ -445,7 +445,10 @@ TEST_F(RecordedStack, PeersDoNotLoseAReplayWhileItMakesItsWriters) {
     for (int i = 0; i < n; ++i) {
       const auto* p = static_cast<const dds_builtintopic_participant_t*>(samples[i]);
       if (!infos[i].valid_data || infos[i].instance_state != DDS_ALIVE_INSTANCE_STATE) continue;
-      if (std::equal(std::begin(p->key.v), std::end(p->key.v), std::begin(own.v))) continue;
+      char* pid = nullptr;
+      const bool ours = p->qos != nullptr && dds_qget_prop(p->qos, "__Pid", &pid) && pid != nullptr && replay_pid == pid;
+      dds_free(pid);
+      if (!ours) continue;
       if (infos[i].view_state == DDS_NEW_VIEW_STATE) ++seen_new[std::string(reinterpret_cast<const char*>(p->key.v), sizeof p->key.v)];
     }
     if (n > 0) dds_return_loan(participants.get(), samples, n);
@@ -454,7 +457,7 @@ TEST_F(RecordedStack, PeersDoNotLoseAReplayWhileItMakesItsWriters) {
   watch();
   EXPECT_EQ(replay.exit_code(), 1) << read_text(dir / "probe_replay.log");
   EXPECT_NE(read_text(dir / "probe_replay.log").find("not matched within 4 s"), std::string::npos) << read_text(dir / "probe_replay.log");
-  ASSERT_EQ(seen_new.size(), 1u) << "the watcher saw " << seen_new.size() << " other participants";
+  ASSERT_EQ(seen_new.size(), 1u) << "the watcher saw " << seen_new.size() << " participants of the replay (pid " << replay_pid << ")";
   EXPECT_EQ(seen_new.begin()->second, 1) << "the replay's participant was dropped and found again while it ran";
 }
 

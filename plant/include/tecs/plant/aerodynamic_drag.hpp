@@ -14,7 +14,8 @@
 // hold_environment has been called (the plant does at the start of every tick unless
 // environment.density_update is `evaluation`), the densities of that state are used instead,
 // until the next call: within one control period the density changes by about 1e-4 of itself
-// (docs/physics.md, "Drag").
+// (docs/physics.md, "Drag"). The floor of the model (a body below it) is then checked where
+// a density is evaluated: at each tick's start.
 
 #include <memory>
 #include <vector>
@@ -54,6 +55,7 @@ class AerodynamicDrag final : public ExternalForce {
   std::vector<SegmentDragProperties> segments_;
   mutable std::vector<double> density_scratch_;
   std::vector<double> held_density_;  //!< per body [kg/m^3]; empty: evaluated every time
+  std::vector<double> next_density_;  //!< the hold being made [kg/m^3]
   mutable std::vector<Eigen::Vector3d> flow_scratch_;
 };
 

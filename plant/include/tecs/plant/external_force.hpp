@@ -22,7 +22,8 @@ class ExternalForce {
   //! Adds this model's force on each body [N, ECI] to forces_N.
   virtual void add_forces(const ForceContext& context, std::span<Eigen::Vector3d> forces_N) const = 0;
   //! The state at the start of a control tick: a model may evaluate its slowly varying inputs
-  //! (the air density) here and hold them until the next call. Never called: none are held.
+  //! (the air density) here and hold them until the next call. Until it is called, nothing is
+  //! held and every evaluation computes them afresh.
   virtual void hold_environment(const ForceContext& /*at_tick_start*/) {}
   virtual std::string name() const = 0;
 };

@@ -87,7 +87,8 @@ class Plant {
 //! Builds the chain model of a scenario: bodies, segments with EA, the J2 switch, and the
 //! environment models the scenario turns on (drag and tether drag as one AerodynamicDrag
 //! force, the Eq. (2) RadiativeHeating), all reading `environment` (built from the scenario
-//! when null).
+//! when null). The model holds nothing by itself: Plant applies environment.density_update
+//! (ChainModel::hold_environment at each tick's start).
 std::unique_ptr<ChainModel> make_chain_model(const core::Scenario& scenario,
                                              std::shared_ptr<const EnvironmentModel> environment = nullptr);
 
