@@ -63,10 +63,10 @@ struct LaunchOptions {
   bool record_instances = false;  // the per-instance telemetry topics too
 };
 
-// The per-instance telemetry topics: the same values as tecs/PlantTick, one sample per segment
-// or body; recorded only with --record-instances.
-bool per_instance_topic(const std::string& name) {
-  return name == "tecs/SegmentTelemetry" || name == "tecs/AccelSample" || name == "tecs/NavSample";
+// The per-instance telemetry topics (keyed: one instance per segment or body): the same values
+// as tecs/PlantTick; recorded only with --record-instances.
+bool per_instance_topic(const dds::TopicInfo& t) {
+  return t.profile == dds::QosProfile::telemetry && t.descriptor->m_nkeys > 0;
 }
 
 struct Child {
@@ -170,7 +170,7 @@ int launch(const LaunchOptions& opt) {
     if (opt.mode == "lockstep") a.push_back("--commands-every-tick");
     a.push_back("--topics");
     for (const auto& t : dds::all_topics()) {
-      if (opt.record_instances || !per_instance_topic(t.name)) a.push_back(t.name);
+      if (opt.record_instances || !per_instance_topic(t)) a.push_back(t.name);
     }
     if (!opt.dds_config.empty()) a.insert(a.end(), {"--dds-config", opt.dds_config});
     if (cpus.count("recorder")) a.insert(a.end(), {"--cpus", cpus.at("recorder")});

@@ -87,13 +87,15 @@ void publish_telemetry(const TelemetryWriters& w, const core::SensorFrame& f,
   t.crawler_rate_m_per_s = f.crawler_rate_m_per_s;
   t.orbit_rate_rad_per_s = f.orbit_rate_rad_per_s;
   // The whole frame again, in the one sample the controller nodes read.
-  std::vector<tecs_msg_SegmentState> segments(f.segments.size());
+  std::vector<tecs_msg_SegmentState>& segments = w.segment_states;
+  segments.resize(f.segments.size());
   for (std::size_t j = 0; j < f.segments.size(); ++j) {
     const auto& s = f.segments[j];
     segments[j] = {s.tension_N,     s.deployed_length_m, s.measured_length_m, s.reel_rate_m_per_s,
                    s.temperature_K, s.feedforward_rate_m_per_s};
   }
-  std::vector<tecs_msg_BodyState> bodies(f.bodies.size());
+  std::vector<tecs_msg_BodyState>& bodies = w.body_states;
+  bodies.resize(f.bodies.size());
   for (std::size_t i = 0; i < f.bodies.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
       bodies[i].position_m[k] = f.bodies[i].position_m[k];
@@ -101,7 +103,7 @@ void publish_telemetry(const TelemetryWriters& w, const core::SensorFrame& f,
       bodies[i].specific_force_m_per_s2[k] = sf.at(i)[k];
     }
   }
-  // Not owned: the sample is written before the vectors die.
+  // Not owned: the writer's vectors, written out before the next tick reuses them.
   t.segments = {static_cast<uint32_t>(segments.size()), static_cast<uint32_t>(segments.size()), segments.data(), false};
   t.bodies = {static_cast<uint32_t>(bodies.size()), static_cast<uint32_t>(bodies.size()), bodies.data(), false};
   t.late_commands = health.late_commands;

@@ -65,9 +65,8 @@ void ChainModel::evaluate(double t_s, const Eigen::VectorXd& x, ChainEvaluation&
   const std::size_t n = bodies_.size();
   const std::size_t s = segments_.size();
   size_evaluation(out, n, s);
+  load_bodies(x);
   for (std::size_t i = 0; i < n; ++i) {
-    positions_scratch_[i] = position(x, i);
-    velocities_scratch_[i] = velocity(x, i);
     out.gravity_m_per_s2[i] = gravity_acceleration(positions_scratch_[i], with_j2_);
     out.nongravitational_force_N[i].setZero();
   }
@@ -106,12 +105,16 @@ void ChainModel::evaluate(double t_s, const Eigen::VectorXd& x, ChainEvaluation&
   }
 }
 
-void ChainModel::hold_environment(double t_s, const Eigen::VectorXd& x) {
-  if (external_forces_.empty()) return;
+void ChainModel::load_bodies(const Eigen::VectorXd& x) const {
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     positions_scratch_[i] = position(x, i);
     velocities_scratch_[i] = velocity(x, i);
   }
+}
+
+void ChainModel::hold_environment(double t_s, const Eigen::VectorXd& x) {
+  if (external_forces_.empty()) return;
+  load_bodies(x);
   const ForceContext context{t_s, positions_scratch_, velocities_scratch_};
   for (const auto& f : external_forces_) f->hold_environment(context);
 }

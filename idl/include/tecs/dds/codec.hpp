@@ -28,6 +28,9 @@ struct TelemetryWriters {
   Writer<tecs_msg_AccelSample> accel;
   Writer<tecs_msg_NavSample> nav;
   Writer<tecs_msg_PlantTick> tick;  //!< written last: the tick is complete
+  // The PlantTick's sequences, kept from tick to tick (no allocation per tick).
+  mutable std::vector<tecs_msg_SegmentState> segment_states;
+  mutable std::vector<tecs_msg_BodyState> body_states;
 };
 
 //! Writes one tick: every segment, accelerometer and navigation sample, then the PlantTick,

@@ -120,6 +120,8 @@ class ChainModel final : public OdeSystem {
   std::vector<std::unique_ptr<ExternalForce>> external_forces_;
   std::unique_ptr<SegmentHeating> heating_;
   mutable ChainEvaluation scratch_;
+  //! The bodies' positions and velocities of state x into the scratch below.
+  void load_bodies(const Eigen::VectorXd& x) const;
   mutable std::vector<Eigen::Vector3d> positions_scratch_, velocities_scratch_;
 };
 
