@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
 # Stack benchmark (issue: DDS stack). Bounded in time, loopback only, stops what it starts.
-#  1. ddsperf ping-pong round trip on a private domain with the project's loopback config, in
-#     both of ddsperf's trigger modes: listener (its default; our nodes work in listeners too)
-#     and waitset;
-#  2. the paper's 20-orbit station keeping at 10 Hz (1.12 million ticks) through the full
-#     stack in lockstep: --pin --no-record (the control loop), then as `tecs launch` runs it by
-#     default (recorded, the OS placing the nodes): wall time, ticks per second, per-tick cost
-#     against the round trips;
-#  3. real time at 100 Hz for 60 s: median and 99th-percentile period error, late commands,
+#  1. the paper's 20-orbit station keeping at 10 Hz (1.12 million ticks) through the full
+#     stack in lockstep, --pin --no-record (the control loop), RUNS times (default 3). Each run
+#     is bracketed by ddsperf ping-pong round trips (listener mode, ddsperf's default; our nodes
+#     work in listeners too) on a private domain with the project's loopback config, measured
+#     just before and just after it: the host's load drifts by 15 % and more within minutes,
+#     so a run is set beside the round trips of its own minutes. Per run: wall time, per-tick
+#     cost, and its ratio to the mean of its two round trips; then the medians;
+#  2. for reference: ddsperf in waitset mode, and in listener mode with both ends pinned,
+#     across the two CPUs and on one (the OS's placement moves the round trip between the two);
+#  3. the same 20 orbits as `tecs launch` runs it by default (recorded, the OS placing nodes);
+#  4. real time at 100 Hz for 60 s: median and 99th-percentile period error, late commands,
 #     overruns.
-#   bash bench/stack_bench.sh [BUILD_DIR]        (about 8 minutes on the 2-core build machine)
+#   bash bench/stack_bench.sh [BUILD_DIR] [RUNS]   (about 9 minutes on the 2-core build machine)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$top/build}
@@ -17,38 +20,61 @@ bin=$build/bin
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-export CYCLONEDDS_URI="file://$top/idl/cyclonedds-loopback.xml"
+runs=${2:-3}
 domain=$(( ($$ % 200) + 20 ))
-for mode in listener waitset; do
-  echo "== ddsperf ping-pong ($mode), 10 s, loopback config"
-  timeout 20 ddsperf -i "$domain" -D 12 pong "$mode" > "$work/pong.log" 2>&1 &
+# ddsperf ping-pong for SECONDS in MODE; prints the median round trip of its last one-second
+# reports (all but the first), in microseconds.
+# pin_pong / pin_ping name a CPU for each end (default: the OS places them, as ddsperf runs).
+ddsperf_rtt() {  # MODE SECONDS
+  local mode=$1 seconds=$2 pong log=$work/ddsperf-$1.log
+  local on_pong=() on_ping=()
+  [ -n "${pin_pong:-}" ] && on_pong=(taskset -c "$pin_pong")
+  [ -n "${pin_ping:-}" ] && on_ping=(taskset -c "$pin_ping")
+  CYCLONEDDS_URI="file://$top/idl/cyclonedds-loopback.xml" timeout $((seconds + 10)) "${on_pong[@]}" ddsperf -i "$domain" -D $((seconds + 2)) pong "$mode" > "$work/pong.log" 2>&1 &
   pong=$!
   sleep 1
-  timeout 20 ddsperf -i "$domain" -D 10 ping "$mode" > "$work/ping-$mode.log" 2>&1 || true
+  CYCLONEDDS_URI="file://$top/idl/cyclonedds-loopback.xml" timeout $((seconds + 10)) "${on_ping[@]}" ddsperf -i "$domain" -D "$seconds" ping "$mode" > "$log" 2>&1 || true
   kill "$pong" 2>/dev/null || true
   wait "$pong" 2>/dev/null || true
-  grep "size 12" "$work/ping-$mode.log" | tail -2
-done
-unset CYCLONEDDS_URI
-# The median round trip of the last 5 one-second reports, in microseconds.
-rtt() { grep "size 12" "$work/ping-$1.log" | tail -5 | sed -E 's/.* 50% ([0-9.]+)us.*/\1/' | sort -n | sed -n 3p; }
-rtt_listener=$(rtt listener)
-rtt_waitset=$(rtt waitset)
-
-lockstep() {  # NAME ARGS...
-  local name=$1; shift
-  echo "== 20-orbit station keeping through the stack, lockstep, $name"
-  "$bin/tecs" launch "$top/scenarios/station_keeping.yaml" --out "$work/$name" "$@" > "$work/$name.log" 2>&1 || { cat "$work/$name.log"; exit 1; }
-  python3 - "$work/$name/rate_group.json" "$rtt_listener" "$rtt_waitset" <<'PY'
-import json, sys
-r = json.load(open(sys.argv[1])); rl, rw = float(sys.argv[2]), float(sys.argv[3])
-us = 1e6 / r['ticks_per_wall_second']
-print('ticks %d in %.1f s wall: %.0f ticks/s, %.1f us per tick = %.2f x the ddsperf round trip (listener %.1f us), %.2f x (waitset %.1f us)'
-      % (r['ticks'], r['wall_time_s'], r['ticks_per_wall_second'], us, us / rl, rl, us / rw, rw))
-PY
+  grep "size 12" "$log" | tail -n +2 | sed -E 's/.* 50% ([0-9.]+)us.*/\1/' | sort -n |
+    awk '{v[NR]=$1} END {if (NR == 0) {print "none"; exit 1} print (NR % 2) ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2}'
 }
-lockstep pinned-no-record --pin --no-record
-lockstep default-recorded
+
+launch() {  # NAME ARGS...: one 20-orbit run; prints "WALL_S US_PER_TICK"
+  local name=$1; shift
+  "$bin/tecs" launch "$top/scenarios/station_keeping.yaml" --out "$work/$name" "$@" > "$work/$name.log" 2>&1 || { cat "$work/$name.log" >&2; exit 1; }
+  python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print('%.1f %.1f' % (r['wall_time_s'], 1e6 / r['ticks_per_wall_second']))" "$work/$name/rate_group.json"
+}
+
+echo "== 20-orbit station keeping (1,123,000 ticks), lockstep, --pin --no-record, $runs runs, each between two ddsperf listener round trips (6 s each)"
+before=$(ddsperf_rtt listener 6)
+: > "$work/runs.txt"
+for i in $(seq 1 "$runs"); do
+  read -r wall us < <(launch "pinned-no-record-$i" --pin --no-record)
+  after=$(ddsperf_rtt listener 6)
+  python3 -c "
+import sys; w, us, b, a = map(float, sys.argv[1:5]); m = (b + a) / 2
+print('run %s: %.1f s wall, %.1f us per tick; ddsperf %.1f us before, %.1f us after: %.2f x their mean' % (sys.argv[5], w, us, b, a, us / m))
+open(sys.argv[6], 'a').write('%f %f %f\\n' % (w, us, us / m))" "$wall" "$us" "$before" "$after" "$i" "$work/runs.txt"
+  before=$after
+done
+python3 - "$work/runs.txt" <<'PY'
+import statistics, sys
+rows = [tuple(map(float, l.split())) for l in open(sys.argv[1]) if l.strip()]
+w = [r[0] for r in rows]; us = [r[1] for r in rows]; x = [r[2] for r in rows]
+print('median of %d runs: %.1f s wall (%.1f-%.1f), %.1f us per tick, %.2f x the ddsperf round trip (%.2f-%.2f)'
+      % (len(rows), statistics.median(w), min(w), max(w), statistics.median(us), statistics.median(x), min(x), max(x)))
+PY
+
+echo "== ddsperf ping-pong for reference: waitset mode (10 s); listener mode with both ends pinned, across CPUs and on one CPU (6 s each)"
+echo "waitset: median round trip $(ddsperf_rtt waitset 10) us (listener, unpinned as above: ${before} us)"
+last_cpu=$(( $(nproc) - 1 ))
+echo "listener, pong on CPU 0 and ping on CPU $last_cpu: $(pin_pong=0 pin_ping=$last_cpu ddsperf_rtt listener 6) us"
+echo "listener, both on CPU $last_cpu: $(pin_pong=$last_cpu pin_ping=$last_cpu ddsperf_rtt listener 6) us"
+
+echo "== 20-orbit station keeping through the stack, lockstep, as tecs launch runs it by default (recorded)"
+read -r wall us < <(launch default-recorded)
+echo "$wall s wall, $us us per tick"
 du -h "$work/default-recorded/recording.mcap" | cut -f1 | sed 's/^/recording: /'
 
 echo "== real time, 100 Hz, 60 s"
