@@ -25,7 +25,10 @@ void run_on_cpus(const std::vector<int>& cpus, const std::string& option) {
   if (cpus.empty()) return;
   const std::vector<int> allowed = available_cpus();
   std::string allowed_text;
-  for (int c : allowed) allowed_text += (allowed_text.empty() ? "" : ",") + std::to_string(c);
+  for (int c : allowed) {
+    if (!allowed_text.empty()) allowed_text += ',';
+    allowed_text += std::to_string(c);
+  }
   cpu_set_t set;
   CPU_ZERO(&set);
   for (int c : cpus) {
