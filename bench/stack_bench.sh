@@ -12,7 +12,7 @@
 #  3. the same 20 orbits as `tecs launch` runs it by default (recorded, the OS placing nodes);
 #  4. real time at 100 Hz for 60 s: median and 99th-percentile period error, late commands,
 #     overruns.
-#   bash bench/stack_bench.sh [BUILD_DIR] [RUNS]   (about 9 minutes on the 2-core build machine)
+#   bash bench/stack_bench.sh [BUILD_DIR] [RUNS]   (about 10 minutes on the 2-core build machine)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$top/build}
@@ -50,7 +50,9 @@ echo "== 20-orbit station keeping (1,123,000 ticks), lockstep, --pin --no-record
 before=$(ddsperf_rtt listener 6)
 : > "$work/runs.txt"
 for i in $(seq 1 "$runs"); do
-  read -r wall us < <(launch "pinned-no-record-$i" --pin --no-record)
+  # (an assignment, not `read < <(...)`, so that a failed run stops the bench under set -e)
+  result=$(launch "pinned-no-record-$i" --pin --no-record)
+  read -r wall us <<< "$result"
   after=$(ddsperf_rtt listener 6)
   python3 -c "
 import sys; w, us, b, a = map(float, sys.argv[1:5]); m = (b + a) / 2
@@ -73,7 +75,8 @@ echo "listener, pong on CPU 0 and ping on CPU $last_cpu: $(pin_pong=0 pin_ping=$
 echo "listener, both on CPU $last_cpu: $(pin_pong=$last_cpu pin_ping=$last_cpu ddsperf_rtt listener 6) us"
 
 echo "== 20-orbit station keeping through the stack, lockstep, as tecs launch runs it by default (recorded)"
-read -r wall us < <(launch default-recorded)
+result=$(launch default-recorded)
+read -r wall us <<< "$result"
 echo "$wall s wall, $us us per tick"
 du -h "$work/default-recorded/recording.mcap" | cut -f1 | sed 's/^/recording: /'
 
