@@ -22,8 +22,12 @@ trap 'rm -rf "$work"' EXIT
 
 runs=${2:-3}
 domain=$(( ($$ % 200) + 20 ))
-# ddsperf ping-pong for SECONDS in MODE; prints the median round trip of its last one-second
-# reports (all but the first), in microseconds.
+# ddsperf ping-pong for SECONDS in MODE; prints the median ROUND TRIP of its last one-second
+# reports (all but the first), in microseconds. ddsperf prints half of it: its ping records
+# (t_received - t_sent) / 2 for each pong, a one-way estimate (ddsperf.c, process_pong). The
+# round trip is twice that, and it checks: with pings sent back to back, a second holds `cnt`
+# round trips, so cnt x 2 x mean must come to about one second; a report that does not
+# (more than 10 % off) is named on stderr.
 # pin_pong / pin_ping name a CPU for each end (default: the OS places them, as ddsperf runs).
 ddsperf_rtt() {  # MODE SECONDS
   local mode=$1 seconds=$2 pong log=$work/ddsperf-$1.log
@@ -36,8 +40,17 @@ ddsperf_rtt() {  # MODE SECONDS
   CYCLONEDDS_URI="file://$top/idl/cyclonedds-loopback.xml" timeout $((seconds + 10)) "${on_ping[@]}" ddsperf -i "$domain" -D "$seconds" ping "$mode" > "$log" 2>&1 || true
   kill "$pong" 2>/dev/null || true
   wait "$pong" 2>/dev/null || true
-  grep "size 12" "$log" | tail -n +2 | sed -E 's/.* 50% ([0-9.]+)us.*/\1/' | sort -n |
-    awk '{v[NR]=$1} END {if (NR == 0) {print "none"; exit 1} print (NR % 2) ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2}'
+  grep "size 12" "$log" | tail -n +2 | sed -E 's/.* mean ([0-9.]+)us .* 50% ([0-9.]+)us .* cnt ([0-9]+).*/\2 \1 \3/' | sort -n |
+    awk -v mode="$mode" '{
+        half[NR] = $1
+        second_us = $3 * 2 * $2
+        if (second_us < 0.9e6 || second_us > 1.1e6)
+          printf "ddsperf %s: a report whose cnt x 2 x mean is %.0f us, not about one second: is ddsperf still printing half the round trip?\n", mode, second_us > "/dev/stderr"
+      }
+      END {
+        if (NR == 0) {print "none"; exit 1}
+        print 2 * ((NR % 2) ? half[(NR+1)/2] : (half[NR/2] + half[NR/2+1]) / 2)
+      }'
 }
 
 launch() {  # NAME ARGS...: one 20-orbit run; prints "WALL_S US_PER_TICK"
