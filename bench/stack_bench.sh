@@ -3,7 +3,8 @@
 #  1. the paper's 20-orbit station keeping at 10 Hz (1.12 million ticks) through the full
 #     stack in lockstep, --pin --no-record (the control loop), RUNS times (default 3). Each run
 #     is bracketed by ddsperf ping-pong round trips (listener mode, ddsperf's default; our nodes
-#     work in listeners too) on a private domain with the project's loopback config, measured
+#     work in listeners too; the true round trip, twice the figure ddsperf prints: see
+#     ddsperf_rtt) on a private domain with the project's loopback config, measured
 #     just before and just after it: the host's load drifts by 15 % and more within minutes,
 #     so a run is set beside the round trips of its own minutes. Per run: wall time, per-tick
 #     cost, and its ratio to the mean of its two round trips; then the medians;
@@ -12,7 +13,7 @@
 #  3. the same 20 orbits as `tecs launch` runs it by default (recorded, the OS placing nodes);
 #  4. real time at 100 Hz for 60 s: median and 99th-percentile period error, late commands,
 #     overruns.
-#   bash bench/stack_bench.sh [BUILD_DIR] [RUNS]   (about 10 minutes on the 2-core build machine)
+#   bash bench/stack_bench.sh [BUILD_DIR] [RUNS]   (7-10 minutes on the 2-core build machine)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$top/build}
@@ -21,6 +22,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 runs=${2:-3}
+scenario=${TECS_BENCH_SCENARIO:-$top/scenarios/station_keeping.yaml}  # another, only to try the bench out
 domain=$(( ($$ % 200) + 20 ))
 # ddsperf ping-pong for SECONDS in MODE; prints the median ROUND TRIP of its last one-second
 # reports (all but the first), in microseconds. ddsperf prints half of it: its ping records
@@ -53,10 +55,17 @@ ddsperf_rtt() {  # MODE SECONDS
       }'
 }
 
-launch() {  # NAME ARGS...: one 20-orbit run; prints "WALL_S US_PER_TICK"
+# NAME ARGS...: one 20-orbit run; prints "WALL_S US_PER_TICK", then the per-tick cost in the
+# run's median, fastest and slowest whole second (rate_group.json, ticks_in_each_wall_second):
+# the host slows a vCPU down for seconds at a time, and this shows how much of a run that was.
+launch() {
   local name=$1; shift
-  "$bin/tecs" launch "$top/scenarios/station_keeping.yaml" --out "$work/$name" "$@" > "$work/$name.log" 2>&1 || { cat "$work/$name.log" >&2; exit 1; }
-  python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print('%.1f %.1f' % (r['wall_time_s'], 1e6 / r['ticks_per_wall_second']))" "$work/$name/rate_group.json"
+  "$bin/tecs" launch "$scenario" --out "$work/$name" "$@" > "$work/$name.log" 2>&1 || { cat "$work/$name.log" >&2; exit 1; }
+  python3 -c "
+import json, sys
+r = json.load(open(sys.argv[1])); s = r['ticks_in_each_wall_second']
+us = lambda n: 1e6 / n if n > 0 else float('inf')
+print('%.1f %.1f %.1f %.1f %.1f' % (r['wall_time_s'], 1e6 / r['ticks_per_wall_second'], us(s['median']), us(s['max']), us(s['min'])))" "$work/$name/rate_group.json"
 }
 
 echo "== 20-orbit station keeping (1,123,000 ticks), lockstep, --pin --no-record, $runs runs, each between two ddsperf listener round trips (6 s each)"
@@ -65,20 +74,21 @@ before=$(ddsperf_rtt listener 6)
 for i in $(seq 1 "$runs"); do
   # (an assignment, not `read < <(...)`, so that a failed run stops the bench under set -e)
   result=$(launch "pinned-no-record-$i" --pin --no-record)
-  read -r wall us <<< "$result"
+  read -r wall us second_us fastest_us slowest_us <<< "$result"
   after=$(ddsperf_rtt listener 6)
   python3 -c "
-import sys; w, us, b, a = map(float, sys.argv[1:5]); m = (b + a) / 2
-print('run %s: %.1f s wall, %.1f us per tick; ddsperf %.1f us before, %.1f us after: %.2f x their mean' % (sys.argv[5], w, us, b, a, us / m))
-open(sys.argv[6], 'a').write('%f %f %f\\n' % (w, us, us / m))" "$wall" "$us" "$before" "$after" "$i" "$work/runs.txt"
+import sys; w, us, b, a, sec, fast, slow = map(float, sys.argv[1:8]); m = (b + a) / 2
+print('run %s: %.1f s wall, %.1f us per tick (median second %.1f us, fastest %.1f, slowest %.1f); ddsperf %.1f us before, %.1f us after: %.2f x their mean'
+      % (sys.argv[8], w, us, sec, fast, slow, b, a, us / m))
+open(sys.argv[9], 'a').write('%f %f %f %f\\n' % (w, us, us / m, sec))" "$wall" "$us" "$before" "$after" "$second_us" "$fastest_us" "$slowest_us" "$i" "$work/runs.txt"
   before=$after
 done
 python3 - "$work/runs.txt" <<'PY'
 import statistics, sys
 rows = [tuple(map(float, l.split())) for l in open(sys.argv[1]) if l.strip()]
-w = [r[0] for r in rows]; us = [r[1] for r in rows]; x = [r[2] for r in rows]
-print('median of %d runs: %.1f s wall (%.1f-%.1f), %.1f us per tick, %.2f x the ddsperf round trip (%.2f-%.2f)'
-      % (len(rows), statistics.median(w), min(w), max(w), statistics.median(us), statistics.median(x), min(x), max(x)))
+w = [r[0] for r in rows]; us = [r[1] for r in rows]; x = [r[2] for r in rows]; sec = [r[3] for r in rows]
+print('median of %d runs: %.1f s wall (%.1f-%.1f), %.1f us per tick, %.2f x the ddsperf round trip (%.2f-%.2f); median seconds %.1f-%.1f us per tick'
+      % (len(rows), statistics.median(w), min(w), max(w), statistics.median(us), statistics.median(x), min(x), max(x), min(sec), max(sec)))
 PY
 
 echo "== ddsperf ping-pong for reference: waitset mode (10 s); listener mode with both ends pinned, across CPUs and on one CPU (6 s each)"
@@ -89,8 +99,8 @@ echo "listener, both on CPU $last_cpu: $(pin_pong=$last_cpu pin_ping=$last_cpu d
 
 echo "== 20-orbit station keeping through the stack, lockstep, as tecs launch runs it by default (recorded)"
 result=$(launch default-recorded)
-read -r wall us <<< "$result"
-echo "$wall s wall, $us us per tick"
+read -r wall us second_us fastest_us slowest_us <<< "$result"
+echo "$wall s wall, $us us per tick (median second $second_us us, fastest $fastest_us, slowest $slowest_us)"
 du -h "$work/default-recorded/recording.mcap" | cut -f1 | sed 's/^/recording: /'
 
 echo "== real time, 100 Hz, 60 s"

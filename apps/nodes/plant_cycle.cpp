@@ -22,7 +22,8 @@ PlantCycle::PlantCycle(const core::Scenario& scenario, plant::Plant& plant, plan
       crawler_body_(scenario.crawler_index()),
       start_ns_(start_ns),
       // On a terminal (the launcher's children share it): sim time, speed, time left.
-      progress_(isatty(STDERR_FILENO) != 0, static_cast<double>(plant.timing().duration_ns) * 1e-9) {
+      progress_(isatty(STDERR_FILENO) != 0, static_cast<double>(plant.timing().duration_ns) * 1e-9),
+      wall_seconds_(start_ns) {
   last_reel_.reel_rate_m_per_s.assign(scenario.segments.size(), 0.0);
   in_force_.reel_feedforward_m_per_s.assign(scenario.segments.size(), 0.0);
   last_crawler_ = in_force_;
@@ -47,6 +48,7 @@ void PlantCycle::advance(const CommandInbox::Commands& in, std::int64_t cycle_st
   const std::int64_t end = monotonic_ns();
   health_.max_cycle_ns = std::max(health_.max_cycle_ns, end - cycle_start_ns);
   if (overrun_after_ns > 0 && end > overrun_after_ns) ++health_.overruns;
+  wall_seconds_.tick_ended(end);
   if (plant_.tick() % plant_.timing().ticks_per_output == 0) {
     output_.write(plant_.measure());
     progress_.update(plant_.time_s(), static_cast<double>(end - start_ns_) * 1e-9);

@@ -9,6 +9,7 @@
 
 #include "command_inbox.hpp"
 #include "progress.hpp"
+#include "wall_second_ticks.hpp"
 
 #include "tecs/core/scenario.hpp"
 #include "tecs/core/signals.hpp"
@@ -38,6 +39,8 @@ class PlantCycle {
   std::int64_t tick() const { return plant_.tick(); }
   bool done() const { return plant_.tick() >= plant_.timing().ticks; }
   const dds::TickHealth& health() const { return health_; }
+  //! Ticks in each whole wall-clock second of the run so far.
+  WallSecondTicks::Summary ticks_each_second() const { return wall_seconds_.summary(); }
 
  private:
   plant::Plant& plant_;
@@ -53,6 +56,7 @@ class PlantCycle {
   core::CrawlerCommand last_crawler_;
   core::CrawlerCommand in_force_;  // the crawler command the plant runs with
   apps::Progress progress_;
+  WallSecondTicks wall_seconds_;
   std::int64_t last_status_ns_ = 0;
 };
 

@@ -103,6 +103,10 @@ int run_plant_node(const PlantNodeOptions& opt) {
   rg["max_cycle_ns"] = health.max_cycle_ns;
   rg["wall_time_s"] = wall_s;
   rg["ticks_per_wall_second"] = wall_s > 0.0 ? static_cast<double>(plant.tick()) / wall_s : 0.0;
+  // The same second by second (whole seconds only): the median is the stack's own pace, the
+  // minimum the host's worst stall.
+  const WallSecondTicks::Summary each = cycle.ticks_each_second();
+  rg["ticks_in_each_wall_second"] = {{"seconds", each.seconds}, {"min", each.min}, {"median", each.median}, {"max", each.max}};
   if (!period_errors_ns.empty()) {
     std::vector<std::int64_t> e = period_errors_ns;
     std::sort(e.begin(), e.end());

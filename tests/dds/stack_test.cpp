@@ -125,6 +125,14 @@ TEST(Stack, RealTimeModeReportsItsPeriodAndJitter) {
   EXPECT_GE(rg["period_error_ns"]["p99"].get<double>(), rg["period_error_ns"]["median"].get<double>());
   EXPECT_TRUE(rg.contains("late_commands"));
   EXPECT_TRUE(rg.contains("overruns"));
+  // Ticks per whole wall second: a 3 s run has at least two whole seconds (more if it ran
+  // late), each holding at most the run's ticks; the counting itself is wall_second_ticks_test.
+  const auto& each = rg["ticks_in_each_wall_second"];
+  EXPECT_GE(each["seconds"].get<int>(), 2);
+  EXPECT_LE(each["seconds"].get<double>(), rg["wall_time_s"].get<double>());
+  EXPECT_LE(each["min"].get<int>(), each["median"].get<int>());
+  EXPECT_LE(each["median"].get<int>(), each["max"].get<int>());
+  EXPECT_LE(each["max"].get<int>(), 300);
   RecordProperty("median_period_error_ns", std::to_string(rg["period_error_ns"]["median"].get<double>()));
 }
 
