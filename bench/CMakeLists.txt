@@ -11,3 +11,6 @@ if(TECS_WITH_RECORDING)
   add_executable(recording_bench recording_bench.cpp)
   target_link_libraries(recording_bench PRIVATE tecs::recording)
 endif()
+
+# The lockstep tick's message pattern with no DDS and no physics (plain UDP on loopback).
+add_executable(tick_floor_bench tick_floor_bench.cpp)

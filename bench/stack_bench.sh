@@ -8,12 +8,15 @@
 #     just before and just after it: the host's load drifts by 15 % and more within minutes,
 #     so a run is set beside the round trips of its own minutes. Per run: wall time, per-tick
 #     cost, and its ratio to the mean of its two round trips; then the medians;
+#     Each run is also bracketed by the tick's floor: the same four datagrams a tick between
+#     three processes over plain UDP, no DDS, no physics (bench/tick_floor_bench.cpp); the
+#     stack's cost above it is what DDS and our own code add;
 #  2. for reference: ddsperf in waitset mode, and in listener mode with both ends pinned,
 #     across the two CPUs and on one (the OS's placement moves the round trip between the two);
 #  3. the same 20 orbits as `tecs launch` runs it by default (recorded, the OS placing nodes);
 #  4. real time at 100 Hz for 60 s: median and 99th-percentile period error, late commands,
 #     overruns.
-#   bash bench/stack_bench.sh [BUILD_DIR] [RUNS]   (7-10 minutes on the 2-core build machine)
+#   bash bench/stack_bench.sh [BUILD_DIR] [RUNS]   (8-11 minutes on the 2-core build machine)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$top/build}
@@ -68,28 +71,45 @@ us = lambda n: 1e6 / n if n > 0 else float('inf')
 print('%.1f %.1f %.1f %.1f %.1f' % (r['wall_time_s'], 1e6 / r['ticks_per_wall_second'], us(s['median']), us(s['max']), us(s['min'])))" "$work/$name/rate_group.json"
 }
 
-echo "== 20-orbit station keeping (1,123,000 ticks), lockstep, --pin --no-record, $runs runs, each between two ddsperf listener round trips (6 s each)"
-before=$(ddsperf_rtt listener 6)
+# The tick's floor: its message pattern with no DDS and no physics (bench/tick_floor_bench.cpp),
+# pinned as --pin, 200,000 ticks; prints microseconds per tick.
+tick_floor() {
+  "$bin/tick_floor_bench" 200000 1 | sed -E 's/.*median ([0-9.]+) us per tick.*/\1/'
+}
+# Before and after each run: "ROUND_TRIP_US FLOOR_US".
+bracket() {
+  local rtt floor
+  rtt=$(ddsperf_rtt listener 6)
+  floor=$(tick_floor)
+  echo "$rtt $floor"
+}
+
+echo "== 20-orbit station keeping (1,123,000 ticks), lockstep, --pin --no-record, $runs runs, each between two ddsperf listener round trips (6 s each) and two tick floors (200,000 ticks each)"
+before=$(bracket)
 : > "$work/runs.txt"
 for i in $(seq 1 "$runs"); do
   # (an assignment, not `read < <(...)`, so that a failed run stops the bench under set -e)
   result=$(launch "pinned-no-record-$i" --pin --no-record)
   read -r wall us second_us fastest_us slowest_us <<< "$result"
-  after=$(ddsperf_rtt listener 6)
+  after=$(bracket)
   python3 -c "
-import sys; w, us, b, a, sec, fast, slow = map(float, sys.argv[1:8]); m = (b + a) / 2
-print('run %s: %.1f s wall, %.1f us per tick (median second %.1f us, fastest %.1f, slowest %.1f); ddsperf %.1f us before, %.1f us after: %.2f x their mean'
-      % (sys.argv[8], w, us, sec, fast, slow, b, a, us / m))
-open(sys.argv[9], 'a').write('%f %f %f %f\\n' % (w, us, us / m, sec))" "$wall" "$us" "$before" "$after" "$second_us" "$fastest_us" "$slowest_us" "$i" "$work/runs.txt"
+import sys
+w, us, sec, fast, slow, rb, fb, ra, fa = map(float, sys.argv[1:10]); m = (rb + ra) / 2; f = (fb + fa) / 2
+print('run %s: %.1f s wall, %.1f us per tick (median second %.1f us, fastest %.1f, slowest %.1f)' % (sys.argv[10], w, us, sec, fast, slow))
+print('       ddsperf round trip %.1f us before, %.1f us after: %.2f x their mean; tick floor %.1f us before, %.1f us after: DDS and our work add %.1f us a tick'
+      % (rb, ra, us / m, fb, fa, us - f))
+open(sys.argv[11], 'a').write('%f %f %f %f %f\\n' % (w, us, us / m, sec, us - f))" "$wall" "$us" "$second_us" "$fastest_us" "$slowest_us" $before $after "$i" "$work/runs.txt"
   before=$after
 done
 python3 - "$work/runs.txt" <<'PY'
 import statistics, sys
 rows = [tuple(map(float, l.split())) for l in open(sys.argv[1]) if l.strip()]
-w = [r[0] for r in rows]; us = [r[1] for r in rows]; x = [r[2] for r in rows]; sec = [r[3] for r in rows]
-print('median of %d runs: %.1f s wall (%.1f-%.1f), %.1f us per tick, %.2f x the ddsperf round trip (%.2f-%.2f); median seconds %.1f-%.1f us per tick'
-      % (len(rows), statistics.median(w), min(w), max(w), statistics.median(us), statistics.median(x), min(x), max(x), min(sec), max(sec)))
+w = [r[0] for r in rows]; us = [r[1] for r in rows]; x = [r[2] for r in rows]; sec = [r[3] for r in rows]; add = [r[4] for r in rows]
+print('median of %d runs: %.1f s wall (%.1f-%.1f), %.1f us per tick, %.2f x the ddsperf round trip (%.2f-%.2f); median seconds %.1f-%.1f us per tick; %.1f us a tick over the floor (%.1f-%.1f)'
+      % (len(rows), statistics.median(w), min(w), max(w), statistics.median(us), statistics.median(x), min(x), max(x), min(sec), max(sec),
+         statistics.median(add), min(add), max(add)))
 PY
+read -r before _ <<< "$before"
 
 echo "== ddsperf ping-pong for reference: waitset mode (10 s); listener mode with both ends pinned, across CPUs and on one CPU (6 s each)"
 echo "waitset: median round trip $(ddsperf_rtt waitset 10) us (listener, unpinned as above: ${before} us)"

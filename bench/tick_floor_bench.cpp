@@ -1,0 +1,180 @@
+// The floor under a lockstep tick (issue: DDS stack): the tick's message pattern with no DDS
+// and no physics. Three processes, as in `tecs launch --pin`: a "plant" sends each tick (a
+// 520-byte datagram, the size of a tecs/PlantTick) to a "reel controller" and then to a
+// "crawler", and waits for one 64-byte answer from each, stamped with the tick, before the next
+// tick. Plain blocking UDP on 127.0.0.1 (loopback only). The plant and the crawler run on the
+// last CPU, the reel controller on the one before (--unpinned: wherever the OS puts them).
+//
+// What the kernel and the machine charge for four datagrams and three wake-ups a tick is what
+// any implementation of the stack pays; the stack's per-tick cost minus this floor is what DDS
+// and our own code add (docs/dds.md, speed). Every wait is bounded (5 s), every process is
+// stopped by its pid, and a missing or wrong answer ends the run with a message.
+//
+//   build/bin/tick_floor_bench [TICKS] [RUNS] [--unpinned]
+//   prints the median, min and max microseconds per tick over RUNS runs of TICKS ticks.
+#include <algorithm>
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sched.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+namespace {
+
+constexpr std::size_t kTickBytes = 520;    // a tecs/PlantTick of the paper's 4 bodies, 3 segments
+constexpr std::size_t kAnswerBytes = 64;   // a command, about
+constexpr std::int64_t kStop = -1;         // the tick number that ends a run
+
+std::int64_t monotonic_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return static_cast<std::int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
+}
+
+// Ends the run with what failed (and the system's reason, for a failed call).
+[[noreturn]] void fail(const std::string& what, bool system_call = true) {
+  if (system_call) std::fprintf(stderr, "tick_floor_bench: %s: %s\n", what.c_str(), std::strerror(errno));
+  else std::fprintf(stderr, "tick_floor_bench: %s\n", what.c_str());
+  std::exit(1);
+}
+
+struct Endpoint {
+  int fd = -1;
+  sockaddr_in address{};
+};
+
+// A UDP socket bound to 127.0.0.1 on a free port, receives time out after 5 s.
+Endpoint loopback_socket() {
+  Endpoint e;
+  e.fd = socket(AF_INET, SOCK_DGRAM, 0);
+  if (e.fd < 0) fail("socket");
+  e.address.sin_family = AF_INET;
+  e.address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (bind(e.fd, reinterpret_cast<sockaddr*>(&e.address), sizeof e.address) != 0) fail("bind 127.0.0.1");
+  socklen_t length = sizeof e.address;
+  if (getsockname(e.fd, reinterpret_cast<sockaddr*>(&e.address), &length) != 0) fail("getsockname");
+  timeval timeout{5, 0};
+  if (setsockopt(e.fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout) != 0) fail("SO_RCVTIMEO");
+  return e;
+}
+
+void pin_to(int cpu) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  if (sched_setaffinity(0, sizeof set, &set) != 0) fail("sched_setaffinity CPU " + std::to_string(cpu));
+}
+
+void send_tick(const Endpoint& from, const Endpoint& to, std::int64_t tick, std::size_t bytes) {
+  char buffer[kTickBytes] = {};
+  std::memcpy(buffer, &tick, sizeof tick);
+  if (sendto(from.fd, buffer, bytes, 0, reinterpret_cast<const sockaddr*>(&to.address), sizeof to.address) !=
+      static_cast<ssize_t>(bytes))
+    fail("sendto");
+}
+
+std::int64_t receive_tick(const Endpoint& at, const char* who) {
+  char buffer[kTickBytes];
+  const ssize_t n = recv(at.fd, buffer, sizeof buffer, 0);
+  if (n < 0) fail(std::string(who) + ": no datagram within 5 s");
+  if (n < static_cast<ssize_t>(sizeof(std::int64_t))) fail(std::string(who) + ": a datagram too short", false);
+  std::int64_t tick;
+  std::memcpy(&tick, buffer, sizeof tick);
+  return tick;
+}
+
+// An answering node: each tick in, one answer out stamped with it, until the stop tick.
+[[noreturn]] void answer_ticks(const Endpoint& self, const Endpoint& plant, const char* who) {
+  for (;;) {
+    const std::int64_t tick = receive_tick(self, who);
+    if (tick == kStop) std::exit(0);
+    send_tick(self, plant, tick, kAnswerBytes);
+  }
+}
+
+// One run of `ticks` ticks; returns microseconds per tick.
+double run(std::int64_t ticks, bool pinned) {
+  const long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+  const int last_cpu = static_cast<int>(cpus) - 1;
+  const int other_cpu = cpus > 1 ? last_cpu - 1 : last_cpu;
+  const Endpoint plant = loopback_socket(), reel = loopback_socket(), crawler = loopback_socket();
+  const pid_t reel_pid = fork();
+  if (reel_pid < 0) fail("fork");
+  if (reel_pid == 0) {
+    if (pinned) pin_to(other_cpu);
+    answer_ticks(reel, plant, "reel controller");
+  }
+  const pid_t crawler_pid = fork();
+  if (crawler_pid < 0) fail("fork");
+  if (crawler_pid == 0) {
+    if (pinned) pin_to(last_cpu);
+    answer_ticks(crawler, plant, "crawler");
+  }
+  if (pinned) pin_to(last_cpu);
+  const std::int64_t start = monotonic_ns();
+  for (std::int64_t k = 0; k < ticks; ++k) {
+    send_tick(plant, reel, k, kTickBytes);
+    send_tick(plant, crawler, k, kTickBytes);
+    for (int answers = 0; answers < 2; ++answers) {
+      const std::int64_t answered = receive_tick(plant, "plant");
+      if (answered != k) {
+        kill(reel_pid, SIGKILL);
+        kill(crawler_pid, SIGKILL);
+        fail("plant: an answer for tick " + std::to_string(answered) + " while waiting for tick " + std::to_string(k), false);
+      }
+    }
+  }
+  const std::int64_t end = monotonic_ns();
+  send_tick(plant, reel, kStop, kTickBytes);
+  send_tick(plant, crawler, kStop, kTickBytes);
+  for (const pid_t pid : {reel_pid, crawler_pid}) {
+    int status = 0;
+    if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) fail("an answering node failed", false);
+  }
+  for (const Endpoint& e : {plant, reel, crawler}) close(e.fd);
+  return static_cast<double>(end - start) * 1e-3 / static_cast<double>(ticks);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::int64_t ticks = 200'000;
+  int runs = 3;
+  bool pinned = true;
+  std::vector<std::string> positional;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--unpinned") pinned = false;
+    else positional.push_back(a);
+  }
+  try {
+    if (!positional.empty()) ticks = std::stoll(positional[0]);
+    if (positional.size() > 1) runs = std::stoi(positional[1]);
+  } catch (const std::exception&) {
+    std::fprintf(stderr, "usage: tick_floor_bench [TICKS] [RUNS] [--unpinned]\n");
+    return 2;
+  }
+  if (ticks < 1 || runs < 1 || positional.size() > 2) {
+    std::fprintf(stderr, "usage: tick_floor_bench [TICKS] [RUNS] [--unpinned] (TICKS, RUNS >= 1)\n");
+    return 2;
+  }
+  std::vector<double> us;
+  for (int r = 0; r < runs; ++r) us.push_back(run(ticks, pinned));
+  std::sort(us.begin(), us.end());
+  const double median = us.size() % 2 ? us[us.size() / 2] : (us[us.size() / 2 - 1] + us[us.size() / 2]) / 2;
+  std::printf("tick_floor_bench: %lld ticks x %d runs, %s: median %.1f us per tick (min %.1f, max %.1f)\n",
+              static_cast<long long>(ticks), runs, pinned ? "pinned as tecs launch --pin" : "unpinned", median, us.front(),
+              us.back());
+  return 0;
+}
