@@ -3,7 +3,8 @@
 // what a run's average hides. On a shared host the vCPUs slow down for seconds at a time, so
 // a lockstep run's ticks per second swings (docs/dds.md, speed); the median second is the
 // stack's own pace, the slowest seconds are the host's stalls. A second in which no tick
-// ended counts as 0 ticks. One comparison per tick; the counts are kept, one per second.
+// ended counts as 0 ticks. One comparison per tick; the counts are kept, 8 bytes per second of
+// wall time (0.7 MB for a day of real time).
 
 #include <algorithm>
 #include <cstdint>
