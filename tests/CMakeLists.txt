@@ -1,17 +1,25 @@
 # Tests mirror the code: core/src/x.cpp <-> tests/core/x_test.cpp.
 include(GoogleTest)
 
-# tecs_add_test(NAME SOURCE LIBS... [LABELS label...])
+# tecs_add_test(NAME SOURCE LIBS... [LABELS label...] [RESOURCE_LOCK name])
+# RESOURCE_LOCK: ctest runs no two tests holding the same lock at once (under -j2).
 function(tecs_add_test name source)
-  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "RESOURCE_LOCK" "LIBS;LABELS" ${ARGN})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
   target_compile_definitions(${name} PRIVATE
     TECS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TECS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set(properties)
   if(ARG_LABELS)
-    gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+    list(APPEND properties LABELS "${ARG_LABELS}")
+  endif()
+  if(ARG_RESOURCE_LOCK)
+    list(APPEND properties RESOURCE_LOCK "${ARG_RESOURCE_LOCK}")
+  endif()
+  if(properties)
+    gtest_discover_tests(${name} PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   endif()
