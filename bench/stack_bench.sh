@@ -6,11 +6,11 @@
 #     work in listeners too; the true round trip, twice the figure ddsperf prints: see
 #     ddsperf_rtt) on a private domain with the project's loopback config, measured
 #     just before and just after it: the host's load drifts by 15 % and more within minutes,
-#     so a run is set beside the round trips of its own minutes. Per run: wall time, per-tick
-#     cost, and its ratio to the mean of its two round trips; then the medians;
-#     Each run is also bracketed by the tick's floor: the same four datagrams a tick between
-#     three processes over plain UDP, no DDS, no physics (bench/tick_floor_bench.cpp); the
-#     stack's cost above it is what DDS and our own code add;
+#     so a run is set beside the round trips of its own minutes. Each run is also bracketed by
+#     the tick's floor: the same four datagrams a tick between three processes over plain UDP,
+#     no DDS, no physics (bench/tick_floor_bench.cpp). Per run: wall time, per-tick cost, its
+#     ratio to the mean of its two round trips, and what it costs above the mean of its two
+#     floors (what DDS and our own code add); then the medians;
 #  2. for reference: ddsperf in waitset mode, and in listener mode with both ends pinned,
 #     across the two CPUs and on one (the OS's placement moves the round trip between the two);
 #  3. the same 20 orbits as `tecs launch` runs it by default (recorded, the OS placing nodes);
@@ -27,6 +27,7 @@ trap 'rm -rf "$work"' EXIT
 runs=${2:-3}
 scenario=${TECS_BENCH_SCENARIO:-$top/scenarios/station_keeping.yaml}  # another, only to try the bench out
 domain=$(( ($$ % 200) + 20 ))
+config="file://$top/idl/cyclonedds-loopback.xml"
 # ddsperf ping-pong for SECONDS in MODE; prints the median ROUND TRIP of its last one-second
 # reports (all but the first), in microseconds. ddsperf prints half of it: its ping records
 # (t_received - t_sent) / 2 for each pong, a one-way estimate (ddsperf.c, process_pong). The
@@ -39,10 +40,10 @@ ddsperf_rtt() {  # MODE SECONDS
   local on_pong=() on_ping=()
   [ -n "${pin_pong:-}" ] && on_pong=(taskset -c "$pin_pong")
   [ -n "${pin_ping:-}" ] && on_ping=(taskset -c "$pin_ping")
-  CYCLONEDDS_URI="file://$top/idl/cyclonedds-loopback.xml" timeout $((seconds + 10)) "${on_pong[@]}" ddsperf -i "$domain" -D $((seconds + 2)) pong "$mode" > "$work/pong.log" 2>&1 &
+  CYCLONEDDS_URI="$config" timeout $((seconds + 10)) "${on_pong[@]}" ddsperf -i "$domain" -D $((seconds + 2)) pong "$mode" > "$work/pong.log" 2>&1 &
   pong=$!
   sleep 1
-  CYCLONEDDS_URI="file://$top/idl/cyclonedds-loopback.xml" timeout $((seconds + 10)) "${on_ping[@]}" ddsperf -i "$domain" -D "$seconds" ping "$mode" > "$log" 2>&1 || true
+  CYCLONEDDS_URI="$config" timeout $((seconds + 10)) "${on_ping[@]}" ddsperf -i "$domain" -D "$seconds" ping "$mode" > "$log" 2>&1 || true
   kill "$pong" 2>/dev/null || true
   wait "$pong" 2>/dev/null || true
   grep "size 12" "$log" | tail -n +2 | sed -E 's/.* mean ([0-9.]+)us .* 50% ([0-9.]+)us .* cnt ([0-9]+).*/\2 \1 \3/' | sort -n |

@@ -23,12 +23,13 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
-#include <sched.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
+
+#include "cpu_affinity.hpp"
+#include "node_options.hpp"
 
 namespace {
 
@@ -36,11 +37,7 @@ constexpr std::size_t kTickBytes = 520;    // a tecs/PlantTick of the paper's 4 
 constexpr std::size_t kAnswerBytes = 64;   // a command, about
 constexpr std::int64_t kStop = -1;         // the tick number that ends a run
 
-std::int64_t monotonic_ns() {
-  timespec t{};
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return static_cast<std::int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
-}
+using tecs::nodes::monotonic_ns;
 
 // Ends the run with what failed (and the system's reason, for a failed call).
 [[noreturn]] void fail(const std::string& what, bool system_call = true) {
@@ -69,11 +66,13 @@ Endpoint loopback_socket() {
   return e;
 }
 
+// This process on one CPU, as the nodes' --cpus does it.
 void pin_to(int cpu) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  CPU_SET(cpu, &set);
-  if (sched_setaffinity(0, sizeof set, &set) != 0) fail("sched_setaffinity CPU " + std::to_string(cpu));
+  try {
+    tecs::nodes::run_on_cpus({cpu}, "pinning");
+  } catch (const std::exception& e) {
+    fail(e.what(), false);
+  }
 }
 
 void send_tick(const Endpoint& from, const Endpoint& to, std::int64_t tick, std::size_t bytes) {
@@ -105,9 +104,10 @@ std::int64_t receive_tick(const Endpoint& at, const char* who) {
 
 // One run of `ticks` ticks; returns microseconds per tick.
 double run(std::int64_t ticks, bool pinned) {
-  const long cpus = sysconf(_SC_NPROCESSORS_ONLN);
-  const int last_cpu = static_cast<int>(cpus) - 1;
-  const int other_cpu = cpus > 1 ? last_cpu - 1 : last_cpu;
+  // As tecs launch --pin: the last CPU this process may use, and the one before it.
+  const std::vector<int> cpus = tecs::nodes::available_cpus();
+  const int last_cpu = cpus.back();
+  const int other_cpu = cpus.size() > 1 ? cpus[cpus.size() - 2] : last_cpu;
   const Endpoint plant = loopback_socket(), reel = loopback_socket(), crawler = loopback_socket();
   const pid_t reel_pid = fork();
   if (reel_pid < 0) fail("fork");
