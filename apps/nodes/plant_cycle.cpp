@@ -10,7 +10,7 @@
 namespace tecs::nodes {
 
 PlantCycle::PlantCycle(const core::Scenario& scenario, plant::Plant& plant, plant::RunOutput& output,
-                       const dds::TelemetryWriters& telemetry, const dds::Writer<tecs_msg_NodeStatus>& status,
+                       const dds::TelemetryWriters& telemetry, const dds::StatusWriter& status,
                        bool want_reel, bool want_crawler, std::int64_t start_ns)
     : plant_(plant),
       output_(output),
@@ -54,7 +54,7 @@ void PlantCycle::advance(const CommandInbox::Commands& in, std::int64_t cycle_st
     progress_.update(plant_.time_s(), static_cast<double>(end - start_ns_) * 1e-9);
   }
   if (end - last_status_ns_ > 1'000'000'000LL) {
-    dds::write_status(status_, "plant", k, dds::NodeState::running, "");
+    status_.write(k, dds::NodeState::running, "");
     last_status_ns_ = end;
   }
 }

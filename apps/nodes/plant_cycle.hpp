@@ -23,7 +23,7 @@ class PlantCycle {
  public:
   //! want_crawler: whether crawler commands answer the ticks (else the feedforward stays 0).
   PlantCycle(const core::Scenario& scenario, plant::Plant& plant, plant::RunOutput& output,
-             const dds::TelemetryWriters& telemetry, const dds::Writer<tecs_msg_NodeStatus>& status, bool want_reel,
+             const dds::TelemetryWriters& telemetry, const dds::StatusWriter& status, bool want_reel,
              bool want_crawler, std::int64_t start_ns);
 
   //! Publishes the telemetry of the current tick (the last one with final_tick set).
@@ -46,7 +46,7 @@ class PlantCycle {
   plant::Plant& plant_;
   plant::RunOutput& output_;
   const dds::TelemetryWriters& telemetry_;
-  const dds::Writer<tecs_msg_NodeStatus>& status_;
+  const dds::StatusWriter& status_;
   const bool want_reel_, want_crawler_;
   const std::size_t reference_body_;
   const std::optional<std::size_t> crawler_body_;

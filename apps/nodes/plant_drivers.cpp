@@ -124,7 +124,7 @@ std::string run_lockstep(const DriverContext& c) {
           std::cerr << "tecs-plant: " << what << "\n";
           // Said with the lock released: the peer's answer may be waiting for it.
           held.unlock();
-          dds::write_status(c.status, "plant", watched_tick, dds::NodeState::waiting, what);
+          c.status.write(watched_tick, dds::NodeState::waiting, what);
           held.lock();
           reported = true;
         }

@@ -20,7 +20,7 @@ struct DriverContext {
   PlantCycle& cycle;
   const dds::Reader<tecs_msg_ReelCommand>& reel_commands;
   const dds::Reader<tecs_msg_CrawlerCommand>& crawler_commands;
-  const dds::Writer<tecs_msg_NodeStatus>& status;
+  const dds::StatusWriter& status;
   bool want_reel = true;
   bool want_crawler = true;
   double peer_timeout_s = 10.0;

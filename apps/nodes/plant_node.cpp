@@ -44,12 +44,12 @@ int run_plant_node(const PlantNodeOptions& opt) {
   dds::TelemetryWriters telemetry(domain, scenario.segments.size(), scenario.bodies.size());
   dds::Reader<tecs_msg_ReelCommand> reel_commands(domain);
   dds::Reader<tecs_msg_CrawlerCommand> crawler_commands(domain);
-  dds::Writer<tecs_msg_NodeStatus> status(domain);
+  dds::StatusWriter status(domain, "plant");
 
   // Wait until every peer is matched, so the first tick is not lost.
   const std::uint32_t readers_needed = static_cast<std::uint32_t>(
       opt.expected_telemetry_readers >= 0 ? opt.expected_telemetry_readers : (want_reel ? 1 : 0) + (want_crawler ? 1 : 0));
-  dds::write_status(status, "plant", -1, dds::NodeState::starting, "waiting for peers");
+  status.write(-1, dds::NodeState::starting, "waiting for peers");
   const std::int64_t match_deadline = monotonic_ns() + static_cast<std::int64_t>(opt.node.match_timeout_s * 1e9);
   // The nodes read only tecs/PlantTick; a recorder of the per-instance topics must have matched
   // those too.
@@ -114,7 +114,7 @@ int run_plant_node(const PlantNodeOptions& opt) {
                              {"max", e.back()}, {"min", e.front()}};
   }
   std::ofstream(std::filesystem::path(opt.out_dir) / "rate_group.json") << rg.dump(2) << "\n";
-  dds::write_status(status, "plant", plant.tick(), status_text == "completed" ? dds::NodeState::finished : dds::NodeState::failed,
+  status.write(plant.tick(), status_text == "completed" ? dds::NodeState::finished : dds::NodeState::failed,
                     status_text);
   std::cout << "tecs-plant: " << scenario.name << ": " << status_text << " at tick " << plant.tick() << ", " << wall_s
             << " s wall\n";

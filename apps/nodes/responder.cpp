@@ -38,7 +38,7 @@ int respond_to_ticks(const std::string& node, const NodeOptions& opt, const core
   std::signal(SIGTERM, on_signal);
   // The tick's frame comes whole in its PlantTick (one sample, one packet, per tick).
   dds::Reader<tecs_msg_PlantTick> ticks(domain);
-  dds::Writer<tecs_msg_NodeStatus> status(domain);
+  dds::StatusWriter status(domain, node);
   Progress progress;
   progress.last_heard_ns = monotonic_ns();
 
@@ -71,7 +71,7 @@ int respond_to_ticks(const std::string& node, const NodeOptions& opt, const core
     });
   };
 
-  dds::write_status(status, node, -1, dds::NodeState::ready, "waiting for the plant");
+  status.write(-1, dds::NodeState::ready, "waiting for the plant");
   std::int64_t last_status_ns = 0;
   bool reported_silence = false;
   std::int64_t reported_tick = -1;
@@ -89,14 +89,14 @@ int respond_to_ticks(const std::string& node, const NodeOptions& opt, const core
     while (!g_stop) {
       progress.changed.wait_for(held, std::chrono::milliseconds(100));
       if (progress.finished) {
-        dds::write_status(status, node, progress.last_tick, dds::NodeState::finished,
+        status.write(progress.last_tick, dds::NodeState::finished,
                           "the plant finished at tick " + std::to_string(progress.last_tick));
         exit_status = 0;
         break;
       }
       if (progress.error) {
         std::cerr << node << ": error: " << *progress.error << "\n";
-        dds::write_status(status, node, progress.last_tick, dds::NodeState::failed, *progress.error);
+        status.write(progress.last_tick, dds::NodeState::failed, *progress.error);
         exit_status = 1;
         break;
       }
@@ -113,7 +113,7 @@ int respond_to_ticks(const std::string& node, const NodeOptions& opt, const core
         const std::string what = last_tick < 0 ? "no telemetry from the plant yet"
                                                : "the plant has been silent since tick " + std::to_string(last_tick);
         std::cerr << node << ": " << what << "\n";
-        dds::write_status(status, node, last_tick, dds::NodeState::waiting, what);
+        status.write(last_tick, dds::NodeState::waiting, what);
         reported_silence = true;
         reported_tick = last_tick;
       }
@@ -122,18 +122,18 @@ int respond_to_ticks(const std::string& node, const NodeOptions& opt, const core
                                                : "lost the plant: silent since tick " + std::to_string(last_tick) +
                                                      " for " + std::to_string(silent_s) + " s";
         std::cerr << node << ": error: " << what << "\n";
-        dds::write_status(status, node, last_tick, dds::NodeState::failed, what);
+        status.write(last_tick, dds::NodeState::failed, what);
         exit_status = 1;
         break;
       }
       // Running: said as soon as the first tick is answered, then every second.
       if (last_tick >= 0 && (last_status_ns == 0 || now - last_status_ns > 1'000'000'000LL)) {
-        dds::write_status(status, node, last_tick, dds::NodeState::running, "");
+        status.write(last_tick, dds::NodeState::running, "");
         last_status_ns = now;
       }
     }
     if (exit_status == 2) {
-      dds::write_status(status, node, progress.last_tick, dds::NodeState::finished, "stopped by a signal");
+      status.write(progress.last_tick, dds::NodeState::finished, "stopped by a signal");
     }
     progress.finished = true;  // a callback still running returns at once
   }  // the listeners detach here, after any call in progress has returned

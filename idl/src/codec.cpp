@@ -2,6 +2,7 @@
 
 #include <ctime>
 #include <string>
+#include <utility>
 
 namespace tecs::dds {
 
@@ -37,7 +38,6 @@ TelemetryWriters::TelemetryWriters(const Domain& d, std::size_t segment_count, s
     nav_key.body = static_cast<uint32_t>(i);
     nav.register_instance(nav_key);
   }
-  tick.register_instance(tecs_msg_PlantTick{});
 }
 
 void publish_telemetry(const TelemetryWriters& w, const core::SensorFrame& f,
@@ -210,16 +210,31 @@ core::Maneuver from_msg(const tecs_msg_ManeuverRequest& r) {
   return m;
 }
 
-void write_status(const Writer<tecs_msg_NodeStatus>& w, const std::string& node, std::int64_t tick, NodeState state,
-                  const std::string& message) {
+namespace {
+// The sample that names a node's NodeStatus instance (its key; the strings must not be null).
+tecs_msg_NodeStatus status_key(const std::string& node) {
+  tecs_msg_NodeStatus key{};
+  key.node = const_cast<char*>(node.c_str());
+  key.message = const_cast<char*>("");
+  return key;
+}
+}  // namespace
+
+StatusWriter::StatusWriter(const Domain& domain, std::string node) : writer_(domain), node_(std::move(node)) {
+  writer_.register_instance(status_key(node_));
+}
+
+bool StatusWriter::holds_instance() const { return writer_.holds_instance(status_key(node_)); }
+
+void StatusWriter::write(std::int64_t tick, NodeState state, const std::string& message) const {
   tecs_msg_NodeStatus s{};
-  s.node = const_cast<char*>(node.c_str());
+  s.node = const_cast<char*>(node_.c_str());
   s.stamp.tick = tick;
   s.wall_time_ns = monotonic_ns();
   s.state = static_cast<int32_t>(state);
   s.message = const_cast<char*>(message.c_str());
-  w.write(s);
-  w.flush();  // at once, also in a process that batches its writes (the plant)
+  writer_.write(s);
+  writer_.flush();  // at once, also in a process that batches its writes (the plant)
 }
 
 }  // namespace tecs::dds

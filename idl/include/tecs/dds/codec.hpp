@@ -3,6 +3,7 @@
 // through unchanged, so a frame sent and received is bit-identical to the one in process.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -53,7 +54,21 @@ core::Maneuver from_msg(const tecs_msg_ManeuverRequest& m);
 
 //! Node state in NodeStatus.
 enum class NodeState : std::int32_t { starting = 0, ready = 1, running = 2, waiting = 3, finished = 4, failed = 5 };
-void write_status(const Writer<tecs_msg_NodeStatus>& w, const std::string& node, std::int64_t tick, NodeState state,
-                  const std::string& message);
+//! One node's heartbeat on tecs/NodeStatus. The node's instance is registered once, for the
+//! writer's life (Writer::register_instance): a heartbeat that nobody reads does not make and
+//! free an instance every second.
+class StatusWriter {
+ public:
+  StatusWriter(const Domain& domain, std::string node);
+  //! Writes and sends at once: the node's state at `tick` (-1 before the first) and why.
+  void write(std::int64_t tick, NodeState state, const std::string& message) const;
+  const std::string& node() const { return node_; }
+  //! Whether the node's instance is held (it is, from construction on).
+  bool holds_instance() const;
+
+ private:
+  Writer<tecs_msg_NodeStatus> writer_;
+  std::string node_;
+};
 
 }  // namespace tecs::dds

@@ -36,16 +36,26 @@ class Writer {
     Qos qos(TopicTraits<T>::profile, Endpoint::writer);
     writer_ = Entity(check(dds_create_writer(publisher_.get(), topic_, qos.get(), nullptr),
                            std::string("dds_create_writer ") + TopicTraits<T>::name));
+    // A keyless topic has one instance: register it for the writer's life (see
+    // register_instance; docs/dds.md, Health).
+    if (TopicTraits<T>::descriptor()->m_nkeys == 0) register_instance(T{});
   }
   void write(const T& sample) const {
     check(dds_write(writer_.get(), &sample), std::string("dds_write ") + TopicTraits<T>::name);
   }
-  //! Registers the instance whose key `key_sample` holds, so that writing it does not create
-  //! and free Cyclone's instance record every time (a write with no reader keeps nothing).
+  //! Registers the instance whose key `key_sample` holds, for the writer's life. Unregistered,
+  //! an instance that no reader or history holds is made and freed again by every write (a
+  //! garbage-collector request each time, and the freed key samples fill a pool: about 80 kB
+  //! that look like a leak for the first 300 writes; docs/dds.md, Health).
   void register_instance(const T& key_sample) const {
     dds_instance_handle_t handle = 0;
     check(dds_register_instance(writer_.get(), &handle, &key_sample),
           std::string("dds_register_instance ") + TopicTraits<T>::name);
+  }
+  //! Whether Cyclone holds the instance whose key `key_sample` holds (registered, or kept by
+  //! a reader or the history).
+  bool holds_instance(const T& key_sample) const {
+    return dds_lookup_instance(writer_.get(), &key_sample) != DDS_HANDLE_NIL;
   }
   //! Sends what batched writes have queued (see enable_write_batching).
   void flush() const { dds_write_flush(writer_.get()); }

@@ -1,0 +1,75 @@
+// Writers that write one instance over and over hold it for their life. Unregistered, an
+// instance that no reader or history holds is made and freed by every write (the heartbeat,
+// best effort and read by nobody in most runs, once a second; a keyless command writer before
+// its reader matches): a garbage-collector request each time, and Cyclone 0.10.2 keeps the
+// freed key samples in a pool that grew the plant's and the crawler's heap by 264 B/s for the
+// first five minutes of every run (docs/dds.md, Health). Checked with no reader at all, where
+// only the registration can hold the instance.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "tecs/dds/codec.hpp"
+#include "tecs/dds/endpoints.hpp"
+
+namespace tecs::testing {
+namespace {
+
+dds::Domain& domain() {
+  static dds::Domain d(dds::domain_for_run(static_cast<std::uint64_t>(getpid()) * 7907ULL +
+                                           static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count() % 7907)),
+                       dds::default_config_xml(), "tecs-test-instance-" + std::to_string(getpid()));
+  return d;
+}
+
+TEST(WriterInstance, AHeartbeatNobodyReadsKeepsItsInstance) {
+  const dds::StatusWriter status(domain(), "plant");
+  EXPECT_TRUE(status.holds_instance()) << "registered from construction on";
+  for (int i = 0; i < 20; ++i) {
+    status.write(i, dds::NodeState::running, "");
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_TRUE(status.holds_instance()) << "instance gone after heartbeat " << i;
+  }
+}
+
+TEST(WriterInstance, AKeylessCommandWriterKeepsItsOneInstance) {
+  const dds::Writer<tecs_msg_CrawlerCommand> commands(domain());
+  EXPECT_TRUE(commands.holds_instance(tecs_msg_CrawlerCommand{}));
+  for (int i = 0; i < 20; ++i) {
+    core::CrawlerCommand c;
+    c.tick = i;
+    c.crawler_rate_m_per_s = 0.01 * i;
+    c.reel_feedforward_m_per_s = {0.0, 0.001 * i};
+    dds::write_crawler_command(commands, c, 100'000'000LL * i);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_TRUE(commands.holds_instance(tecs_msg_CrawlerCommand{})) << "instance gone after command " << i;
+  }
+}
+
+// Holding the instance changes nothing a reader sees: the heartbeat arrives with its node,
+// tick, state and message.
+TEST(WriterInstance, ARegisteredHeartbeatStillArrivesWhole) {
+  const dds::Reader<tecs_msg_NodeStatus> reader(domain());
+  const dds::StatusWriter status(domain(), "crawler");
+  EXPECT_EQ(status.node(), "crawler");
+  int seen = 0;
+  for (int attempt = 0; attempt < 200 && seen == 0; ++attempt) {
+    status.write(42, dds::NodeState::waiting, "waiting for plant since tick 41");
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    reader.take([&](const tecs_msg_NodeStatus& s) {
+      if (std::string(s.node) != "crawler") return;
+      EXPECT_EQ(s.stamp.tick, 42);
+      EXPECT_EQ(s.state, static_cast<int>(dds::NodeState::waiting));
+      EXPECT_STREQ(s.message, "waiting for plant since tick 41");
+      EXPECT_GT(s.wall_time_ns, 0);
+      ++seen;
+    });
+  }
+  EXPECT_GT(seen, 0) << "no heartbeat arrived in 2 s";
+}
+
+}  // namespace
+}  // namespace tecs::testing
