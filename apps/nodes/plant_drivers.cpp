@@ -145,7 +145,7 @@ std::string run_lockstep(const DriverContext& c) {
   return result;
 }
 
-std::string run_realtime(const DriverContext& c, std::vector<std::int64_t>& period_errors_ns) {
+std::string run_realtime(const DriverContext& c, PeriodErrorHistogram& period_errors_ns) {
   // The kernel may defer a timer of an ordinary thread by its timer slack (50 us by default) to
   // batch wake-ups; the rate group wants its deadline, so it asks for the least (1 ns).
   prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
@@ -158,7 +158,7 @@ std::string run_realtime(const DriverContext& c, std::vector<std::int64_t>& peri
       wait_until_deadline(deadline, spin_ns, c.stop);
       const std::int64_t cycle_start = monotonic_ns();
       c.cycle.set_period_error(cycle_start - deadline);
-      period_errors_ns.push_back(cycle_start - deadline);
+      period_errors_ns.add(cycle_start - deadline);
       inbox.expect(c.cycle.tick());
       c.cycle.publish(false);
       // The commands answering this tick, until 90 % of the period has gone.

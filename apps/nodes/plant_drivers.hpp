@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "command_inbox.hpp"
+#include "period_error_histogram.hpp"
 #include "plant_cycle.hpp"
 
 namespace tecs::nodes {
@@ -31,7 +32,7 @@ struct DriverContext {
 
 //! Both return "completed", "interrupted at tick K" or "failed: WHY".
 std::string run_lockstep(const DriverContext& c);
-//! period_errors_ns: the wake-up error of every tick [ns].
-std::string run_realtime(const DriverContext& c, std::vector<std::int64_t>& period_errors_ns);
+//! period_errors_ns: counts the wake-up error of every tick [ns].
+std::string run_realtime(const DriverContext& c, PeriodErrorHistogram& period_errors_ns);
 
 }  // namespace tecs::nodes

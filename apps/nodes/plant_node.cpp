@@ -84,7 +84,7 @@ int run_plant_node(const PlantNodeOptions& opt) {
   PlantCycle cycle(scenario, plant, output, telemetry, status, want_reel, want_crawler, start_ns);
   const DriverContext context{cycle,     reel_commands,           crawler_commands, status,   want_reel,
                               want_crawler, opt.node.peer_timeout_s, timing.control_period_ns, start_ns, &g_stop};
-  std::vector<std::int64_t> period_errors_ns;
+  PeriodErrorHistogram period_errors_ns;
   const std::string status_text = realtime ? run_realtime(context, period_errors_ns) : run_lockstep(context);
   cycle.finish_progress();
   if (status_text == "completed") cycle.publish(true);  // the final tick: the nodes may stop
@@ -107,11 +107,11 @@ int run_plant_node(const PlantNodeOptions& opt) {
   // minimum the host's worst stall.
   const WallSecondTicks::Summary each = cycle.ticks_each_second();
   rg["ticks_in_each_wall_second"] = {{"seconds", each.seconds}, {"min", each.min}, {"median", each.median}, {"max", each.max}};
-  if (!period_errors_ns.empty()) {
-    std::vector<std::int64_t> e = period_errors_ns;
-    std::sort(e.begin(), e.end());
-    rg["period_error_ns"] = {{"median", e[e.size() / 2]}, {"p99", e[std::min(e.size() - 1, e.size() * 99 / 100)]},
-                             {"max", e.back()}, {"min", e.front()}};
+  if (period_errors_ns.count() > 0) {
+    // Median and p99 to within 1/128 (exact below 128 ns), minimum and maximum exact
+    // (period_error_histogram.hpp).
+    rg["period_error_ns"] = {{"median", period_errors_ns.quantile(0.5)}, {"p99", period_errors_ns.quantile(0.99)},
+                             {"max", period_errors_ns.max()}, {"min", period_errors_ns.min()}};
   }
   std::ofstream(std::filesystem::path(opt.out_dir) / "rate_group.json") << rg.dump(2) << "\n";
   status.write(plant.tick(), status_text == "completed" ? dds::NodeState::finished : dds::NodeState::failed,
