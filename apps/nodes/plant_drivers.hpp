@@ -9,7 +9,6 @@
 #include <csignal>
 #include <cstdint>
 #include <string>
-#include <vector>
 
 #include "command_inbox.hpp"
 #include "period_error_histogram.hpp"

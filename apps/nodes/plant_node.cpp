@@ -1,12 +1,10 @@
 #include "plant_node.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <fstream>
 #include <iostream>
 #include <thread>
-#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -114,8 +112,7 @@ int run_plant_node(const PlantNodeOptions& opt) {
                              {"max", period_errors_ns.max()}, {"min", period_errors_ns.min()}};
   }
   std::ofstream(std::filesystem::path(opt.out_dir) / "rate_group.json") << rg.dump(2) << "\n";
-  status.write(plant.tick(), status_text == "completed" ? dds::NodeState::finished : dds::NodeState::failed,
-                    status_text);
+  status.write(plant.tick(), status_text == "completed" ? dds::NodeState::finished : dds::NodeState::failed, status_text);
   std::cout << "tecs-plant: " << scenario.name << ": " << status_text << " at tick " << plant.tick() << ", " << wall_s
             << " s wall\n";
   if (status_text == "completed") return 0;

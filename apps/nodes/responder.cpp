@@ -90,7 +90,7 @@ int respond_to_ticks(const std::string& node, const NodeOptions& opt, const core
       progress.changed.wait_for(held, std::chrono::milliseconds(100));
       if (progress.finished) {
         status.write(progress.last_tick, dds::NodeState::finished,
-                          "the plant finished at tick " + std::to_string(progress.last_tick));
+                     "the plant finished at tick " + std::to_string(progress.last_tick));
         exit_status = 0;
         break;
       }
