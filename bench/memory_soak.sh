@@ -10,8 +10,8 @@
 # every 30 s reads each node's resident memory from /proc: anonymous (RssAnon: heap, stacks,
 # Cyclone's receive buffers) and file-backed (RssFile: code and libraries). At the end, per
 # node: the first, lowest, highest and last RssAnon, and its growth in kB per hour from the
-# highest of the run's first half to the highest of its second. With Cyclone's default 1 MiB receive buffers RssAnon is a sawtooth
-# about 1 MB high and 9-12 minutes long (each buffer's pages are touched as data arrives, and
+# highest of the run's first half to the highest of its second. With Cyclone's default 1 MiB
+# receive buffers RssAnon is a sawtooth about 1 MB high and 9-12 minutes long (each buffer's pages are touched as data arrives, and
 # the buffer is returned when the next is in use), so a run shorter than half an hour shows
 # the rising edge; with small-buffers (or Sizing/ReceiveBufferSize in a DDS_CONFIG of your own,
 # which must name its interface) it levels off within five minutes: what still grows then grows.

@@ -227,8 +227,7 @@ StatusWriter::StatusWriter(const Domain& domain, std::string node) : writer_(dom
 bool StatusWriter::holds_instance() const { return writer_.holds_instance(status_key(node_)); }
 
 void StatusWriter::write(std::int64_t tick, NodeState state, const std::string& message) const {
-  tecs_msg_NodeStatus s{};
-  s.node = const_cast<char*>(node_.c_str());
+  tecs_msg_NodeStatus s = status_key(node_);
   s.stamp.tick = tick;
   s.wall_time_ns = monotonic_ns();
   s.state = static_cast<int32_t>(state);

@@ -7,23 +7,17 @@
 // only the registration can hold the instance.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <chrono>
 #include <thread>
 
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"
+#include "test_domain.hpp"
 
 namespace tecs::testing {
 namespace {
 
-dds::Domain& domain() {
-  static dds::Domain d(dds::domain_for_run(static_cast<std::uint64_t>(getpid()) * 7907ULL +
-                                           static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count() % 7907)),
-                       dds::default_config_xml(), "tecs-test-instance-" + std::to_string(getpid()));
-  return d;
-}
+dds::Domain& domain() { return private_test_domain("tecs-test-instance-"); }
 
 TEST(WriterInstance, AHeartbeatNobodyReadsKeepsItsInstance) {
   const dds::StatusWriter status(domain(), "plant");

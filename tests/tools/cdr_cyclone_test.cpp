@@ -10,24 +10,18 @@
 #include <set>
 #include <thread>
 
-#include <unistd.h>
-
 #include "tecs/cdr/cdr_decoder.hpp"
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/dds/raw_endpoints.hpp"
 #include "tecs/dds/topic_registry.hpp"
+#include "test_domain.hpp"
 
 namespace tecs::testing {
 namespace {
 
 using Bytes = std::vector<std::byte>;
 
-dds::Domain& domain() {
-  static dds::Domain d(dds::domain_for_run(static_cast<std::uint64_t>(getpid()) * 7919ULL +
-                                           static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count() % 7919)),
-                       dds::default_config_xml(), "tecs-test-cdr-" + std::to_string(getpid()));
-  return d;
-}
+dds::Domain& domain() { return private_test_domain("tecs-test-cdr-"); }
 
 const dds::TopicInfo& topic(const std::string& name) {
   for (const auto& t : dds::all_topics()) {
