@@ -62,5 +62,41 @@ TEST(WallSecondTicks, TheMedianOfAnEvenCountIsTheMeanOfTheMiddleTwo) {
   EXPECT_EQ(s.max, 80);
 }
 
+// A day of real time at 100 Hz, each tick ending up to 3 ms early or late: every second holds
+// 100 ticks, or 99 or 101 where a tick near the boundary fell to the other side (the jitter is
+// under half a period, so never more). The jitter repeats every 7 ticks, so the counts do
+// too: of the 86,400 whole seconds, 37,029 hold 99 ticks, 12,343 hold 100 and 37,028 hold 101
+// (the same arithmetic done independently, in Python). Only those three counts are kept:
+// memory does not grow with the length of the run.
+TEST(WallSecondTicks, ADayOfRealTimeKeepsOnlyItsDistinctCounts) {
+  WallSecondTicks w(kStart);
+  constexpr std::int64_t kPeriod = 10'000'000;  // 100 Hz [ns]
+  for (std::int64_t k = 1; k <= 8'640'000; ++k) {
+    const std::int64_t jitter = ((k * 7919) % 7 - 3) * 1'000'000;  // -3 .. +3 ms
+    w.tick_ended(kStart + k * kPeriod + jitter);
+  }
+  const auto s = w.summary();
+  EXPECT_EQ(s.seconds, 86'400u);  // the last tick ends at 86,400 s sharp (jitter 0): it closes the last second
+  EXPECT_EQ(s.median, 100);       // ranks 43,199 and 43,200 both fall among the 100s
+  EXPECT_EQ(s.min, 99);
+  EXPECT_EQ(s.max, 101);
+  EXPECT_EQ(w.distinct_counts(), 3u);
+}
+
+// A stall of an hour (a node stopped and continued, say) is 3,600 empty seconds, counted at
+// once when the next tick ends.
+TEST(WallSecondTicks, AnHourWithoutATickIsThreeThousandSixHundredEmptySeconds) {
+  WallSecondTicks w(kStart);
+  w.tick_ended(kStart + 500'000'000);                     // 0.5 s: the first second holds 1 tick
+  w.tick_ended(kStart + 3'601'500'000'000);               // 3601.5 s
+  w.tick_ended(kStart + 3'602'000'000'000);               // closes [3601, 3602) with 1 tick
+  const auto s = w.summary();
+  EXPECT_EQ(s.seconds, 3'602u);  // [0,1) 1 tick, [1,3601) 3,600 empty, [3601,3602) 1 tick
+  EXPECT_EQ(s.min, 0);
+  EXPECT_EQ(s.median, 0);
+  EXPECT_EQ(s.max, 1);
+  EXPECT_EQ(w.distinct_counts(), 2u);
+}
+
 }  // namespace
 }  // namespace tecs::nodes
