@@ -15,8 +15,8 @@
 #     across the two CPUs and on one (the OS's placement moves the round trip between the two);
 #  3. the same 20 orbits as `tecs launch` runs it by default (recorded, the OS placing nodes);
 #  4. real time at 100 Hz for 60 s: median and 99th-percentile period error, late commands,
-#     overruns.
-#   bash bench/stack_bench.sh [BUILD_DIR] [RUNS]   (8-11 minutes on the 2-core build machine)
+#     overruns; as launched by default, then with --idle-poll --rt-priority 20.
+#   bash bench/stack_bench.sh [BUILD_DIR] [RUNS]   (9-12 minutes on the 2-core build machine)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$top/build}
@@ -128,5 +128,17 @@ echo "== real time, 100 Hz, 60 s"
 sed -e 's/^  duration_s: .*/  duration_s: 60/' -e 's/control_rate_Hz: 10 /control_rate_Hz: 100 /' \
     -e 's/step_s: 0.1 /step_s: 0.01 /' -e 's/output_interval_s: 10 /output_interval_s: 1 /' \
     "$top/scenarios/station_keeping.yaml" > "$work/rt.yaml"
-"$bin/tecs" launch "$work/rt.yaml" --mode realtime --out "$work/rt" > "$work/rt.log" 2>&1 || { cat "$work/rt.log"; exit 1; }
-python3 -c "import json; r=json.load(open('$work/rt/rate_group.json')); e=r['period_error_ns']; print('ticks %d: period error median %.1f us, p99 %.1f us, max %.1f us; late commands %d, overruns %d' % (r['ticks'], e['median']/1e3, e['p99']/1e3, e['max']/1e3, r['late_commands'], r['overruns']))"
+# As tecs launch runs it by default; then with every CPU kept awake and the nodes at SCHED_FIFO
+# (--idle-poll --rt-priority 20, when this user may use SCHED_FIFO: docs/dds.md, real time).
+realtime() {  # NAME [OPTIONS...]
+  local name=$1
+  shift
+  "$bin/tecs" launch "$work/rt.yaml" --mode realtime --out "$work/$name" "$@" > "$work/$name.log" 2>&1 || { cat "$work/$name.log"; exit 1; }
+  python3 -c "import json; r=json.load(open('$work/$name/rate_group.json')); e=r['period_error_ns']; print('$name: ticks %d (%s): period error median %.1f us, p99 %.1f us, max %.1f us; late commands %d, overruns %d' % (r['ticks'], r['scheduling'], e['median']/1e3, e['p99']/1e3, e['max']/1e3, r['late_commands'], r['overruns']))"
+}
+realtime rt-default
+if chrt -f 1 true 2> /dev/null; then
+  realtime rt-idle-poll-fifo --idle-poll --rt-priority 20
+else
+  echo "rt-idle-poll-fifo: skipped (this user may not use SCHED_FIFO)"
+fi

@@ -1,5 +1,5 @@
 # The DDS node processes: each wires a library to DDS through tecs::dds.
-add_library(tecs_node_common STATIC node_options.cpp cpu_affinity.cpp deadline_wait.cpp responder.cpp)
+add_library(tecs_node_common STATIC node_options.cpp cpu_affinity.cpp real_time_priority.cpp deadline_wait.cpp responder.cpp)
 target_include_directories(tecs_node_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../common)
 target_link_libraries(tecs_node_common PUBLIC tecs::dds tecs::core CLI11::CLI11)
 

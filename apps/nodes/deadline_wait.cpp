@@ -4,7 +4,10 @@
 #include <cerrno>
 #include <ctime>
 
+#include <sched.h>
+
 #include "node_options.hpp"
+#include "real_time_priority.hpp"
 
 namespace tecs::nodes {
 
@@ -18,8 +21,13 @@ void wait_until_deadline(std::int64_t deadline_ns, std::int64_t spin_ns, const v
   ts.tv_nsec = static_cast<long>(wake_ns % 1'000'000'000LL);
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR && !*stop) {
   }
-  // A plain spin on the clock (vDSO, no system call): at most spin_ns, once per period.
+  // A plain spin on the clock (vDSO, no system call): at most spin_ns, once per period. Under
+  // SCHED_FIFO (--rt-priority) a thread is not preempted by another of its priority, so the
+  // spin yields each turn: a DDS receive thread of the node (or of another node on this CPU)
+  // runs when it has work instead of waiting out the spin (docs/dds.md, real time).
+  const bool yield = running_real_time();
   while (!*stop && monotonic_ns() < deadline_ns) {
+    if (yield) sched_yield();
   }
 }
 

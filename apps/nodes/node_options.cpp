@@ -1,6 +1,7 @@
 #include "node_options.hpp"
 
 #include "cpu_affinity.hpp"
+#include "real_time_priority.hpp"
 
 #include <ctime>
 
@@ -16,6 +17,18 @@ void add_node_options(CLI::App& app, NodeOptions& o) {
       ->check(CLI::PositiveNumber);
   app.add_option("--match-timeout", o.match_timeout_s, "Seconds to wait for peers at start-up")->check(CLI::PositiveNumber);
   add_cpus_option(app, o.cpus);
+  app.add_option("--rt-priority", o.rt_priority,
+                 "Run this node (every thread, DDS's too) under SCHED_FIFO at this priority, 1-99 (needs CAP_SYS_NICE)")
+      ->check(CLI::Range(kMinRtPriority, kMaxRtPriority));
+  // Replaces add_cpus_option's callback with one that applies both, before DDS starts.
+  app.callback([&o] {
+    try {
+      run_on_cpus(o.cpus);
+      run_at_rt_priority(o.rt_priority);
+    } catch (const std::runtime_error& e) {
+      throw CLI::ValidationError(std::string(e.what()));
+    }
+  });
 }
 
 void add_cpus_option(CLI::App& app, std::vector<int>& cpus) {

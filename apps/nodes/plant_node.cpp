@@ -10,6 +10,7 @@
 
 #include "plant_cycle.hpp"
 #include "plant_drivers.hpp"
+#include "real_time_priority.hpp"
 
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/core/signals.hpp"
@@ -99,6 +100,7 @@ int run_plant_node(const PlantNodeOptions& opt) {
   rg["late_commands"] = health.late_commands;
   rg["overruns"] = health.overruns;
   rg["max_cycle_ns"] = health.max_cycle_ns;
+  rg["scheduling"] = scheduling_of_this_thread();  // the rate group's (--rt-priority)
   rg["wall_time_s"] = wall_s;
   rg["ticks_per_wall_second"] = wall_s > 0.0 ? static_cast<double>(plant.tick()) / wall_s : 0.0;
   // The same second by second (whole seconds only): the median is the stack's own pace, the

@@ -5,6 +5,7 @@ add_executable(tecs
   run_command.cpp
   launch_command.cpp
   node_placement.cpp
+  idle_pollers.cpp
   analyze_command.cpp
 )
 target_include_directories(tecs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)

@@ -8,7 +8,9 @@
 // the plant waits for the recorder's telemetry readers (--expect-peers) before its first tick.
 // The per-instance telemetry topics repeat what tecs/PlantTick carries: recorded only with
 // --record-instances.
-// --pin / --cpu NODE=CPUS place the nodes on CPUs (node_placement.hpp).
+// --pin / --cpu NODE=CPUS place the nodes on CPUs (node_placement.hpp). In real time,
+// --rt-priority N runs the nodes under SCHED_FIFO and --idle-poll keeps every CPU from going
+// idle (idle_pollers.hpp).
 #include <algorithm>
 #include <chrono>
 #include <csignal>
@@ -18,6 +20,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -31,7 +34,9 @@
 
 #include "commands.hpp"
 #include "cpu_affinity.hpp"
+#include "idle_pollers.hpp"
 #include "node_placement.hpp"
+#include "real_time_priority.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/dds/domain.hpp"
 #include "tecs/dds/topic_registry.hpp"
@@ -61,6 +66,8 @@ struct LaunchOptions {
   bool pin = false;
   std::vector<std::string> cpu;  // NODE=CPUS
   bool record_instances = false;  // the per-instance telemetry topics too
+  int rt_priority = 0;            // SCHED_FIFO priority of the nodes (0: the default policy)
+  bool idle_poll = false;         // keep every CPU busy at idle priority while the run lasts
 };
 
 // The per-instance telemetry topics (keyed: one instance per segment or body): the same values
@@ -108,6 +115,15 @@ int launch(const LaunchOptions& opt) {
       throw std::runtime_error("--without " + w + ": no such node (nodes: plant, reel-controller, crawler)");
     }
   }
+  if (opt.mode != "realtime") {
+    // A lockstep run keeps both CPUs busy on its own: under SCHED_FIFO it would hold them
+    // against everything else but the kernel's real-time throttling, and the pollers slow it.
+    if (opt.rt_priority != 0) throw std::runtime_error("--rt-priority is for --mode realtime (this run is " + opt.mode + ")");
+    if (opt.idle_poll) {
+      throw std::runtime_error("--idle-poll is for --mode realtime (this run is " + opt.mode +
+                               "): in lockstep it slows the loop (docs/dds.md)");
+    }
+  }
   const bool has_crawler = scenario.crawler_index().has_value();
   const std::set<std::string> without(opt.without.begin(), opt.without.end());
   const std::uint64_t run_id = static_cast<std::uint64_t>(getpid()) * 1000003ULL +
@@ -140,6 +156,7 @@ int launch(const LaunchOptions& opt) {
     }
     if (node == "reel-controller" && !opt.controller.empty()) a.insert(a.end(), {"--controller", opt.controller});
     if (cpus.count(node)) a.insert(a.end(), {"--cpus", cpus.at(node)});
+    if (opt.rt_priority != 0) a.insert(a.end(), {"--rt-priority", std::to_string(opt.rt_priority)});
     return a;
   };
 
@@ -148,6 +165,13 @@ int launch(const LaunchOptions& opt) {
   std::vector<Child> children;
   nlohmann::json launch_record = {{"scenario", opt.scenario}, {"domain", domain}, {"partition", partition}, {"mode", opt.mode}};
   if (!cpus.empty()) launch_record["cpus"] = cpus;
+  if (opt.rt_priority != 0) launch_record["rt_priority"] = opt.rt_priority;
+  std::optional<IdlePollers> pollers;
+  if (opt.idle_poll) {
+    const std::vector<int> poll_cpus = nodes::available_cpus();
+    pollers.emplace(poll_cpus);
+    launch_record["idle_poll_cpus"] = poll_cpus;
+  }
   std::cout << "tecs launch: " << scenario.name << " on DDS domain " << domain << ", partition " << partition << " ("
             << opt.mode << ")" << std::endl;
   for (const auto& node : kNodes) {
@@ -272,6 +296,13 @@ CommandRunner add_launch_command(CLI::App& app) {
                 "Pin the nodes to CPUs: plant and crawler on the last CPU, reel controller and recorder on the one before "
                 "(the fastest lockstep layout on two CPUs)");
   cmd->add_option("--cpu", opt->cpu, "NODE=CPUS: run a node on these CPUs (e.g. plant=1, recorder=0,1); repeatable, over --pin");
+  cmd->add_option("--rt-priority", opt->rt_priority,
+                  "Real time: run the plant, reel controller and crawler (every thread) under SCHED_FIFO at this priority, "
+                  "1-99 (needs CAP_SYS_NICE); the recorder stays at the default")
+      ->check(CLI::Range(nodes::kMinRtPriority, nodes::kMaxRtPriority));
+  cmd->add_flag("--idle-poll", opt->idle_poll,
+                "Real time: keep every CPU busy at idle priority (SCHED_IDLE spinners) while the run lasts, so that a "
+                "vCPU never halts between ticks; costs every CPU");
   return [opt] { return launch(*opt); };
 }
 

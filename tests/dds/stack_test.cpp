@@ -2,10 +2,15 @@
 // tecs-crawler processes started by `tecs launch` (or by the test), each run on its own domain.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <thread>
+#include <vector>
 
+#include <pthread.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -140,6 +145,129 @@ TEST(Stack, RealTimeModeReportsItsPeriodAndJitter) {
 // --pin places the nodes on CPUs (the plant and the planner together, the controller on the
 // other CPU): the launch says where, every node is told, and lockstep is still a pure function
 // of the scenario.
+// Whether this process may use SCHED_FIFO (CAP_SYS_NICE or RLIMIT_RTPRIO), asked on a thread
+// of its own so that the test process keeps its policy.
+bool may_use_sched_fifo() {
+  bool permitted = false;
+  std::thread probe([&permitted] {
+    sched_param p{};
+    p.sched_priority = 1;
+    permitted = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
+  });
+  probe.join();
+  return permitted;
+}
+
+// The scheduling policy and CPUs of each thread of `pid` named `name` (from /proc).
+struct ThreadScheduling {
+  int policy = -1;
+  std::vector<int> cpus;
+};
+std::vector<ThreadScheduling> threads_named(pid_t pid, const std::string& name) {
+  std::vector<ThreadScheduling> found;
+  std::error_code ec;
+  for (const auto& task : fs::directory_iterator(fs::path("/proc") / std::to_string(pid) / "task", ec)) {
+    std::string comm = read_text(task.path() / "comm");
+    if (!comm.empty() && comm.back() == '\n') comm.pop_back();
+    if (comm != name) continue;
+    const pid_t tid = static_cast<pid_t>(std::stol(task.path().filename().string()));
+    ThreadScheduling t;
+    t.policy = sched_getscheduler(tid);
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(tid, sizeof set, &set) == 0) {
+      for (int c = 0; c < CPU_SETSIZE; ++c) {
+        if (CPU_ISSET(c, &set)) t.cpus.push_back(c);
+      }
+    }
+    found.push_back(t);
+  }
+  return found;
+}
+
+// Real time for a bench: --rt-priority puts the plant, the reel controller and the crawler
+// (each whole process) under SCHED_FIFO, and the plant reports its rate group's scheduling;
+// --idle-poll runs one SCHED_IDLE spinner per CPU, each pinned to its CPU, for as long as the
+// launch lasts. What they do to the period error is measured by bench/stack_bench.sh, not here.
+TEST(Stack, RealTimeAtAFifoPriorityWithIdlePollers) {
+  if (!may_use_sched_fifo()) GTEST_SKIP() << "this process may not use SCHED_FIFO (no CAP_SYS_NICE, RLIMIT_RTPRIO 0)";
+  const fs::path dir = fresh_dir("stack_rt_priority");
+  const fs::path scenario = station_keeping_at_100_hz(dir, 3.0);
+  Background launch(kTecs + " launch " + scenario.string() + " --mode realtime --no-record --rt-priority 3 --idle-poll --out " +
+                        (dir / "stack").string(),
+                    dir / "launch.log");
+  // The launcher's pollers, seen while it runs: one per CPU it may use, each on its own CPU.
+  const std::vector<int> cpus = [] {
+    std::vector<int> c;
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    sched_getaffinity(0, sizeof set, &set);
+    for (int i = 0; i < CPU_SETSIZE; ++i) {
+      if (CPU_ISSET(i, &set)) c.push_back(i);
+    }
+    return c;
+  }();
+  std::vector<ThreadScheduling> pollers;
+  ASSERT_TRUE(eventually([&] { return (pollers = threads_named(launch.pid(), "tecs-idle-poll")).size() == cpus.size(); }, 10.0))
+      << pollers.size() << " pollers for " << cpus.size() << " CPUs\n" << read_text(dir / "launch.log");
+  std::vector<int> polled;
+  for (const auto& p : pollers) {
+    EXPECT_EQ(p.policy, SCHED_IDLE);
+    ASSERT_EQ(p.cpus.size(), 1u);
+    polled.push_back(p.cpus.front());
+  }
+  std::sort(polled.begin(), polled.end());
+  EXPECT_EQ(polled, cpus);
+  ASSERT_TRUE(launch.wait_for(60.0)) << read_text(dir / "launch.log");
+  ASSERT_EQ(launch.exit_code(), 0) << read_text(dir / "launch.log");
+
+  const std::string log = read_text(dir / "launch.log");
+  for (const std::string node : {"tecs-plant", "tecs-reel-controller", "tecs-crawler"}) {
+    EXPECT_NE(log.find(node + ": running under SCHED_FIFO at priority 3"), std::string::npos) << node << "\n" << log;
+  }
+  const auto rg = read_json(dir / "stack/rate_group.json");
+  EXPECT_EQ(rg["scheduling"], "SCHED_FIFO 3");
+  EXPECT_EQ(rg["ticks"], 300);
+  const auto launched = read_json(dir / "stack/launch.json");
+  EXPECT_EQ(launched["rt_priority"], 3);
+  EXPECT_EQ(launched["idle_poll_cpus"].get<std::vector<int>>(), cpus);
+  EXPECT_NE(launched["nodes"]["crawler"]["command"].get<std::string>().find("--rt-priority 3"), std::string::npos);
+}
+
+// Both are for real time: a lockstep launch refuses them and starts nothing.
+TEST(Stack, LockstepRefusesRealTimePriorityAndIdlePolling) {
+  const fs::path dir = fresh_dir("stack_rt_lockstep");
+  const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 10.0);
+  EXPECT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --rt-priority 3 --out " + (dir / "a").string(), dir / "a.log"), 1);
+  EXPECT_NE(read_text(dir / "a.log").find("--rt-priority is for --mode realtime (this run is lockstep)"), std::string::npos)
+      << read_text(dir / "a.log");
+  EXPECT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --idle-poll --out " + (dir / "b").string(), dir / "b.log"), 1);
+  EXPECT_NE(read_text(dir / "b.log").find("--idle-poll is for --mode realtime (this run is lockstep)"), std::string::npos)
+      << read_text(dir / "b.log");
+  EXPECT_FALSE(fs::exists(dir / "a/launch.json"));
+  EXPECT_FALSE(fs::exists(dir / "b/launch.json"));
+}
+
+// A node refused SCHED_FIFO says so and why, and does not start: here tecs-crawler with
+// CAP_SYS_NICE taken out of its bounding set and an RLIMIT_RTPRIO of 0 (util-linux setpriv and
+// prlimit), so that even root is refused.
+TEST(Stack, ANodeRefusedItsRealTimePriorityNamesTheOptionAndTheReason) {
+  if (std::system("command -v setpriv > /dev/null 2>&1 && command -v prlimit > /dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "no setpriv and prlimit (util-linux) to take the right to SCHED_FIFO away";
+  }
+  const fs::path dir = fresh_dir("stack_rt_refused");
+  const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 10.0);
+  const int status = run_logged("prlimit --rtprio=0:0 setpriv --bounding-set=-sys_nice " + (bin_dir() / "tecs-crawler").string() + " " + scenario.string() +
+                                    " --domain 3 --partition refused --rt-priority 7",
+                                dir / "crawler.log", 30);
+  EXPECT_NE(status, 0);
+  const std::string log = read_text(dir / "crawler.log");
+  EXPECT_NE(log.find("--rt-priority 7: sched_setscheduler(SCHED_FIFO): Operation not permitted (needs CAP_SYS_NICE, or an "
+                     "RLIMIT_RTPRIO of at least 7"),
+            std::string::npos)
+      << log;
+}
+
 TEST(Stack, PinnedLockstepGivesTheSameResult) {
   const fs::path dir = fresh_dir("stack_pinned");
   const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 1050.0);

@@ -1,0 +1,56 @@
+#include "real_time_priority.hpp"
+
+#include <sched.h>
+#include <sys/resource.h>
+
+#include <cerrno>
+#include <cstring>
+#include <iostream>
+#include <stdexcept>
+
+namespace tecs::nodes {
+
+void run_at_rt_priority(int priority, const std::string& option) {
+  if (priority == 0) return;
+  const std::string what = option + " " + std::to_string(priority);
+  if (priority < kMinRtPriority || priority > kMaxRtPriority) {
+    throw std::runtime_error(what + ": a SCHED_FIFO priority is " + std::to_string(kMinRtPriority) + " to " +
+                             std::to_string(kMaxRtPriority));
+  }
+  sched_param p{};
+  p.sched_priority = priority;
+  if (sched_setscheduler(0, SCHED_FIFO, &p) != 0) {
+    const int error = errno;
+    std::string why = std::string("sched_setscheduler(SCHED_FIFO): ") + std::strerror(error);
+    if (error == EPERM) {
+      rlimit limit{};
+      getrlimit(RLIMIT_RTPRIO, &limit);
+      why += " (needs CAP_SYS_NICE, or an RLIMIT_RTPRIO of at least " + std::to_string(priority) + "; this process has " +
+             (limit.rlim_cur == RLIM_INFINITY ? std::string("unlimited") : std::to_string(limit.rlim_cur)) +
+             ": see `ulimit -r`, or run without --rt-priority)";
+    }
+    throw std::runtime_error(what + ": " + why);
+  }
+  std::cerr << program_invocation_short_name << ": running under SCHED_FIFO at priority " << priority << "\n";
+}
+
+bool running_real_time() {
+  const int policy = sched_getscheduler(0);
+  return policy == SCHED_FIFO || policy == SCHED_RR;
+}
+
+std::string scheduling_of_this_thread() {
+  const int policy = sched_getscheduler(0);
+  sched_param p{};
+  sched_getparam(0, &p);
+  switch (policy) {
+    case SCHED_FIFO: return "SCHED_FIFO " + std::to_string(p.sched_priority);
+    case SCHED_RR: return "SCHED_RR " + std::to_string(p.sched_priority);
+    case SCHED_OTHER: return "SCHED_OTHER";
+    case SCHED_BATCH: return "SCHED_BATCH";
+    case SCHED_IDLE: return "SCHED_IDLE";
+    default: return "policy " + std::to_string(policy);
+  }
+}
+
+}  // namespace tecs::nodes

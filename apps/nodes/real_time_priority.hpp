@@ -1,0 +1,26 @@
+#pragma once
+// Real-time scheduling of a node process: `--rt-priority N` puts the process under SCHED_FIFO at
+// priority N (1-99), the thread that asks and every thread it starts after, so DDS's receive
+// threads too: a node's answer runs on one of them (docs/dds.md, threads). Such a thread is not
+// preempted by ordinary (SCHED_OTHER) work, a CPU hog say. Call it before the DDS domain is
+// created. Needs CAP_SYS_NICE or an RLIMIT_RTPRIO of at least N.
+
+#include <string>
+
+namespace tecs::nodes {
+
+//! Lowest and highest SCHED_FIFO priority accepted.
+inline constexpr int kMinRtPriority = 1;
+inline constexpr int kMaxRtPriority = 99;
+
+//! Runs this process under SCHED_FIFO at `priority` (0: leaves it as it is). Throws
+//! std::runtime_error naming `option`, the priority and what the system says when refused.
+void run_at_rt_priority(int priority, const std::string& option = "--rt-priority");
+
+//! True when the calling thread runs under a real-time policy (SCHED_FIFO or SCHED_RR).
+bool running_real_time();
+
+//! The calling thread's scheduling, as rate_group.json reports it: "SCHED_FIFO 20", "SCHED_OTHER".
+std::string scheduling_of_this_thread();
+
+}  // namespace tecs::nodes

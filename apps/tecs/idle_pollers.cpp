@@ -1,0 +1,67 @@
+#include "idle_pollers.hpp"
+
+#include <pthread.h>
+#include <sched.h>
+
+#include <cstring>
+#include <future>
+#include <stdexcept>
+#include <string>
+
+namespace tecs::apps {
+
+namespace {
+
+// Pins the calling thread to `cpu` and puts it at SCHED_IDLE; "" or what failed.
+std::string become_idle_poller(int cpu) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  if (const int rc = pthread_setaffinity_np(pthread_self(), sizeof set, &set); rc != 0) {
+    return "--idle-poll: CPU " + std::to_string(cpu) + ": pthread_setaffinity_np: " + std::strerror(rc);
+  }
+  sched_param p{};
+  if (const int rc = pthread_setschedparam(pthread_self(), SCHED_IDLE, &p); rc != 0) {
+    return "--idle-poll: CPU " + std::to_string(cpu) + ": SCHED_IDLE: " + std::strerror(rc);
+  }
+  pthread_setname_np(pthread_self(), "tecs-idle-poll");
+  return "";
+}
+
+// One turn of the spin: a hint to the CPU that this is a busy-wait.
+inline void spin_pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+}  // namespace
+
+IdlePollers::IdlePollers(const std::vector<int>& cpus) {
+  for (const int cpu : cpus) {
+    std::promise<std::string> started;
+    std::future<std::string> result = started.get_future();
+    threads_.emplace_back([this, cpu, started = std::move(started)]() mutable {
+      const std::string error = become_idle_poller(cpu);
+      started.set_value(error);
+      if (!error.empty()) return;
+      while (!stop_.load(std::memory_order_relaxed)) spin_pause();
+    });
+    if (const std::string error = result.get(); !error.empty()) {
+      stop();
+      throw std::runtime_error(error);
+    }
+  }
+}
+
+IdlePollers::~IdlePollers() { stop(); }
+
+void IdlePollers::stop() {
+  stop_.store(true);
+  for (auto& t : threads_) {
+    if (t.joinable()) t.join();
+  }
+  threads_.clear();
+}
+
+}  // namespace tecs::apps
