@@ -117,7 +117,8 @@ int launch(const LaunchOptions& opt) {
   }
   if (opt.mode != "realtime") {
     // A lockstep run keeps both CPUs busy on its own: under SCHED_FIFO it would hold them
-    // against everything else but the kernel's real-time throttling, and the pollers slow it.
+    // against everything else but the kernel's real-time throttling, and it ran slower so
+    // (docs/dds.md, speed); the pollers slow it too.
     if (opt.rt_priority != 0) throw std::runtime_error("--rt-priority is for --mode realtime (this run is " + opt.mode + ")");
     if (opt.idle_poll) {
       throw std::runtime_error("--idle-poll is for --mode realtime (this run is " + opt.mode +
