@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -108,6 +109,26 @@ std::string quoted(const std::vector<std::string>& argv) {
   return s;
 }
 
+// After a real-time run: the rate group's health from the plant's rate_group.json, in one line,
+// and where late commands or overruns came from on a VM, if the pollers were not on.
+void report_real_time(const fs::path& rate_group, bool idle_poll) {
+  std::ifstream in(rate_group);
+  if (!in) return;  // the plant did not get as far as writing it: its own message says why
+  const nlohmann::json rg = nlohmann::json::parse(in, nullptr, false);
+  if (rg.is_discarded() || !rg.contains("period_error_ns")) return;
+  const auto& e = rg["period_error_ns"];
+  const auto late = rg.value("late_commands", 0), overruns = rg.value("overruns", 0);
+  char line[256];
+  std::snprintf(line, sizeof line, "period error median %.1f us, p99 %.1f us, max %.1f us", e.value("median", 0.0) * 1e-3,
+                e.value("p99", 0.0) * 1e-3, e.value("max", 0.0) * 1e-3);
+  std::cout << "tecs launch: real time (" << rg.value("scheduling", std::string("?")) << "): " << rg.value("ticks", 0)
+            << " ticks, " << late << " late commands, " << overruns << " overruns; " << line << " (" << rate_group.string() << ")\n";
+  if ((late > 0 || overruns > 0) && !idle_poll) {
+    std::cout << "tecs launch: on a VM most late commands and overruns come from idle vCPUs halting between ticks: "
+                 "--idle-poll (with --rt-priority N) removes them (docs/dds.md, real time)\n";
+  }
+}
+
 int launch(const LaunchOptions& opt) {
   const core::Scenario scenario = core::load_scenario(opt.scenario);  // refuse a bad scenario before anything starts
   for (const auto& w : opt.without) {
@@ -134,6 +155,8 @@ int launch(const LaunchOptions& opt) {
   const std::map<std::string, std::string> cpus = node_placement(opt.pin, opt.cpu, nodes::available_cpus());
   const fs::path out = opt.out.empty() ? fs::path("out") / scenario.name : fs::path(opt.out);
   fs::create_directories(out);
+  std::error_code no_matter;
+  fs::remove(out / "rate_group.json", no_matter);  // a former run's: never reported as this one's
   const fs::path bin = self_dir();
   const bool recording_built = fs::exists(bin / "tecs-recorder");
   const bool record = !opt.no_record && recording_built;
@@ -265,6 +288,7 @@ int launch(const LaunchOptions& opt) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   std::ofstream(out / "launch.json") << launch_record.dump(2) << "\n";
+  if (opt.mode == "realtime" && !without.count("plant")) report_real_time(out / "rate_group.json", opt.idle_poll);
   std::cout << "tecs launch: " << (exit_status == 0 ? "completed" : "ended with errors") << "; output: " << out.string()
             << " (timeseries.csv, summary.json, rate_group.json, launch.json"
             << (record ? ", recording.mcap, recording.json" : "") << ")\n";

@@ -139,6 +139,10 @@ TEST(Stack, RealTimeModeReportsItsPeriodAndJitter) {
   EXPECT_LE(each["median"].get<int>(), each["max"].get<int>());
   EXPECT_LE(each["max"].get<int>(), 300);
   RecordProperty("median_period_error_ns", std::to_string(rg["period_error_ns"]["median"].get<double>()));
+  // The launcher sums it up in one line, from the same file.
+  const std::string summary = "tecs launch: real time (SCHED_OTHER): 300 ticks, " + std::to_string(rg["late_commands"].get<int>()) +
+                              " late commands, " + std::to_string(rg["overruns"].get<int>()) + " overruns; period error median ";
+  EXPECT_NE(read_text(dir / "launch.log").find(summary), std::string::npos) << summary << "\n" << read_text(dir / "launch.log");
 }
 
 // A wrong scenario is refused before any process starts, naming the file and line.
@@ -227,6 +231,8 @@ TEST(Stack, RealTimeAtAFifoPriorityWithIdlePollers) {
   }
   const auto rg = read_json(dir / "stack/rate_group.json");
   EXPECT_EQ(rg["scheduling"], "SCHED_FIFO 3");
+  EXPECT_NE(log.find("tecs launch: real time (SCHED_FIFO 3): 300 ticks, "), std::string::npos) << log;
+  EXPECT_EQ(log.find("--idle-poll (with --rt-priority N) removes them"), std::string::npos) << "no hint when the pollers ran";
   EXPECT_EQ(rg["ticks"], 300);
   const auto launched = read_json(dir / "stack/launch.json");
   EXPECT_EQ(launched["rt_priority"], 3);
