@@ -8,11 +8,13 @@
 
 namespace tecs::nodes {
 
-std::vector<int> available_cpus() {
+std::vector<int> available_cpus() { return cpus_of_thread(0); }
+
+std::vector<int> cpus_of_thread(pid_t tid) {
   cpu_set_t set;
   CPU_ZERO(&set);
-  if (sched_getaffinity(0, sizeof set, &set) != 0) {
-    throw std::runtime_error(std::string("sched_getaffinity: ") + std::strerror(errno));
+  if (sched_getaffinity(tid, sizeof set, &set) != 0) {
+    throw std::runtime_error("sched_getaffinity of thread " + std::to_string(tid) + ": " + std::strerror(errno));
   }
   std::vector<int> cpus;
   for (int c = 0; c < CPU_SETSIZE; ++c) {

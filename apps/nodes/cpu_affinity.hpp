@@ -3,6 +3,8 @@
 // every thread it starts after, so DDS's threads too) to those CPUs, as a flight computer's
 // rate groups are given their cores. Call it before the DDS domain is created.
 
+#include <sys/types.h>
+
 #include <string>
 #include <vector>
 
@@ -14,5 +16,8 @@ void run_on_cpus(const std::vector<int>& cpus, const std::string& option = "--cp
 
 //! The CPUs this process may run on, lowest first.
 std::vector<int> available_cpus();
+
+//! The CPUs thread `tid` may run on, lowest first (0: the calling thread).
+std::vector<int> cpus_of_thread(pid_t tid);
 
 }  // namespace tecs::nodes

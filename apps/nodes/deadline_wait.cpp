@@ -25,7 +25,7 @@ void wait_until_deadline(std::int64_t deadline_ns, std::int64_t spin_ns, const v
   // SCHED_FIFO (--rt-priority) a thread is not preempted by another of its priority, so the
   // spin yields each turn: a DDS receive thread of the node (or of another node on this CPU)
   // runs when it has work instead of waiting out the spin (docs/dds.md, real time).
-  const bool yield = running_real_time();
+  static thread_local const bool yield = running_real_time();  // set before the rate group starts
   while (!*stop && monotonic_ns() < deadline_ns) {
     if (yield) sched_yield();
   }

@@ -16,7 +16,7 @@ std::int64_t spin_window_ns(std::int64_t control_period_ns);
 
 //! Returns at the deadline (CLOCK_MONOTONIC, ns), not before, or as soon as *stop is set:
 //! an absolute sleep until deadline - spin_ns, then a spin on the clock (yielding the CPU each
-//! turn when the thread runs under a real-time policy).
+//! turn when the thread ran under a real-time policy at its first wait).
 void wait_until_deadline(std::int64_t deadline_ns, std::int64_t spin_ns, const volatile std::sig_atomic_t* stop);
 
 }  // namespace tecs::nodes

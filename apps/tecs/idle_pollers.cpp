@@ -8,17 +8,18 @@
 #include <stdexcept>
 #include <string>
 
+#include "cpu_affinity.hpp"
+
 namespace tecs::apps {
 
 namespace {
 
 // Pins the calling thread to `cpu` and puts it at SCHED_IDLE; "" or what failed.
 std::string become_idle_poller(int cpu) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  CPU_SET(cpu, &set);
-  if (const int rc = pthread_setaffinity_np(pthread_self(), sizeof set, &set); rc != 0) {
-    return "--idle-poll: CPU " + std::to_string(cpu) + ": pthread_setaffinity_np: " + std::strerror(rc);
+  try {
+    nodes::run_on_cpus({cpu}, "--idle-poll");  // the calling thread only: it is not the first
+  } catch (const std::runtime_error& e) {
+    return e.what();
   }
   sched_param p{};
   if (const int rc = pthread_setschedparam(pthread_self(), SCHED_IDLE, &p); rc != 0) {

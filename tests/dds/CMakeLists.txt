@@ -2,7 +2,7 @@
 # own domain and partition, so ctest -j2 is safe.
 set(DDS_TEST_LIBS tecs::core)
 # Full-speed stacks: one at a time with the recorded ones (tests/tools/CMakeLists.txt).
-tecs_add_test(stack_test stack_test.cpp LIBS ${DDS_TEST_LIBS} RESOURCE_LOCK recorded_stack)
+tecs_add_test(stack_test stack_test.cpp LIBS ${DDS_TEST_LIBS} tecs_node_common RESOURCE_LOCK recorded_stack)
 tecs_add_test(cpu_placement_test cpu_placement_test.cpp LIBS tecs_node_common)
 tecs_add_test(deadline_wait_test deadline_wait_test.cpp LIBS tecs_node_common)
 tecs_add_test(wall_second_ticks_test wall_second_ticks_test.cpp LIBS tecs_node_common)

@@ -13,6 +13,7 @@
 #include "cpu_affinity.hpp"
 #include "deadline_wait.hpp"
 #include "node_options.hpp"
+#include "sched_fifo.hpp"
 
 namespace tecs::nodes {
 namespace {
@@ -92,7 +93,7 @@ TEST(DeadlineWait, UnderSchedFifoTheSpinLetsAThreadOfItsPriorityRun) {
     int cpu = 0;
   } shared;
   shared.cpu = available_cpus().back();
-  if (!run_fifo_on(shared.cpu, [](void*) {}, nullptr)) {
+  if (!tecs::testing::may_use_sched_fifo()) {
     GTEST_SKIP() << "this process may not use SCHED_FIFO (no CAP_SYS_NICE, RLIMIT_RTPRIO 0)";
   }
   std::thread waiter([&shared] {

@@ -9,13 +9,14 @@
 #include <thread>
 #include <vector>
 
-#include <pthread.h>
 #include <sched.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
+#include "cpu_affinity.hpp"
 #include "process_helpers.hpp"
+#include "sched_fifo.hpp"
 
 namespace tecs::testing {
 namespace {
@@ -149,19 +150,6 @@ TEST(Stack, RealTimeModeReportsItsPeriodAndJitter) {
 // --pin places the nodes on CPUs (the plant and the planner together, the controller on the
 // other CPU): the launch says where, every node is told, and lockstep is still a pure function
 // of the scenario.
-// Whether this process may use SCHED_FIFO (CAP_SYS_NICE or RLIMIT_RTPRIO), asked on a thread
-// of its own so that the test process keeps its policy.
-bool may_use_sched_fifo() {
-  bool permitted = false;
-  std::thread probe([&permitted] {
-    sched_param p{};
-    p.sched_priority = 1;
-    permitted = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
-  });
-  probe.join();
-  return permitted;
-}
-
 // The scheduling policy and CPUs of each thread of `pid` named `name` (from /proc).
 struct ThreadScheduling {
   int policy = -1;
@@ -175,16 +163,7 @@ std::vector<ThreadScheduling> threads_named(pid_t pid, const std::string& name) 
     if (!comm.empty() && comm.back() == '\n') comm.pop_back();
     if (comm != name) continue;
     const pid_t tid = static_cast<pid_t>(std::stol(task.path().filename().string()));
-    ThreadScheduling t;
-    t.policy = sched_getscheduler(tid);
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    if (sched_getaffinity(tid, sizeof set, &set) == 0) {
-      for (int c = 0; c < CPU_SETSIZE; ++c) {
-        if (CPU_ISSET(c, &set)) t.cpus.push_back(c);
-      }
-    }
-    found.push_back(t);
+    found.push_back({sched_getscheduler(tid), nodes::cpus_of_thread(tid)});
   }
   return found;
 }
@@ -201,16 +180,7 @@ TEST(Stack, RealTimeAtAFifoPriorityWithIdlePollers) {
                         (dir / "stack").string(),
                     dir / "launch.log");
   // The launcher's pollers, seen while it runs: one per CPU it may use, each on its own CPU.
-  const std::vector<int> cpus = [] {
-    std::vector<int> c;
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    sched_getaffinity(0, sizeof set, &set);
-    for (int i = 0; i < CPU_SETSIZE; ++i) {
-      if (CPU_ISSET(i, &set)) c.push_back(i);
-    }
-    return c;
-  }();
+  const std::vector<int> cpus = nodes::available_cpus();
   std::vector<ThreadScheduling> pollers;
   ASSERT_TRUE(eventually([&] { return (pollers = threads_named(launch.pid(), "tecs-idle-poll")).size() == cpus.size(); }, 10.0))
       << pollers.size() << " pollers for " << cpus.size() << " CPUs\n" << read_text(dir / "launch.log");
