@@ -15,3 +15,9 @@ endif()
 # The lockstep tick's message pattern with no DDS and no physics (plain UDP on loopback).
 add_executable(tick_floor_bench tick_floor_bench.cpp)
 target_link_libraries(tick_floor_bench PRIVATE tecs::exec)
+
+# The paper's environment: the Station's front and the elevator's thermal line against space
+# weather, drag coefficient and area (docs/physics.md). A study, run by hand (~2.5 min).
+add_executable(environment_study environment_study.cpp)
+target_link_libraries(environment_study PRIVATE tecs::loop tecs::analysis tecs::core)
+target_compile_definitions(environment_study PRIVATE TECS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

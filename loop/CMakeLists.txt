@@ -2,6 +2,7 @@
 # stack, for `tecs run`, tests, sweeps and benchmarks). No node links it.
 add_library(tecs_loop
   src/closed_loop.cpp
+  src/closed_loop_run.cpp
 )
 add_library(tecs::loop ALIAS tecs_loop)
 target_include_directories(tecs_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -384,15 +384,17 @@ void build_comparison_rows(Analysis& a) {
        relative(kTwoPi / a.orbital_rate.rad_per_s, paper::kOrbitalPeriod_s)},
       {"Station front: fluctuation amplitude (Fig. 4a)", "order " + stated_g(paper::kStationFrontSideOrder_g),
        "peak |a - DC| " + g(st[0].peak_fluctuation_g) + "; strongest line " + g(sk.station_front_line.amplitude) +
-           " at " + hz(sk.station_front_line.frequency_Hz) + "; DC " + g(st[0].spectrum.dc) + " (drag)",
+           " at " + hz(sk.station_front_line.frequency_Hz) + "; DC " + g(st[0].spectrum.dc) +
+           " (drag; ours: positive along the velocity, the paper gives no front DC)",
        order_agreement(st[0].peak_fluctuation_g, paper::kStationFrontSideOrder_g)},
       {"Station side: fluctuation amplitude (Fig. 4b)", "order " + stated_g(paper::kStationFrontSideOrder_g),
        "peak |a - DC| " + g(st[1].peak_fluctuation_g) + "; strongest line " + g(sk.station_side_line.amplitude) +
            " at " + hz(sk.station_side_line.frequency_Hz),
        order_agreement(st[1].peak_fluctuation_g, paper::kStationFrontSideOrder_g)},
-      {"Station longitudinal DC (Fig. 4c)", stated_g(paper::kStationLongitudinalDc_g),
-       g(st[2].spectrum.dc) + " (gravity gradient 3 Omega^2 d at the Station: " + g(sk.station_gravity_gradient_g) + ")",
-       relative(st[2].spectrum.dc, paper::kStationLongitudinalDc_g)},
+      {"Station longitudinal DC (Fig. 4c)", stated_g(paper::kStationLongitudinalDc_g) + " (paper's sign)",
+       g(st[2].spectrum.dc) + " (ours: positive toward the Earth; gravity gradient 3 Omega^2 d at the Station: " +
+           g(sk.station_gravity_gradient_g) + ")",
+       "magnitudes: " + relative(std::abs(st[2].spectrum.dc), std::abs(paper::kStationLongitudinalDc_g))},
       {"Station longitudinal: strongest line in the thermal band 1e-3..1e-2 Hz (Fig. 4f)",
        "about " + stated_hz(paper::kStationThermalLine_Hz),
        sk.station_long_thermal_line ? hz(sk.station_long_thermal_line->frequency_Hz) + " (" +
@@ -401,7 +403,8 @@ void build_comparison_rows(Analysis& a) {
        sk.station_long_thermal_line ? relative(sk.station_long_thermal_line->frequency_Hz, paper::kStationThermalLine_Hz)
                                     : "-"},
       {"Elevator front: fluctuation amplitude (Fig. 5a)", "order " + stated_g(paper::kElevatorFrontOrder_g),
-       "peak |a - DC| " + g(el[0].peak_fluctuation_g) + "; DC " + g(el[0].spectrum.dc) + " (drag)",
+       "peak |a - DC| " + g(el[0].peak_fluctuation_g) + "; DC " + g(el[0].spectrum.dc) +
+           " (drag; ours: positive along the velocity, the paper gives no front DC)",
        order_agreement(el[0].peak_fluctuation_g, paper::kElevatorFrontOrder_g)},
       {"Elevator side: fluctuation amplitude (Fig. 5b)", "order " + stated_g(paper::kElevatorSideOrder_g),
        "peak |a - DC| " + g(el[1].peak_fluctuation_g), order_agreement(el[1].peak_fluctuation_g, paper::kElevatorSideOrder_g)},

@@ -9,3 +9,6 @@ foreach(t station_keeping_analysis_test analyze_command_test)
   target_compile_definitions(${t} PRIVATE TECS_EXE="$<TARGET_FILE:tecs>")
   add_dependencies(${t} tecs)
 endforeach()
+
+# The paper's station-keeping claims on the shipped scenario, closed loop in process (~20 s).
+tecs_add_test(paper_amplitudes_test paper_amplitudes_test.cpp LIBS tecs::loop ${ANALYSIS_TEST_LIBS})

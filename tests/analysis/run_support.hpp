@@ -9,24 +9,11 @@
 
 #include <sys/wait.h>
 
+#include "test_output_dir.hpp"
+
 namespace tecs::testing {
 
 namespace fs = std::filesystem;
-
-inline std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-//! A new, empty folder under the build tree's test_output.
-inline fs::path fresh_test_dir(const std::string& name) {
-  const fs::path d = fs::path(TECS_BINARY_DIR) / "test_output" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 //! Runs `tecs ARGS` (the executable this build made), output to LOG; returns the exit status.
 inline int run_tecs(const std::string& args, const fs::path& log) {

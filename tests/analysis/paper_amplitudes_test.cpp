@@ -1,0 +1,153 @@
+// The paper's station-keeping claims ("Numerical Results / Station-Keeping", Figs. 4-5) as
+// checks on the shipped scenario, run closed loop in process for its 20 orbits (as `tecs run`;
+// the DDS stack reproduces it bit for bit, tests/dds) and analysed by the library of
+// `tecs analyze`. About 10 s for the full run, 10 s more for the causes.
+//
+// "Of the order of X" is read as within a factor √10 of X either way (the report's own reading,
+// analysis/src/report.cpp): the paper reads its orders off log-scale figures. Three of its
+// amplitude claims are not met by this plant and are not asserted as agreement here; their
+// numbers and what they depend on are in docs/physics.md ("The paper's environment"):
+// the Station's front fluctuation (1.25e-7 g peak against order 1e-8), the elevator's front
+// (3.2e-7 g, at the top edge of order 1e-7) and the elevator's thermal-band line (2.7e-8 g
+// against order 1e-7).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "test_output_dir.hpp"
+#include "tecs/analysis/analyze.hpp"
+#include "tecs/analysis/paper_values.hpp"
+#include "tecs/analysis/spectrum.hpp"
+#include "tecs/core/scenario_loader.hpp"
+#include "tecs/loop/closed_loop_run.hpp"
+
+namespace tecs::analysis {
+namespace {
+
+const double kOrderFactor = std::sqrt(10.0);
+
+std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3e", v);
+  return b;
+}
+
+core::Scenario shipped_station_keeping() {
+  return core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml");
+}
+
+Analysis run_and_analyze(const core::Scenario& sc, const std::string& name) {
+  const auto dir = testing::fresh_test_dir("paper_amplitudes_" + name);
+  loop::run_closed_loop_to_folder(sc, dir / "out");
+  AnalyzeOptions opt;
+  opt.run = dir / "out";
+  opt.figures = FigureSet::none;
+  return analyze(opt);
+}
+
+//! The strongest line within two bins of `f_Hz` (the interpolated line sits within a bin of
+//! its frequency; two allow for the orbital rate's own estimate).
+SpectralLine line_near(const AmplitudeSpectrum& s, double f_Hz) {
+  return strongest_line(s, f_Hz - 2.0 * s.bin_width_Hz, f_Hz + 2.0 * s.bin_width_Hz);
+}
+
+void expect_of_the_order(double ours, double paper_value, const std::string& what) {
+  EXPECT_GE(std::abs(ours), paper_value / kOrderFactor) << what << ": " << ours << " g against order " << paper_value;
+  EXPECT_LE(std::abs(ours), paper_value * kOrderFactor) << what << ": " << ours << " g against order " << paper_value;
+}
+
+TEST(PaperAmplitudes, StationKeepingAsShipped) {
+  const core::Scenario sc = shipped_station_keeping();
+  const Analysis a = run_and_analyze(sc, "shipped");
+  const auto& st = a.station_accelerations.axes;
+  const auto& el = a.elevator_accelerations.axes;
+  const double f_orbit = a.station_keeping.orbital_frequency_Hz;
+  ASSERT_GT(f_orbit, 0.0);
+  for (int axis = 0; axis < 3; ++axis) {
+    RecordProperty("station_axis" + std::to_string(axis) + "_peak_fluctuation_g", sci(st[axis].peak_fluctuation_g));
+    RecordProperty("elevator_axis" + std::to_string(axis) + "_peak_fluctuation_g", sci(el[axis].peak_fluctuation_g));
+  }
+
+  // "The amplitudes of the front and side accelerations are of the order of 1e-8 g": the side's.
+  expect_of_the_order(st[1].peak_fluctuation_g, paper::kStationFrontSideOrder_g, "Station side peak |a - DC|");
+
+  // Fig. 4d: "a main harmonic at the orbital frequency (f = 1.8e-4 Hz) and a smaller harmonic at
+  // twice the orbital frequency": the front's strongest line is the orbital one, within two bins.
+  const auto& front = st[0].spectrum;
+  const SpectralLine front_main = strongest_line(front, 0.0, front.frequency_Hz.back());
+  const SpectralLine front_1 = line_near(front, f_orbit), front_2 = line_near(front, 2.0 * f_orbit);
+  RecordProperty("station_front_orbital_line_g", sci(front_1.amplitude));
+  RecordProperty("station_front_twice_orbital_line_g", sci(front_2.amplitude));
+  EXPECT_NEAR(front_main.frequency_Hz, f_orbit, 2.0 * front.bin_width_Hz) << front_main.amplitude << " g";
+  EXPECT_LT(front_2.amplitude, front_1.amplitude);
+  // Fig. 4e: "two harmonics at the same frequencies as the previous case but with inverted
+  // amplitudes": the side's line at 2 Omega stronger than at Omega.
+  const auto& side = st[1].spectrum;
+  const SpectralLine side_1 = line_near(side, f_orbit), side_2 = line_near(side, 2.0 * f_orbit);
+  RecordProperty("station_side_orbital_line_g", sci(side_1.amplitude));
+  RecordProperty("station_side_twice_orbital_line_g", sci(side_2.amplitude));
+  EXPECT_GT(side_2.amplitude, side_1.amplitude);
+
+  // Fig. 4f: longitudinal lines "of approximately 3e-3 Hz": one significant figure, 2.5-3.5e-3 Hz.
+  ASSERT_TRUE(a.station_keeping.station_long_thermal_line.has_value());
+  const double station_thermal_Hz = a.station_keeping.station_long_thermal_line->frequency_Hz;
+  RecordProperty("station_long_thermal_line_Hz", sci(station_thermal_Hz));
+  EXPECT_NEAR(station_thermal_Hz, paper::kStationThermalLine_Hz, 0.5e-3);
+
+  // Fig. 5: the elevator's side fluctuation "of the order of 1e-8 g".
+  expect_of_the_order(el[1].peak_fluctuation_g, paper::kElevatorSideOrder_g, "elevator side peak |a - DC|");
+  // Fig. 5f: "the harmonic at the orbital frequency, with an amplitude of the order of 1e-6 g".
+  const double orbital_line_g = a.station_keeping.elevator_long_orbital_line.amplitude;
+  RecordProperty("elevator_long_orbital_line_g", sci(orbital_line_g));
+  expect_of_the_order(orbital_line_g, paper::kElevatorOrbitalLine_g, "elevator longitudinal orbital line");
+  // "The front and side components show harmonics at the orbital frequency and at twice the
+  // orbital frequency": each a local maximum of its spectrum (higher than both neighbours of
+  // its peak bin), the front's and the side's.
+  for (int axis : {0, 1}) {
+    const auto& s = el[axis].spectrum;
+    for (double f : {f_orbit, 2.0 * f_orbit}) {
+      const SpectralLine l = line_near(s, f);
+      ASSERT_GT(l.index, 0u);
+      ASSERT_LT(l.index + 1, s.amplitude.size());
+      EXPECT_GT(s.amplitude[l.index], s.amplitude[l.index - 1]) << "elevator axis " << axis << " at " << f << " Hz";
+      EXPECT_GT(s.amplitude[l.index], s.amplitude[l.index + 1]) << "elevator axis " << axis << " at " << f << " Hz";
+    }
+  }
+}
+
+// What the paper says causes them. Six orbits each (the orbital line on bin 6, 2 Omega on 12).
+// A model "causes" a line here when turning it off lowers the line by more than 10 % (measured
+// 28 % without J2 and 94 % without drag for the Station's front over six orbits); "accounts for the dc" when, off, the DC falls below
+// 1 % of its value.
+TEST(PaperAmplitudes, WhatCausesTheLines) {
+  core::Scenario sc = shipped_station_keeping();
+  sc.simulation.duration_s = 6.0 * paper::kOrbitalPeriod_s - std::fmod(6.0 * paper::kOrbitalPeriod_s, sc.simulation.output_interval_s);
+  const Analysis on = run_and_analyze(sc, "all_models");
+  core::Scenario no_j2 = sc, no_drag = sc;
+  no_j2.environment.j2 = false;
+  no_drag.environment.drag = false;
+  const Analysis without_j2 = run_and_analyze(no_j2, "no_j2");
+  const Analysis without_drag = run_and_analyze(no_drag, "no_drag");
+  const double f_orbit = on.station_keeping.orbital_frequency_Hz;
+  auto front_line = [&](const Analysis& a) { return line_near(a.station_accelerations.axes[0].spectrum, f_orbit).amplitude; };
+
+  // Fig. 4d: the front's orbital harmonic is "caused by the J2 gravity term and the drag".
+  RecordProperty("front_line_g", sci(front_line(on)));
+  RecordProperty("front_line_without_j2_g", sci(front_line(without_j2)));
+  RecordProperty("front_line_without_drag_g", sci(front_line(without_drag)));
+  EXPECT_LT(front_line(without_j2), 0.9 * front_line(on));
+  EXPECT_LT(front_line(without_drag), 0.9 * front_line(on));
+  // "The drag also accounts for the dc component of the front acceleration" (the elevator's).
+  const double front_dc = on.elevator_accelerations.axes[0].spectrum.dc;
+  EXPECT_LT(front_dc, 0.0) << "drag opposes the velocity, our front axis";
+  EXPECT_LT(std::abs(without_drag.elevator_accelerations.axes[0].spectrum.dc), 0.01 * std::abs(front_dc));
+  // Fig. 5f: the elevator's longitudinal orbital line "is caused by the J2 gravity term".
+  const double orbital = on.station_keeping.elevator_long_orbital_line.amplitude;
+  EXPECT_LT(without_j2.station_keeping.elevator_long_orbital_line.amplitude, 0.1 * orbital);
+}
+
+}  // namespace
+}  // namespace tecs::analysis
