@@ -21,3 +21,9 @@ target_link_libraries(tick_floor_bench PRIVATE tecs::exec)
 add_executable(environment_study environment_study.cpp)
 target_link_libraries(environment_study PRIVATE tecs::loop tecs::analysis tecs::core)
 target_compile_definitions(environment_study PRIVATE TECS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The bare plant stepping across ticks (dopri45, dense output) against RK4, speed and accuracy
+# side by side (docs/physics.md, Integrators). ~1 min for 3 orbits.
+add_executable(free_stepping_bench free_stepping_bench.cpp)
+target_link_libraries(free_stepping_bench PRIVATE tecs::plant tecs::core)
+target_compile_definitions(free_stepping_bench PRIVATE TECS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,10 @@
 // `tecs sim`: integrates the plant of a scenario with no controller (actuators hold still)
-// and writes its output folder.
+// and writes its output folder. With dopri45 the integrator steps across the control ticks
+// (nothing waits for them): outputs by dense output, terminator crossings located inside the
+// steps, the density evaluated at every stage (Plant::run_free_to); --every-tick stops at
+// every tick instead, as under control.
+#include <algorithm>
+#include <iostream>
 #include <memory>
 #include <string>
 
@@ -15,12 +20,26 @@ struct SimOptions {
   std::string scenario;
   std::string out;
   bool quiet = false;
+  bool every_tick = false;
 };
 
+bool steps_across_ticks(const core::Scenario& sc, const SimOptions& opt) {
+  return !opt.every_tick && sc.simulation.integrator.method == core::IntegratorSettings::Method::dopri45;
+}
+
 int run_sim(const SimOptions& opt) {
-  const core::Scenario scenario = core::load_scenario(opt.scenario);
+  core::Scenario scenario = core::load_scenario(opt.scenario);
+  if (!steps_across_ticks(scenario, opt)) {
+    plant::Plant plant(scenario);
+    return drive_run({"sim", opt.out, opt.quiet}, scenario, plant, [&] { plant.step(); });
+  }
+  scenario.environment.density_update = core::Environment::DensityUpdate::evaluation;
+  std::cout << "tecs sim: dopri45 steps across the control ticks (outputs by dense output, the density at every "
+               "stage; --every-tick to stop at each tick)\n";
   plant::Plant plant(scenario);
-  return drive_run({"sim", opt.out, opt.quiet}, scenario, plant, [&] { plant.step(); });
+  const std::int64_t per_output = plant.timing().ticks_per_output, ticks = plant.timing().ticks;
+  return drive_run({"sim", opt.out, opt.quiet}, scenario, plant,
+                   [&] { plant.run_free_to(std::min(ticks, (plant.tick() / per_output + 1) * per_output)); });
 }
 }  // namespace
 
@@ -32,6 +51,8 @@ CommandRunner add_sim_command(CLI::App& app) {
   cmd->add_option("scenario", opt->scenario, "Scenario YAML file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", opt->out, "Output folder (created)")->required();
   cmd->add_flag("--quiet", opt->quiet, "No progress line");
+  cmd->add_flag("--every-tick", opt->every_tick, "dopri45: stop at every control tick (as under control) instead of "
+                                                 "stepping across them");
   return [opt] { return run_sim(*opt); };
 }
 

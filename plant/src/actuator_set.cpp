@@ -98,4 +98,13 @@ void ActuatorSet::end_tick() {
   }
 }
 
+bool ActuatorSet::at_rest_under(const ActuatorCommands& commands) const {
+  for (std::size_t j = 0; j < reels_.size(); ++j) {
+    if (reels_[j] && reels_[j]->rate_m_per_s() != 0.0) return false;
+    if (j < commands.reel_rate_m_per_s.size() && commands.reel_rate_m_per_s[j] != 0.0) return false;
+  }
+  if (crawler_ && crawler_->rate_m_per_s() != 0.0) return false;
+  return commands.crawler_rate_m_per_s == 0.0;
+}
+
 }  // namespace tecs::plant

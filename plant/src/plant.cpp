@@ -95,11 +95,25 @@ void Plant::set_state(const Eigen::VectorXd& state) {
   if (state.size() != state_.size()) throw std::invalid_argument("Plant::set_state: wrong state size");
   state_ = state;
   integrator_->reset();
+  free_running_ = false;
   hold_environment();
   terminator_.start(time_s(), environment_->shadow_margins(center_of_mass_m(state_), time_s()));  // a new history
 }
 
+void Plant::check_finite(const Eigen::VectorXd& x) const {
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i])) {
+      throw std::runtime_error("tick " + std::to_string(tick_) + ": the plant state is no longer finite (element " +
+                               std::to_string(i) + "); the integrator step is too large for these dynamics");
+    }
+  }
+}
+
 void Plant::step() {
+  if (free_running_) {  // back to tick by tick, from the state the free run left at this tick
+    free_running_ = false;
+    integrator_->reset();
+  }
   const double t0 = time_s();
   const double t1 = static_cast<double>((tick_ + 1) * timing_.control_period_ns) /
                     static_cast<double>(core::kNanosecondsPerSecond);
@@ -107,14 +121,60 @@ void Plant::step() {
   integrator_->advance(*model_, t0, t1, state_);
   actuators_->end_tick();
   ++tick_;
-  for (Eigen::Index i = 0; i < state_.size(); ++i) {
-    if (!std::isfinite(state_[i])) {
-      throw std::runtime_error("tick " + std::to_string(tick_) + ": the plant state is no longer finite (element " +
-                               std::to_string(i) + "); the integrator step is too large for these dynamics");
-    }
-  }
+  check_finite(state_);
   hold_environment();  // the start of the next tick, and what measure() reads
   watch_terminator(t1);
+}
+
+FreeStepper& Plant::start_free_run() {
+  FreeStepper* stepper = integrator_->free_stepper();
+  if (!stepper) {
+    throw std::logic_error("the " + integrator_->name() + " integrator steps only tick by tick; stepping across ticks "
+                           "needs simulation.integrator.method: dopri45");
+  }
+  if (scenario_.environment.density_update == core::Environment::DensityUpdate::tick &&
+      (scenario_.environment.drag || scenario_.environment.tether_drag)) {
+    throw std::logic_error("stepping across ticks needs environment.density_update: evaluation (the density is held "
+                           "for one tick under `tick`)");
+  }
+  if (!actuators_->at_rest_under(commands_)) {
+    throw std::logic_error("tick " + std::to_string(tick_) + ": the actuators move, so the plant cannot step across ticks");
+  }
+  stepper->start_free(*model_, time_s(), state_);
+  free_running_ = true;
+  watched_to_s_ = time_s();
+  free_sample_.resize(state_.size());
+  return *stepper;
+}
+
+void Plant::watch_terminator_free(const FreeStepper& stepper, double t_s) {
+  stepper.interpolate(t_s, free_sample_);
+  const Eigen::Vector3d cm = center_of_mass_m(free_sample_);
+  if (cm.dot(environment_->sun(t_s).direction) >= 0.0) {
+    terminator_.advance_sunward(t_s);
+  } else {
+    Eigen::VectorXd x(state_.size());
+    auto margins_at = [&](double t) {
+      stepper.interpolate(t, x);
+      return environment_->shadow_margins(center_of_mass_m(x), t);
+    };
+    terminator_.advance(t_s, environment_->shadow_margins(cm, t_s), margins_at);
+  }
+  watched_to_s_ = t_s;
+}
+
+void Plant::run_free_to(std::int64_t tick) {
+  if (tick <= tick_) return;
+  FreeStepper& stepper = free_running_ ? *integrator_->free_stepper() : start_free_run();
+  const double t_end = static_cast<double>(tick * timing_.control_period_ns) / static_cast<double>(core::kNanosecondsPerSecond);
+  while (stepper.step_end_s() < t_end) {
+    if (watched_to_s_ < stepper.step_end_s()) watch_terminator_free(stepper, stepper.step_end_s());
+    stepper.free_step(*model_, kMaxFreeStep_s);
+    check_finite(stepper.free_state());
+  }
+  watch_terminator_free(stepper, t_end);
+  stepper.interpolate(t_end, state_);
+  tick_ = tick;
 }
 
 Measurements Plant::measure() const {

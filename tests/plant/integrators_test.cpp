@@ -56,6 +56,55 @@ TEST(Integrators, DormandPrinceMeetsItsTolerance) {
   EXPECT_LT(dp.stats().accepted_steps, 1000);
 }
 
+// The free stepper's dense output is Dormand and Prince's 4th-order continuous extension: its
+// local error inside a step is O(h^5), so halving h divides the error inside it by 2^5 = 32.
+// Measured on y' = y^2, y(0) = 1 (exact 1/(1 - t)): one step of h = 0.1 and 0.05 (tolerances
+// loose, so the step is the one asked for), read at 0.3 h; the order log2(e(h)/e(h/2)) within
+// 0.5 of 5 (the next term at h = 0.1 is ~10 %). On a linear system the leading term vanishes
+// and it reads 6. At the step's ends it gives the step's own states.
+class Riccati final : public OdeSystem {
+ public:
+  void derivative(double, const Eigen::VectorXd& y, Eigen::VectorXd& dy) const override { dy[0] = y[0] * y[0]; }
+};
+
+double inside_step_error(double h) {
+  Riccati riccati;
+  DormandPrince45 dp(10.0, 1.0, 1.0, 1);
+  Eigen::VectorXd y(1);
+  y << 1.0;
+  FreeStepper& stepper = *dp.free_stepper();
+  stepper.start_free(riccati, 0.0, y);
+  stepper.free_step(riccati, h);
+  EXPECT_DOUBLE_EQ(stepper.step_end_s(), h);
+  Eigen::VectorXd inside(1);
+  stepper.interpolate(0.3 * h, inside);
+  return std::abs(inside[0] - 1.0 / (1.0 - 0.3 * h));
+}
+
+TEST(Integrators, DormandPrinceDenseOutputIsFifthOrderLocally) {
+  const double order = std::log2(inside_step_error(0.1) / inside_step_error(0.05));
+  EXPECT_NEAR(order, 5.0, 0.5);
+}
+
+TEST(Integrators, DormandPrinceDenseOutputMeetsTheStepsAtTheirEnds) {
+  Oscillator osc(2.0);
+  DormandPrince45 dp(0.3, 1e-8, 1e-8, 2);
+  Eigen::VectorXd x(2), at(2);
+  x << 1.0, 0.0;
+  FreeStepper& stepper = *dp.free_stepper();
+  stepper.start_free(osc, 0.0, x);
+  for (int i = 0; i < 20; ++i) {
+    stepper.free_step(osc, 1.0);
+    stepper.interpolate(stepper.step_start_s(), at);
+    EXPECT_NEAR((at - x).norm(), 0.0, 1e-15) << "step " << i;
+    stepper.interpolate(stepper.step_end_s(), at);
+    EXPECT_EQ((at - stepper.free_state()).norm(), 0.0);
+    x = stepper.free_state();
+  }
+  EXPECT_NEAR(x[0], std::cos(2.0 * stepper.step_end_s()), 1e-6);
+  EXPECT_THROW(stepper.interpolate(stepper.step_end_s() + 1.0, at), std::logic_error);
+}
+
 // RK4's order measured on the plant itself: the paper's four-mass chain with the elevator
 // 100 m above the Station (longitudinal mode w = 0.35 rad/s, w h = 0.14 at h = 0.4 s), kicked
 // so that longitudinal and lateral modes ring, over 200 s. Error of the elevator's position at

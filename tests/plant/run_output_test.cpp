@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "test_systems.hpp"
 #include "tecs/core/orbit_geometry.hpp"
@@ -135,6 +136,57 @@ TEST(TecsSim, RunsAShortScenarioAndRefusesABadOne) {
   EXPECT_NE(log.find("bad.yaml:" + std::to_string(line) + ":"), std::string::npos) << log;
   EXPECT_NE(log.find("bodies[1].mass_kg"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(dir / "bad_out")) << "nothing may run on a refused scenario";
+}
+
+
+//! One column of a timeseries.csv, by its header name.
+std::vector<double> csv_column(const fs::path& csv, const std::string& name) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string cell; std::getline(hs, cell, ',');) header.push_back(cell);
+  const auto at = std::find(header.begin(), header.end(), name);
+  if (at == header.end()) throw std::runtime_error(csv.string() + " has no column " + name);
+  const auto index = static_cast<std::size_t>(at - header.begin());
+  std::vector<double> values;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::string cell;
+    for (std::size_t i = 0; i <= index; ++i) std::getline(ls, cell, ',');
+    values.push_back(std::stod(cell));
+  }
+  return values;
+}
+
+// `tecs sim` with dopri45 steps across the ticks (says so) and writes the rows `--every-tick`
+// writes, the elevator's longitudinal reading the same to 1e-8 m/s^2 (~1e-9 g; the plant's
+// own test, free_stepping_test, measures 2e-10 g over an orbit).
+TEST(TecsSim, Dopri45StepsAcrossTicks) {
+  const fs::path dir = fresh_dir("tecs_sim_free");
+  fs::create_directories(dir);
+  std::string yaml = read_file(fs::path(TECS_SOURCE_DIR) / "scenarios/station_keeping.yaml");
+  auto set = [&](const std::string& key, const std::string& value) {
+    const auto at = yaml.find(key);
+    ASSERT_NE(at, std::string::npos) << key;
+    yaml.replace(at, yaml.find('\n', at) - at, key + " " + value);
+  };
+  set("duration_s:", "600");
+  set("method:", "dopri45\n    relative_tolerance: 1e-14\n    absolute_tolerance_m: 1e-9");
+  std::ofstream(dir / "dopri45.yaml") << yaml;
+  const std::string tecs = std::string(TECS_BINARY_DIR) + "/bin/tecs sim " + (dir / "dopri45.yaml").string();
+  ASSERT_EQ(run(tecs + " --out " + (dir / "free").string() + " > " + (dir / "free.txt").string() + " 2>&1"), 0)
+      << read_file(dir / "free.txt");
+  ASSERT_EQ(run(tecs + " --every-tick --out " + (dir / "tick").string() + " > " + (dir / "tick.txt").string() + " 2>&1"), 0)
+      << read_file(dir / "tick.txt");
+  EXPECT_NE(read_file(dir / "free.txt").find("steps across the control ticks"), std::string::npos);
+  EXPECT_EQ(read_file(dir / "tick.txt").find("steps across the control ticks"), std::string::npos);
+  const auto free = csv_column(dir / "free/timeseries.csv", "elevator.sf_long[m/s^2]");
+  const auto tick = csv_column(dir / "tick/timeseries.csv", "elevator.sf_long[m/s^2]");
+  ASSERT_EQ(free.size(), tick.size());
+  ASSERT_EQ(free.size(), 61u);
+  for (std::size_t i = 0; i < free.size(); ++i) EXPECT_NEAR(free[i], tick[i], 1e-8) << "row " << i;
 }
 
 }  // namespace

@@ -50,6 +50,9 @@ class ActuatorSet final : public NaturalLengthSource {
   //! Natural length travelled by the crawler up the tether since the start [m].
   double crawler_travel_m() const { return crawler_travel_m_; }
   ActuatorCommands zero_commands() const;
+  //! Every actuator still (rate zero) and `commands` keeping them so: the natural lengths stay
+  //! constant for as long as these commands hold.
+  bool at_rest_under(const ActuatorCommands& commands) const;
 
  private:
   std::vector<double> deployed_m_;                 //!< l_0 at the start of the tick [m]

@@ -1,6 +1,7 @@
 #pragma once
 // A first-order ODE system dx/dt = f(t, x), and the interface of the integrators that advance
-// it (fixed-step RK4, adaptive Dormand–Prince 5(4), Adams–Bashforth–Moulton 4 PECE).
+// it (fixed-step RK4, adaptive Dormand–Prince 5(4), Adams–Bashforth–Moulton 4 PECE), and
+// the free-running stepper an adaptive method offers across control ticks.
 
 #include <cstdint>
 #include <memory>
@@ -26,6 +27,26 @@ struct IntegratorStats {
   double smallest_step_s = 0.0;  //!< adaptive only: the smallest accepted step so far [s]
 };
 
+//! An integrator that can also run free of the control ticks: steps of its own size, and the
+//! state anywhere inside its last accepted step by dense (interpolated) output. For a plant
+//! that nothing commands between its outputs (`tecs sim`).
+class FreeStepper {
+ public:
+  virtual ~FreeStepper() = default;
+  //! Starts from x at t_s; any step in hand is forgotten.
+  virtual void start_free(const OdeSystem& system, double t_s, const Eigen::VectorXd& x) = 0;
+  //! One accepted step of at most max_step_s [s] (rejected tries are retried inside).
+  virtual void free_step(const OdeSystem& system, double max_step_s) = 0;
+  //! The last accepted step spans [step_start_s(), step_end_s()]; before any step both are
+  //! the start time.
+  virtual double step_start_s() const = 0;
+  virtual double step_end_s() const = 0;
+  //! The state at step_end_s().
+  virtual const Eigen::VectorXd& free_state() const = 0;
+  //! The state at t_s inside the last accepted step, by the method's dense output.
+  virtual void interpolate(double t_s, Eigen::VectorXd& x) const = 0;
+};
+
 class Integrator {
  public:
   virtual ~Integrator() = default;
@@ -34,6 +55,8 @@ class Integrator {
   //! Forgets any history (multistep methods restart after a discontinuity).
   virtual void reset() {}
   virtual std::string name() const = 0;
+  //! Its free-running stepper, or null for a method that only steps tick by tick.
+  virtual FreeStepper* free_stepper() { return nullptr; }
   const IntegratorStats& stats() const { return stats_; }
 
  protected:

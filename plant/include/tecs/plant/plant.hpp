@@ -33,6 +33,17 @@ class Plant {
   void apply(const ActuatorCommands& commands) { commands_ = commands; }
   //! Advances one control tick.
   void step();
+  //! Advances to the start of tick `tick` without stopping at the ticks between (`tecs sim`,
+  //! where nothing commands the plant): the integrator's free stepper takes steps of its own
+  //! size, at most kMaxFreeStep_s, the state at `tick` comes from its dense output, and the
+  //! terminator crossings are located inside the steps. Needs a method with a free stepper
+  //! (dopri45), the actuators at rest under the held command and the density evaluated at every
+  //! stage (environment.density_update: evaluation, as a held density is held for a tick);
+  //! throws std::logic_error naming what is missing. step() may follow: it restarts per tick.
+  void run_free_to(std::int64_t tick);
+  //! Longest free step [s]: the terminator watch needs samples within 21 deg of orbit (327 s
+  //! at 450 km) behind the terminator plane (terminator_events.hpp); 60 s keeps 5x from it.
+  static constexpr double kMaxFreeStep_s = 60.0;
 
   std::int64_t tick() const { return tick_; }
   std::int64_t time_ns() const { return tick_ * timing_.control_period_ns; }
@@ -60,6 +71,11 @@ class Plant {
   //! environment.density_update `tick`: the drag's densities at the current state, held over
   //! the tick that starts here (ChainModel::hold_environment).
   void hold_environment();
+  //! run_free_to's checks, and its start from the current state.
+  FreeStepper& start_free_run();
+  //! The terminator watch from watched_to_s_ to t_s, inside the free stepper's last step.
+  void watch_terminator_free(const FreeStepper& stepper, double t_s);
+  void check_finite(const Eigen::VectorXd& x) const;
 
   core::Scenario scenario_;
   Timing timing_;
@@ -72,6 +88,9 @@ class Plant {
   ActuatorCommands commands_;
   std::int64_t tick_ = 0;
   TerminatorWatch terminator_;
+  bool free_running_ = false;  //!< the free stepper holds the state (ahead of state_)
+  double watched_to_s_ = 0.0;  //!< the terminator watch's last sample while free running [s]
+  Eigen::VectorXd free_sample_;  //!< a state interpolated for the watch
 };
 
 //! Builds the chain model of a scenario: bodies, segments with EA, the J2 switch, and the
