@@ -6,6 +6,7 @@ add_library(tecs_core
   src/yaml_reader.cpp
   src/orbit_geometry.cpp
   src/chain_geometry.cpp
+  src/bead_chain.cpp
   src/radial_equilibrium.cpp
   src/signals.cpp
   src/timing.cpp

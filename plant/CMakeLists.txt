@@ -1,6 +1,7 @@
 # tecs::plant — the plant simulator: Eq. (1) chain dynamics, gravity, actuators, integrators,
 # derived outputs. No DDS.
 add_library(tecs_plant
+  src/bead_links.cpp
   src/gravity.cpp
   src/tether_tension.cpp
   src/rate_actuator.cpp

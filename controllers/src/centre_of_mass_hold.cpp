@@ -16,6 +16,10 @@ double station_height_above_centre_of_mass(const core::SensorFrame& f, const Cha
     first_moment += chain.masses_kg[i] * f.bodies[i].position_m;
     mass_kg += chain.masses_kg[i];
   }
+  for (std::size_t j = 0; j < chain.tether_masses_kg.size(); ++j) {  // a tether with mass, straight between its bodies
+    first_moment += chain.tether_masses_kg[j] * 0.5 * (f.bodies[j].position_m + f.bodies[j + 1].position_m);
+    mass_kg += chain.tether_masses_kg[j];
+  }
   const Eigen::Vector3d up = (f.bodies.back().position_m - f.bodies.front().position_m).normalized();
   const Eigen::Vector3d cm_from_station = first_moment / mass_kg;
   // Positions are relative to the Station: the Station is at -cm_from_station from the CM.

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "tecs/controllers/control_error.hpp"
+#include "tecs/core/bead_chain.hpp"
 #include "tecs/core/radial_equilibrium.hpp"
 
 namespace tecs::controllers {
@@ -25,6 +26,7 @@ ChainParameters chain_parameters(const core::Scenario& sc) {
   for (const auto& s : sc.segments) {
     c.axial_stiffness_N.push_back(core::axial_stiffness(s.material));
     c.has_reel.push_back(s.reel.has_value());
+    c.tether_masses_kg.push_back(s.beads > 0 ? core::tether_mass_kg(s) : 0.0);
   }
   c.crawler_body = sc.crawler_index();
   c.reference_body = core::reference_body_index(sc);

@@ -1,9 +1,11 @@
 #include "tecs/core/radial_equilibrium.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "tecs/core/bead_chain.hpp"
 #include "tecs/core/constants.hpp"
 #include "tecs/core/signals.hpp"
 
@@ -20,7 +22,7 @@ double thermal_factor(const Segment& seg, double temperature_K) {
 }
 }  // namespace
 
-RadialEquilibrium solve_radial_equilibrium(const Scenario& sc) {
+RadialEquilibrium solve_chain_equilibrium(const Scenario& sc, std::size_t lowest_links) {
   const std::size_t n = sc.bodies.size();
   const std::size_t s = sc.segments.size();
   if (n < 1 || s + 1 != n) throw std::invalid_argument("solve_radial_equilibrium: N bodies need N-1 segments");
@@ -48,13 +50,21 @@ RadialEquilibrium solve_radial_equilibrium(const Scenario& sc) {
   double total_mass_kg = 0.0;
   for (const auto& b : sc.bodies) total_mass_kg += b.mass_kg;
 
-  // Centre of mass at the Station: the lowest segment's length is the unknown. Lengthening it
-  // by dL moves body 0 down by dL against the rest, the CM by dL m_0/M, so the Station's height
-  // above the CM changes by dL m_0/M (by -dL (1 - m_0/M) when the Station is body 0 itself).
+  // Centre of mass at the Station: the lowest tether's length is the unknown, shared equally
+  // by its k links. Lengthening it by dL raises body i against body 0 by dL min(i, k)/k, so the
+  // Station's (body s) height above the CM changes by
+  //   dL [min(s, k)/k - sum_i m_i min(i, k) / (k M)]
+  // (k = 1, s >= 1: dL m_0/M; the Station as body 0 itself: -dL (1 - m_0/M)).
   const bool place_cm = sc.initial.centre_of_mass_at_station && s > 0;
   const std::size_t station = reference_body_index(sc);
+  const std::size_t k = std::min(std::max<std::size_t>(lowest_links, 1), s);
+  auto raised = [k](std::size_t i) { return static_cast<double>(std::min(i, k)) / static_cast<double>(k); };
   const double share_0 = sc.bodies.front().mass_kg / total_mass_kg;
-  const double station_height_per_length = station == 0 ? -(1.0 - share_0) : share_0;
+  double station_height_per_length = station == 0 ? -(1.0 - share_0) : share_0;
+  if (k > 1) {
+    station_height_per_length = raised(station);
+    for (std::size_t i = 0; i < n; ++i) station_height_per_length -= sc.bodies[i].mass_kg * raised(i) / total_mass_kg;
+  }
 
   std::vector<double> rho(n);
   constexpr int kMaxIterations = 100;
@@ -86,15 +96,17 @@ RadialEquilibrium solve_radial_equilibrium(const Scenario& sc) {
     }
     double change_m = 0.0;
     if (place_cm) {
-      const double length_change_m = -eq.offsets_m[station] / station_height_per_length;
+      const double link_change_m = -eq.offsets_m[station] / station_height_per_length / static_cast<double>(k);
       change_m = std::abs(eq.offsets_m[station]);
-      if (sc.segments.front().natural_length_m) natural_m[0] += length_change_m;
-      else eq.stretched_length_m[0] += length_change_m;
-      if (!(natural_m[0] > 0.0) && sc.segments.front().natural_length_m) {
-        throw std::invalid_argument("segment " + sc.segments.front().name +
-                                    ": no positive length puts the centre of mass at the Station");
+      for (std::size_t j = 0; j < k; ++j) {
+        if (sc.segments[j].natural_length_m) natural_m[j] += link_change_m;
+        else eq.stretched_length_m[j] += link_change_m;
+        if (!(natural_m[j] > 0.0) && sc.segments[j].natural_length_m) {
+          throw std::invalid_argument("segment " + sc.segments[j].name +
+                                      ": no positive length puts the centre of mass at the Station");
+        }
+        if (!stretch && sc.segments[j].natural_length_m) eq.stretched_length_m[j] = natural_m[j];
       }
-      if (!stretch && sc.segments.front().natural_length_m) eq.stretched_length_m[0] = natural_m[0];
     }
     for (std::size_t j = 0; j < s; ++j) {
       const auto& seg = sc.segments[j];
@@ -116,12 +128,40 @@ RadialEquilibrium solve_radial_equilibrium(const Scenario& sc) {
   for (std::size_t j = 0; j < s; ++j) {
     const auto& seg = sc.segments[j];
     if (seg.natural_length_m) {
-      eq.deployed_length_m[j] = (j == 0 && place_cm) ? natural_m[0] / thermal_factor(seg, temperature_K) : *seg.natural_length_m;
+      eq.deployed_length_m[j] = (j < k && place_cm) ? natural_m[j] / thermal_factor(seg, temperature_K) : *seg.natural_length_m;
       if (!stretch) eq.tension_N[j] = 0.0;
     } else {
       const double natural_now_m = eq.stretched_length_m[j] / (1.0 + eq.tension_N[j] / axial_stiffness(seg.material));
       eq.deployed_length_m[j] = natural_now_m / thermal_factor(seg, temperature_K);
     }
+  }
+  return eq;
+}
+
+RadialEquilibrium solve_bead_chain_equilibrium(const BeadChain& beads) {
+  return solve_chain_equilibrium(beads.chain, beads.link_count.empty() ? 1 : beads.link_count.front());
+}
+
+RadialEquilibrium solve_radial_equilibrium(const Scenario& sc) {
+  const BeadChain beads = expand_beads(sc);
+  if (!beads.has_beads) return solve_chain_equilibrium(sc, 1);
+  return collapse_beads(beads, solve_bead_chain_equilibrium(beads));
+}
+
+RadialEquilibrium collapse_beads(const BeadChain& beads, const RadialEquilibrium& nodes) {
+  RadialEquilibrium eq;
+  eq.rate_rad_per_s = nodes.rate_rad_per_s;
+  eq.iterations = nodes.iterations;
+  for (std::size_t node : beads.body_node) eq.offsets_m.push_back(nodes.offsets_m[node]);
+  for (std::size_t j = 0; j < beads.first_link.size(); ++j) {
+    double stretched = 0.0, deployed = 0.0;
+    for (std::size_t l = beads.first_link[j]; l < beads.first_link[j] + beads.link_count[j]; ++l) {
+      stretched += nodes.stretched_length_m[l];
+      deployed += nodes.deployed_length_m[l];
+    }
+    eq.stretched_length_m.push_back(stretched);
+    eq.deployed_length_m.push_back(deployed);
+    eq.tension_N.push_back(nodes.tension_N[beads.sensed_link[j]]);
   }
   return eq;
 }

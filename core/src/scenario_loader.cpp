@@ -176,6 +176,7 @@ Segment read_segment(const YamlNode& node, std::size_t j, const std::vector<Body
   }
   s.kelvin_voigt_time_s = m.number_or("kelvin_voigt_time_s", s.kelvin_voigt_time_s, Bounds::non_negative(), "s");
   if (const std::optional<YamlNode> r = m.find("reel")) s.reel = read_reel(*r, bodies, j);
+  s.beads = static_cast<std::size_t>(m.integer_or("beads", 0, Bounds::closed(0.0, static_cast<double>(kMaxBeadsPerSegment)), ""));
   m.finish();
   return s;
 }

@@ -9,10 +9,13 @@
 
 namespace tecs::plant {
 
-InitialState make_initial_state(const core::Scenario& sc) {
+InitialState make_initial_state(const core::Scenario& scenario) { return make_initial_state(core::expand_beads(scenario)); }
+
+InitialState make_initial_state(const core::BeadChain& beads) {
+  const core::Scenario& sc = beads.chain;
   InitialState init;
-  init.equilibrium = core::solve_radial_equilibrium(sc);
-  const auto& eq = init.equilibrium;
+  const RadialEquilibrium eq = beads.has_beads ? core::solve_bead_chain_equilibrium(beads) : core::solve_radial_equilibrium(sc);
+  init.equilibrium = beads.has_beads ? core::collapse_beads(beads, eq) : eq;
   const double radius_m = core::kEarthEquatorialRadius_m + sc.orbit.altitude_m;
   const core::InertialState cm = core::circular_orbit_state(radius_m, sc.orbit.inclination_rad, sc.orbit.raan_rad,
                                                             sc.orbit.argument_of_latitude_rad, eq.rate_rad_per_s);

@@ -52,16 +52,22 @@ std::unique_ptr<ChainModel> make_chain_model(const core::Scenario& sc, std::shar
 
 Plant::Plant(const core::Scenario& scenario)
     : scenario_(scenario),
+      beads_((check_bead_step(scenario), core::expand_beads(scenario))),
       timing_(core::control_timing(scenario.simulation)),
-      initial_(make_initial_state(scenario)),
+      initial_(make_initial_state(beads_)),
       environment_(std::make_shared<const EnvironmentModel>(scenario)),
-      model_(make_chain_model(scenario, environment_)),
+      model_(make_chain_model(beads_.chain, environment_)),
       actuators_(std::make_unique<ActuatorSet>(scenario, initial_.equilibrium.deployed_length_m)),
       integrator_(make_integrator(scenario.simulation.integrator, model_->state_size())),
       state_(initial_.state),
       commands_(actuators_->zero_commands()),
       terminator_(scenario.environment.shadow_model) {
-  model_->set_natural_length_source(actuators_.get());
+  if (beads_.has_beads) {
+    link_lengths_ = std::make_unique<LinkLengths>(*actuators_, beads_);
+    model_->set_natural_length_source(link_lengths_.get());
+  } else {
+    model_->set_natural_length_source(actuators_.get());
+  }
   hold_environment();
   watch_terminator(0.0);
 }
@@ -179,6 +185,7 @@ void Plant::run_free_to(std::int64_t tick) {
 
 Measurements Plant::measure() const {
   Measurements m = measure_chain(*model_, *actuators_, state_, time_s());
+  if (beads_.has_beads) m = collapse_beads(beads_, m);
   m.tick = tick_;
   m.time_ns = time_ns();
   m.illumination_fraction = environment_->illumination(m.center_of_mass.position_m, time_s()).fraction;

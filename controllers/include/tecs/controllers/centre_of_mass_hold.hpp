@@ -57,7 +57,8 @@ namespace tecs::controllers {
 inline constexpr double kMaxDampingRatioLoss = 0.01;
 
 //! The Station's height above the system's centre of mass along the chain, from navigation
-//! [m]. Real-time safe.
+//! [m]: the bodies, and each tether with mass (ChainParameters::tether_masses_kg) at the
+//! midpoint of its bodies. Real-time safe.
 double station_height_above_centre_of_mass(const core::SensorFrame& frame, const ChainParameters& chain);
 
 //! c_j: how far the Station rises above the CM per metre of natural length paid out on

@@ -23,6 +23,7 @@
 // CM by dL m_0/M. The paper: "the length of the lower tether is controlled in order to maintain
 // the system CM at the SML". Without it the stretch leaves the CM ~0.1 m off the Station.
 
+#include <cstddef>
 #include <vector>
 
 #include "tecs/core/scenario.hpp"
@@ -38,7 +39,19 @@ struct RadialEquilibrium {
   int iterations = 0;
 };
 
+//! The scenario's equilibrium, per scenario body and segment; with beads (bead_chain.hpp) it
+//! is solved on the expanded chain (tether mass included) and collapsed: a segment's lengths
+//! are its links' sums, its tension the one its sensor reads.
 RadialEquilibrium solve_radial_equilibrium(const Scenario& scenario);
+
+struct BeadChain;
+//! The same per node and link of the expanded chain, the lowest tether's links sharing the
+//! length that places the CM at the Station.
+RadialEquilibrium solve_bead_chain_equilibrium(const BeadChain& beads);
+//! Per node and link -> per scenario body and segment.
+RadialEquilibrium collapse_beads(const BeadChain& beads, const RadialEquilibrium& nodes);
+//! Any chain of point masses, its first `lowest_links` segments sharing the CM-placing length.
+RadialEquilibrium solve_chain_equilibrium(const Scenario& chain, std::size_t lowest_links);
 
 //! Axial stiffness EA [N] of a segment's material.
 double axial_stiffness(const TetherMaterial& material);

@@ -51,6 +51,10 @@ struct Reel {
 };
 
 //! One tether segment between bodies `lower` and `lower + 1` of the chain.
+//! Most beads a segment may have: each adds a node (3 positions, 3 velocities, a link's
+//! temperature) and stiffens the chain, so the step must shrink with the link length.
+inline constexpr std::size_t kMaxBeadsPerSegment = 200;
+
 struct Segment {
   std::string name;
   std::size_t lower = 0;                         //!< index of the body nearer the Earth
@@ -62,6 +66,9 @@ struct Segment {
   std::optional<double> stretched_length_m;      //!< [m]
   double kelvin_voigt_time_s = 0.0;              //!< internal damping: T = EA (eps + tau * d eps/dt) [s]
   std::optional<Reel> reel;
+  //! Lumped beads inside the segment (core/bead_chain.hpp): 0 = the paper's massless segment;
+  //! N > 0 = its mass (linear density x natural length) in N beads joined by N + 1 equal links.
+  std::size_t beads = 0;
 };
 
 struct Orbit {

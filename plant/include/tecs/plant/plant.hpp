@@ -13,6 +13,7 @@
 #include "tecs/core/scenario.hpp"
 #include "tecs/core/timing.hpp"
 #include "tecs/plant/actuator_set.hpp"
+#include "tecs/plant/bead_links.hpp"
 #include "tecs/plant/chain_model.hpp"
 #include "tecs/plant/environment_model.hpp"
 #include "tecs/plant/initial_state.hpp"
@@ -49,10 +50,13 @@ class Plant {
   std::int64_t time_ns() const { return tick_ * timing_.control_period_ns; }
   double time_s() const;
   const Timing& timing() const { return timing_; }
+  //! Per scenario body and segment (with beads, collapsed: bead_links.hpp).
   Measurements measure() const;
 
   const core::Scenario& scenario() const { return scenario_; }
+  //! The chain integrated: with beads, per node (bodies and beads) and link.
   const ChainModel& model() const { return *model_; }
+  const core::BeadChain& beads() const { return beads_; }
   ChainModel& model() { return *model_; }
   const ActuatorSet& actuators() const { return *actuators_; }
   const Integrator& integrator() const { return *integrator_; }
@@ -78,11 +82,13 @@ class Plant {
   void check_finite(const Eigen::VectorXd& x) const;
 
   core::Scenario scenario_;
+  core::BeadChain beads_;  //!< the chain the model integrates (the scenario itself without beads)
   Timing timing_;
   InitialState initial_;
   std::shared_ptr<const EnvironmentModel> environment_;
   std::unique_ptr<ChainModel> model_;
   std::unique_ptr<ActuatorSet> actuators_;
+  std::unique_ptr<LinkLengths> link_lengths_;  //!< with beads: the actuators' lengths per link
   std::unique_ptr<Integrator> integrator_;
   Eigen::VectorXd state_;
   ActuatorCommands commands_;
