@@ -640,6 +640,18 @@ TEST(ScenarioLoader, CentreOfMassKeys) {
                  "needs a reel on the lowest segment (lower_tether)");
 }
 
+// segments[].beads: 0 (massless) unless given, an integer 0..kMaxBeadsPerSegment.
+TEST(ScenarioLoader, BeadsKey) {
+  const Scenario plain = parse_scenario(kBase, "test.yaml");
+  for (const auto& seg : plain.segments) EXPECT_EQ(seg.beads, 0u);
+  const std::string ten = with(kBase, "    natural_length_m: 1000\n", "    natural_length_m: 1000\n    beads: 10\n");
+  EXPECT_EQ(parse_scenario(ten, "test.yaml").segments[1].beads, 10u);
+  const std::string half = with(kBase, "    natural_length_m: 1000\n", "    natural_length_m: 1000\n    beads: 2.5\n");
+  expect_refused(half, line_of(half, "beads"), "segments[1].beads", "must be a whole number in [0, 200], got 2.5");
+  const std::string many = with(kBase, "    natural_length_m: 1000\n", "    natural_length_m: 1000\n    beads: 201\n");
+  expect_refused(many, line_of(many, "beads"), "segments[1].beads", "200");
+}
+
 // ---- the shipped scenarios: the paper's two runs --------------------------------------------
 
 void expect_paper_system(const Scenario& s) {
