@@ -27,3 +27,8 @@ target_compile_definitions(environment_study PRIVATE TECS_SOURCE_DIR="${PROJECT_
 add_executable(free_stepping_bench free_stepping_bench.cpp)
 target_link_libraries(free_stepping_bench PRIVATE tecs::plant tecs::core)
 target_compile_definitions(free_stepping_bench PRIVATE TECS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Tethers with mass: the environment run's cost against the beads per segment (docs/physics.md).
+add_executable(bead_bench bead_bench.cpp)
+target_link_libraries(bead_bench PRIVATE tecs::plant tecs::core)
+target_compile_definitions(bead_bench PRIVATE TECS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

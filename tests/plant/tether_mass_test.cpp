@@ -187,5 +187,39 @@ TEST(TetherMass, StationDcConvergesWithTheBeads) {
   EXPECT_LT(std::abs(massless / massless_closed - 1.0), 1e-5);
 }
 
+// Tether drag acts on every bead where it is on: the sum of the non-gravitational forces over
+// the nodes (the tensions cancel) is the whole drag, bodies' and wires'. The wire's cross-flow
+// drag is an integral over the tether's length of a density falling ~e-fold in 60 km; the
+// massless segment takes it by the trapezoidal rule over 10 km (each end half the load,
+// relative error ~(L/H)^2/12 ~ 2e-3), the beads by the same rule over their links. So 10 and
+// 20 beads agree to 1e-4 of the wires' drag and the massless segment to 1 % of it (measured
+// 2.671e-3 N with 10 and 20 beads, 2.678e-3 N massless).
+TEST(TetherMass, TetherDragOnEveryBead) {
+  auto wire_drag_N = [](std::size_t beads) {
+    core::Scenario sc = core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml");
+    for (auto& s : sc.segments) s.beads = beads;
+    sc.simulation.integrator.step_s = 0.01;
+    sc.environment.density_update = core::Environment::DensityUpdate::evaluation;
+    Eigen::Vector3d with_wires = Eigen::Vector3d::Zero(), bodies_only = Eigen::Vector3d::Zero();
+    for (bool wires : {true, false}) {
+      sc.environment.tether_drag = wires;
+      Plant plant(sc);
+      ChainEvaluation ev;
+      plant.model().evaluate(0.0, plant.state(), ev);
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (const auto& f : ev.nongravitational_force_N) sum += f;
+      (wires ? with_wires : bodies_only) = sum;
+    }
+    return (with_wires - bodies_only).norm();
+  };
+  const double massless = wire_drag_N(0), ten = wire_drag_N(10), twenty = wire_drag_N(20);
+  RecordProperty("wire_drag_massless_N", std::to_string(massless));
+  RecordProperty("wire_drag_10_beads_N", std::to_string(ten));
+  RecordProperty("wire_drag_20_beads_N", std::to_string(twenty));
+  EXPECT_GT(ten, 0.0);
+  EXPECT_NEAR(ten, twenty, 1e-4 * twenty);
+  EXPECT_NEAR(massless, twenty, 1e-2 * twenty);
+}
+
 }  // namespace
 }  // namespace tecs::plant
