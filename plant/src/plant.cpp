@@ -33,6 +33,11 @@ std::unique_ptr<RadiativeHeating> segment_heating(const core::Scenario& sc, std:
   }
   return std::make_unique<RadiativeHeating>(std::move(env), std::move(wires));
 }
+//! The chain the plant integrates, after checking its links against the integrator's step.
+core::BeadChain checked_bead_chain(const core::Scenario& sc) {
+  check_bead_step(sc);
+  return core::expand_beads(sc);
+}
 }  // namespace
 
 std::unique_ptr<ChainModel> make_chain_model(const core::Scenario& sc, std::shared_ptr<const EnvironmentModel> env) {
@@ -52,7 +57,7 @@ std::unique_ptr<ChainModel> make_chain_model(const core::Scenario& sc, std::shar
 
 Plant::Plant(const core::Scenario& scenario)
     : scenario_(scenario),
-      beads_((check_bead_step(scenario), core::expand_beads(scenario))),
+      beads_(checked_bead_chain(scenario)),
       timing_(core::control_timing(scenario.simulation)),
       initial_(make_initial_state(beads_)),
       environment_(std::make_shared<const EnvironmentModel>(scenario)),
