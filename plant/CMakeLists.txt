@@ -2,6 +2,7 @@
 # derived outputs. No DDS.
 add_library(tecs_plant
   src/bead_links.cpp
+  src/leapfrog.cpp
   src/gravity.cpp
   src/tether_tension.cpp
   src/rate_actuator.cpp

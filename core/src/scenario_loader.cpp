@@ -331,7 +331,7 @@ IntegratorSettings read_integrator(const YamlNode& node) {
   using Method = IntegratorSettings::Method;
   YamlMap m(node);
   IntegratorSettings i;
-  i.method = m.choice_or("method", i.method, {{"rk4", Method::rk4}, {"dopri45", Method::dopri45}, {"abm4", Method::abm4}});
+  i.method = m.choice_or("method", i.method, {{"rk4", Method::rk4}, {"dopri45", Method::dopri45}, {"abm4", Method::abm4}, {"leapfrog", Method::leapfrog}});
   i.step_s = m.number_or("step_s", i.step_s, Bounds::positive(), "s");
   i.relative_tolerance = m.number_or("relative_tolerance", i.relative_tolerance, Bounds::positive(), "");
   i.absolute_tolerance_m = m.number_or("absolute_tolerance_m", i.absolute_tolerance_m, Bounds::positive(), "m");

@@ -60,17 +60,28 @@ double highest_link_mode_rad_per_s(const core::Segment& s) {
   return 2.0 * std::sqrt(core::axial_stiffness(s.material) / s.material.linear_density_kg_per_m) / link_m;
 }
 
+double stable_omega_step(core::IntegratorSettings::Method method) {
+  switch (method) {
+    case core::IntegratorSettings::Method::rk4: return kRk4StableOmegaStep;
+    case core::IntegratorSettings::Method::leapfrog: return kLeapfrogStableOmegaStep;
+    default: return 0.0;
+  }
+}
+
 void check_bead_step(const core::Scenario& sc) {
   const core::IntegratorSettings& integrator = sc.simulation.integrator;
-  if (integrator.method != core::IntegratorSettings::Method::rk4) return;
+  const double bound = stable_omega_step(integrator.method);
+  if (bound == 0.0) return;
   for (const core::Segment& s : sc.segments) {
     if (s.beads == 0) continue;
     const double omega = highest_link_mode_rad_per_s(s);
-    if (omega * integrator.step_s <= kRk4StableOmegaStep) continue;
+    if (omega * integrator.step_s <= bound) continue;
     std::ostringstream os;
     os << "segment " << s.name << ": " << s.beads << " beads make links whose highest longitudinal mode is " << omega
-       << " rad/s (2 sqrt(EA/mu) / link length); RK4 is stable on it for simulation.integrator.step_s <= "
-       << kRk4StableOmegaStep / omega << " s, the scenario has " << integrator.step_s << " s";
+       << " rad/s (2 sqrt(EA/mu) / link length); "
+       << (integrator.method == core::IntegratorSettings::Method::rk4 ? "RK4" : "the leapfrog")
+       << " is stable on it for simulation.integrator.step_s <= " << bound / omega << " s, the scenario has "
+       << integrator.step_s << " s";
     throw std::invalid_argument(os.str());
   }
 }

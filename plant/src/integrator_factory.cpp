@@ -4,6 +4,7 @@
 
 #include "tecs/plant/adams_bashforth_moulton4.hpp"
 #include "tecs/plant/dormand_prince45.hpp"
+#include "tecs/plant/leapfrog.hpp"
 #include "tecs/plant/runge_kutta4.hpp"
 
 namespace tecs::plant {
@@ -27,6 +28,8 @@ std::unique_ptr<Integrator> make_integrator(const core::IntegratorSettings& s, s
       return std::make_unique<DormandPrince45>(s.step_s, s.relative_tolerance, s.absolute_tolerance_m, state_size);
     case Method::abm4:
       return std::make_unique<AdamsBashforthMoulton4>(s.step_s, state_size);
+    case Method::leapfrog:
+      return std::make_unique<Leapfrog>(s.step_s, state_size);
   }
   throw std::invalid_argument("make_integrator: unknown method");
 }

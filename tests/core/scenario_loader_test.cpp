@@ -469,7 +469,7 @@ TEST(ScenarioLoader, EpochAndSunLongitudeAreExclusive) {
 
 TEST(ScenarioLoader, UnknownChoiceListsTheAcceptedNames) {
   expect_line_refused("method: rk4", "method: rk5", "simulation.integrator.method",
-                      "must be one of rk4, dopri45, abm4, got 'rk5'; did you mean 'rk4'?");
+                      "must be one of rk4, dopri45, abm4, leapfrog, got 'rk5'; did you mean 'rk4'?");
   expect_line_refused("orbit:\n", "initial: {tethers: slack}\norbit:\n", "initial.tethers",
                       "must be one of equilibrium, natural, got 'slack'");
 }

@@ -1,11 +1,14 @@
 // Integrators: measured convergence order of RK4 and ABM4, error control of Dormand–Prince.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "test_systems.hpp"
 #include "tecs/plant/adams_bashforth_moulton4.hpp"
 #include "tecs/plant/dormand_prince45.hpp"
+#include "tecs/plant/leapfrog.hpp"
 #include "tecs/plant/runge_kutta4.hpp"
 
 namespace tecs::plant {
@@ -19,6 +22,7 @@ class Oscillator final : public OdeSystem {
     dx[0] = x[1];
     dx[1] = -w_ * w_ * x[0];
   }
+  std::size_t position_elements() const override { return 1; }
 
  private:
   double w_;
@@ -44,6 +48,35 @@ TEST(Integrators, AdamsBashforthMoulton4IsFourthOrderOnAnOscillator) {
   AdamsBashforthMoulton4 coarse(0.05, 2), fine(0.025, 2);
   const double order = std::log2(oscillator_error(coarse, 20.0) / oscillator_error(fine, 20.0));
   EXPECT_NEAR(order, 4.0, 0.3);
+}
+
+// The leapfrog is second order: halving the step divides its global error by 4 (order 2
+// within 0.3). It is symplectic: on x'' = -x it conserves exactly, at whole steps, the
+// modified energy (v^2 + x^2 (1 - (w h)^2/4))/2, so over 1000 periods at w h = pi/6 its energy
+// stays within E0 (w h)^2/4 / (1 - (w h)^2/4) of the start instead of drifting. A system that
+// does not split into positions and velocities is refused.
+TEST(Integrators, LeapfrogIsSecondOrderAndKeepsItsEnergy) {
+  Leapfrog coarse(0.1, 2), fine(0.05, 2);
+  const double order = std::log2(oscillator_error(coarse, 20.0) / oscillator_error(fine, 20.0));
+  EXPECT_NEAR(order, 2.0, 0.3);
+  Oscillator osc(1.0);
+  const double h = 2.0 * core::kPi / 12.0;
+  Leapfrog lf(h, 2);
+  Eigen::VectorXd x(2);
+  x << 1.0, 0.0;
+  double worst = 0.0;
+  for (int period = 0; period < 1000; ++period) {
+    lf.advance(osc, period * 12 * h, (period + 1) * 12 * h, x);
+    worst = std::max(worst, std::abs(0.5 * (x[0] * x[0] + x[1] * x[1]) - 0.5));
+  }
+  const double q = h * h / 4.0;
+  EXPECT_LT(worst, 0.5 * q / (1.0 - q) * 1.001);
+  class NoPositions final : public OdeSystem {
+    void derivative(double, const Eigen::VectorXd& y, Eigen::VectorXd& dy) const override { dy = -y; }
+  } decay;
+  Eigen::VectorXd y(1);
+  y << 1.0;
+  EXPECT_THROW(Leapfrog(0.1, 1).advance(decay, 0.0, 1.0, y), std::invalid_argument);
 }
 
 // The adaptive method meets its tolerance: with rtol = atol = 1e-10 the error after 20 rad is

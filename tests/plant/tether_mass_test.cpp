@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -24,12 +25,15 @@ constexpr std::size_t kBeads = 40;
 
 // A 10 km Kevlar tether (Table 1: EA = 6.16e4 N, mu = 4.85e-3 kg/m) with 40 beads between the
 // Station (306 t) and a 10 t platform above it, on the local vertical; gravity only.
-core::Scenario taut_tether(double duration_s) {
+core::Scenario taut_tether(double duration_s, core::IntegratorSettings::Method method = core::IntegratorSettings::Method::rk4) {
   core::Scenario sc = testing::dumbbell(306e3, 10e3, kLength_m, duration_s, 50.0, 0.02);
   sc.segments[0].beads = kBeads;
   sc.environment.j2 = false;
+  sc.simulation.integrator.method = method;
   return sc;
 }
+
+class TetherModes : public ::testing::TestWithParam<core::IntegratorSettings::Method> {};
 
 //! Adds `shape(s) * direction * speed` to every bead's velocity, s = k/(N+1) its place along
 //! the tether (0 at the lower body, 1 at the upper).
@@ -81,8 +85,8 @@ double middle_bead_frequency(Plant& plant, Direction direction) {
 // sin(pi/(2(N+1)))/(pi/(2(N+1))) = 1 - 2.4e-4, the end masses' give raises it by
 // ~(m_tether/m_end)/pi^2 = 5e-5: measured within 1 % (the tolerance; both are far
 // below it, and the zero crossings over 5 periods resolve the frequency to ~1e-3).
-TEST(TetherMass, LongitudinalWavesTravelAtTheRodSpeed) {
-  core::Scenario sc = taut_tether(28.0);
+TEST_P(TetherModes, LongitudinalWavesTravelAtTheRodSpeed) {
+  core::Scenario sc = taut_tether(28.0, GetParam());
   Plant plant(sc);
   kick_beads(plant, along_chain(plant), 1e-3, [](double s) { return std::sin(core::kPi * s); });
   const core::TetherMaterial& m = sc.segments[0].material;
@@ -102,8 +106,8 @@ TEST(TetherMass, LongitudinalWavesTravelAtTheRodSpeed) {
 // gradient on its own mass adds 3 Omega^2 mu s ds, 0.9 N on ~380 N; the first mode weighs the
 // tension by cos^2(pi s/L), whose mean is within 0.1 % of the links' plain mean, used here.
 // Within 1 %.
-TEST(TetherMass, FirstStringModeOfATautTetherInOrbit) {
-  core::Scenario sc = taut_tether(400.0);
+TEST_P(TetherModes, FirstStringModeOfATautTetherInOrbit) {
+  core::Scenario sc = taut_tether(400.0, GetParam());
   Plant plant(sc);
   const core::BeadChain beads = core::expand_beads(sc);
   const core::RadialEquilibrium links = core::solve_bead_chain_equilibrium(beads);
@@ -122,6 +126,40 @@ TEST(TetherMass, FirstStringModeOfATautTetherInOrbit) {
   RecordProperty("expected_rad_per_s", std::to_string(expected));
   RecordProperty("mean_tension_N", std::to_string(tension_N));
   EXPECT_NEAR(measured, expected, 0.01 * expected);
+}
+
+// Both fixed-step methods the plant checks the links against (RK4 at omega h = 0.64 here, the
+// leapfrog at the same step: second order, its phase error (omega h)^2/24 = 2e-2 of a period
+// on the 40 beads' highest mode and 5e-6 on these).
+INSTANTIATE_TEST_SUITE_P(Integrators, TetherModes,
+                         ::testing::Values(core::IntegratorSettings::Method::rk4, core::IntegratorSettings::Method::leapfrog),
+                         [](const auto& info) {
+                           return std::string(info.param == core::IntegratorSettings::Method::rk4 ? "rk4" : "leapfrog");
+                         });
+
+// A fixed step too long for the links is refused before anything runs, naming the segment,
+// its highest mode and the longest step: 10 beads on the 1 km upper_inner, 78.4 rad/s, need
+// RK4 at <= 2.5/78.4 = 0.0319 s and the leapfrog at <= 1.8/78.4 = 0.0230 s.
+TEST(TetherMass, AStepTooLongForTheLinksIsRefused) {
+  core::Scenario sc = core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml");
+  for (auto& s : sc.segments) s.beads = 10;
+  auto refusal = [&](core::IntegratorSettings::Method method, double step_s) {
+    sc.simulation.integrator.method = method;
+    sc.simulation.integrator.step_s = step_s;
+    try {
+      Plant plant(sc);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string rk4 = refusal(core::IntegratorSettings::Method::rk4, 0.05);
+  EXPECT_NE(rk4.find("segment upper_inner"), std::string::npos) << rk4;
+  EXPECT_NE(rk4.find("step_s <= 0.0318"), std::string::npos) << rk4;
+  EXPECT_EQ(refusal(core::IntegratorSettings::Method::rk4, 0.025), "");
+  const std::string leapfrog = refusal(core::IntegratorSettings::Method::leapfrog, 0.025);
+  EXPECT_NE(leapfrog.find("the leapfrog is stable on it for simulation.integrator.step_s <= 0.0229"), std::string::npos) << leapfrog;
+  EXPECT_EQ(refusal(core::IntegratorSettings::Method::leapfrog, 0.02), "");
 }
 
 // The Station's longitudinal DC at rest, CM at the Station, as the beads grow in number,
@@ -219,6 +257,42 @@ TEST(TetherMass, TetherDragOnEveryBead) {
   EXPECT_GT(ten, 0.0);
   EXPECT_NEAR(ten, twenty, 1e-4 * twenty);
   EXPECT_NEAR(massless, twenty, 1e-2 * twenty);
+}
+
+// The leapfrog against RK4 on the shipped station keeping with 10 beads per segment and every
+// model on, 2000 s of the plant alone: the means of the Station's and the elevator's
+// longitudinal readings (what the report's DCs are) agree to 1e-5 of the Station's DC and 1e-7
+// of the elevator's (measured over an orbit: 1.4e-6 and 1.3e-8). Sample by sample they differ
+// by up to ~1e-8 g on the elevator: the links' highest modes (up to 12 Hz), which RK4 at
+// omega h ~ 2 damps numerically and the leapfrog, symplectic, keeps; averaged over 300 s the
+// difference is below 1e-9 g.
+TEST(TetherMass, LeapfrogAgreesWithRk4OnTheDcs) {
+  auto means = [](core::IntegratorSettings::Method method, double step_s) {
+    core::Scenario sc = core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml");
+    for (auto& s : sc.segments) s.beads = 10;
+    sc.environment.tether_drag = true;
+    sc.simulation.duration_s = 2000.0;
+    sc.simulation.integrator.method = method;
+    sc.simulation.integrator.step_s = step_s;
+    Plant plant(sc);
+    const std::size_t station = core::reference_body_index(sc);
+    double st = 0.0, el = 0.0;
+    int samples = 0;
+    testing::run_plant(plant, [&](const Plant& p) {
+      if (p.tick() % p.timing().ticks_per_output != 0) return;
+      const Measurements m = p.measure();
+      st += m.bodies[station].specific_force_sbrf_m_per_s2.z();
+      el += m.bodies[station + 1].specific_force_sbrf_m_per_s2.z();
+      ++samples;
+    });
+    return std::pair{st / samples, el / samples};
+  };
+  const auto [rk4_station, rk4_elevator] = means(core::IntegratorSettings::Method::rk4, 0.025);
+  const auto [lf_station, lf_elevator] = means(core::IntegratorSettings::Method::leapfrog, 0.02);
+  RecordProperty("station_relative", std::to_string(std::abs(lf_station / rk4_station - 1.0)));
+  RecordProperty("elevator_relative", std::to_string(std::abs(lf_elevator / rk4_elevator - 1.0)));
+  EXPECT_NEAR(lf_station, rk4_station, 1e-5 * std::abs(rk4_station));
+  EXPECT_NEAR(lf_elevator, rk4_elevator, 1e-7 * std::abs(rk4_elevator));
 }
 
 }  // namespace

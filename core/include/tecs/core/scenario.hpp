@@ -129,9 +129,9 @@ struct InitialConditions {
 };
 
 struct IntegratorSettings {
-  enum class Method { rk4, dopri45, abm4 };
+  enum class Method { rk4, dopri45, abm4, leapfrog };
   Method method = Method::rk4;
-  double step_s = 0.1;                           //!< fixed step (rk4, abm4), or initial step (dopri45) [s]
+  double step_s = 0.1;                           //!< fixed step (rk4, abm4, leapfrog), or initial step (dopri45) [s]
   double relative_tolerance = 1e-10;             //!< dopri45 only [-]
   double absolute_tolerance_m = 1e-6;            //!< dopri45 only, on positions; velocities use it per second [m]
 };

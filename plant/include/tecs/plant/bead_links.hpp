@@ -38,8 +38,12 @@ Measurements collapse_beads(const core::BeadChain& beads, const Measurements& no
 double highest_link_mode_rad_per_s(const core::Segment& segment);
 //! RK4 is stable on an oscillation while omega h <= 2.83; the plant asks omega h <= 2.5.
 inline constexpr double kRk4StableOmegaStep = 2.5;
+//! The leapfrog while omega h < 2; the plant asks omega h <= 1.8.
+inline constexpr double kLeapfrogStableOmegaStep = 1.8;
+//! The bound above for a fixed-step method (0 for one it does not check: dopri45 adapts, abm4).
+double stable_omega_step(core::IntegratorSettings::Method method);
 //! Throws std::invalid_argument, naming the segment, its mode and the largest step, when the
-//! scenario's fixed RK4 step cannot integrate a beaded segment stably.
+//! scenario's fixed RK4 or leapfrog step cannot integrate a beaded segment stably.
 void check_bead_step(const core::Scenario& scenario);
 
 }  // namespace tecs::plant

@@ -94,6 +94,7 @@ class ChainModel final : public OdeSystem {
   void hold_environment(double t_s, const Eigen::VectorXd& x);
 
   void derivative(double t_s, const Eigen::VectorXd& x, Eigen::VectorXd& dxdt) const override;
+  std::size_t position_elements() const override { return 3 * bodies_.size(); }
   void evaluate(double t_s, const Eigen::VectorXd& x, ChainEvaluation& out) const;
 
   Eigen::Vector3d position(const Eigen::VectorXd& x, std::size_t body) const {

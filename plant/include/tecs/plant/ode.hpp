@@ -18,6 +18,9 @@ class OdeSystem {
   virtual ~OdeSystem() = default;
   //! dx/dt at time t_s [s] for state x.
   virtual void derivative(double t_s, const Eigen::VectorXd& x, Eigen::VectorXd& dxdt) const = 0;
+  //! P when the state starts with P positions followed by their P velocities (dr/dt = v), for
+  //! the leapfrog; 0 otherwise.
+  virtual std::size_t position_elements() const { return 0; }
 };
 
 struct IntegratorStats {
