@@ -17,6 +17,7 @@ Body bead(const Segment& s, std::size_t k, double mass_kg) {
   b.name = s.name + ".bead" + std::to_string(k);
   b.mass_kg = mass_kg;
   b.frontal_area_m2 = 0.0;
+  b.bead = true;
   return b;
 }
 

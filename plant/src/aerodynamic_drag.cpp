@@ -1,5 +1,6 @@
 #include "tecs/plant/aerodynamic_drag.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "tecs/plant/earth_rotation.hpp"
@@ -15,6 +16,27 @@ AerodynamicDrag::AerodynamicDrag(std::shared_ptr<const EnvironmentModel> environ
   }
   density_scratch_.resize(bodies_.size());
   flow_scratch_.resize(bodies_.size());
+  bead_places_.resize(bodies_.size());
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    if (!bodies_[i].bead) continue;
+    std::size_t below = i, above = i;
+    while (below > 0 && bodies_[below].bead) --below;
+    while (above + 1 < bodies_.size() && bodies_[above].bead) ++above;
+    if (bodies_[below].bead || bodies_[above].bead) throw std::invalid_argument("AerodynamicDrag: a bead outside its tether");
+    bead_places_[i] = {below, above, static_cast<double>(i - below) / static_cast<double>(above - below)};
+  }
+}
+
+void AerodynamicDrag::densities(const ForceContext& c, std::vector<double>& out) const {
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    if (!bodies_[i].bead) out[i] = needs_density(i) ? density_at(i, c) : 0.0;
+  }
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    if (!bodies_[i].bead) continue;
+    const BeadPlace& p = bead_places_[i];
+    const double a = out[p.below], b = out[p.above];
+    out[i] = (a > 0.0 && b > 0.0) ? a * std::pow(b / a, p.fraction) : (1.0 - p.fraction) * a + p.fraction * b;
+  }
 }
 
 double AerodynamicDrag::density_at(std::size_t body, const ForceContext& c) const {
@@ -36,7 +58,7 @@ void AerodynamicDrag::hold_environment(const ForceContext& c) {
   if (c.positions_m.size() != bodies_.size()) throw std::invalid_argument("AerodynamicDrag: wrong body count");
   next_density_.resize(bodies_.size());
   try {
-    for (std::size_t i = 0; i < bodies_.size(); ++i) next_density_[i] = needs_density(i) ? density_at(i, c) : 0.0;
+    densities(c, next_density_);
   } catch (const std::domain_error&) {
     // A body below the model's floor: nothing is held from here on, so the evaluation that
     // needs that density (the next step's, or a measurement's) fails, naming the body, before
@@ -50,12 +72,9 @@ void AerodynamicDrag::hold_environment(const ForceContext& c) {
 void AerodynamicDrag::add_forces(const ForceContext& c, std::span<Eigen::Vector3d> forces_N) const {
   const std::size_t n = bodies_.size();
   if (c.positions_m.size() != n || forces_N.size() != n) throw std::invalid_argument("AerodynamicDrag: wrong body count");
+  if (held_density_.empty()) densities(c, density_scratch_);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!held_density_.empty()) {
-      density_scratch_[i] = held_density_[i];
-    } else {
-      density_scratch_[i] = needs_density(i) ? density_at(i, c) : 0.0;
-    }
+    if (!held_density_.empty()) density_scratch_[i] = held_density_[i];
     flow_scratch_[i] = c.velocities_m_per_s[i] - corotating_air_velocity(c.positions_m[i]);
     const double q = 0.5 * density_scratch_[i] * bodies_[i].drag_area_m2;
     if (q > 0.0) forces_N[i] -= q * flow_scratch_[i].norm() * flow_scratch_[i];

@@ -15,7 +15,7 @@ namespace {
 //! Drag on the bodies (environment.drag) and on the segments (environment.tether_drag).
 std::unique_ptr<AerodynamicDrag> drag_force(const core::Scenario& sc, std::shared_ptr<const EnvironmentModel> env) {
   std::vector<BodyDragProperties> bodies;
-  for (const auto& b : sc.bodies) bodies.push_back({sc.environment.drag ? b.drag_coefficient * b.frontal_area_m2 : 0.0, b.name});
+  for (const auto& b : sc.bodies) bodies.push_back({sc.environment.drag ? b.drag_coefficient * b.frontal_area_m2 : 0.0, b.name, b.bead});
   std::vector<SegmentDragProperties> segments;
   if (sc.environment.tether_drag) {
     for (const auto& s : sc.segments) segments.push_back({sc.environment.tether_drag_coefficient * s.material.diameter_m});

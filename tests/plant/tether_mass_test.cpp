@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
+#include <vector>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +17,7 @@
 #include "tecs/core/radial_equilibrium.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/core/signals.hpp"
+#include "tecs/plant/aerodynamic_drag.hpp"
 #include "tecs/plant/plant.hpp"
 
 namespace tecs::plant {
@@ -131,11 +134,12 @@ TEST_P(TetherModes, FirstStringModeOfATautTetherInOrbit) {
 // Both fixed-step methods the plant checks the links against (RK4 at omega h = 0.64 here, the
 // leapfrog at the same step: second order, its phase error (omega h)^2/24 = 2e-2 of a period
 // on the 40 beads' highest mode and 5e-6 on these).
+std::string method_name(const ::testing::TestParamInfo<core::IntegratorSettings::Method>& method) {
+  return method.param == core::IntegratorSettings::Method::rk4 ? "rk4" : "leapfrog";
+}
 INSTANTIATE_TEST_SUITE_P(Integrators, TetherModes,
                          ::testing::Values(core::IntegratorSettings::Method::rk4, core::IntegratorSettings::Method::leapfrog),
-                         [](const auto& info) {
-                           return std::string(info.param == core::IntegratorSettings::Method::rk4 ? "rk4" : "leapfrog");
-                         });
+                         method_name);
 
 // A fixed step too long for the links is refused before anything runs, naming the segment,
 // its highest mode and the longest step: 10 beads on the 1 km upper_inner, 78.4 rad/s, need
@@ -257,6 +261,44 @@ TEST(TetherMass, TetherDragOnEveryBead) {
   EXPECT_GT(ten, 0.0);
   EXPECT_NEAR(ten, twenty, 1e-4 * twenty);
   EXPECT_NEAR(massless, twenty, 1e-2 * twenty);
+}
+
+// The beads' densities, log-linear between their tether's end bodies (aerodynamic_drag.hpp),
+// against Jacchia-Roberts evaluated at every bead: on the shipped chain with 10 beads per
+// segment, at its first state, the wires' drag (the whole drag less the bodies') agrees to
+// 1e-3 (the log-density's bend over 10 km, estimated ~5e-4; measured 1.1e-4).
+TEST(TetherMass, BeadDensitiesBetweenTheBodiesMatchTheAtmosphere) {
+  core::Scenario sc = core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml");
+  for (auto& s : sc.segments) s.beads = 10;
+  sc.simulation.integrator.step_s = 0.025;
+  const Plant plant(sc);
+  const core::Scenario& chain = plant.beads().chain;
+  auto environment = std::make_shared<const EnvironmentModel>(sc);
+  std::vector<Eigen::Vector3d> r, v;
+  for (std::size_t i = 0; i < plant.model().body_count(); ++i) {
+    r.push_back(plant.model().position(plant.state(), i));
+    v.push_back(plant.model().velocity(plant.state(), i));
+  }
+  const ForceContext context{0.0, r, v};
+  auto wire_drag_N = [&](bool interpolate, bool wires) {
+    std::vector<BodyDragProperties> bodies;
+    for (const auto& b : chain.bodies) bodies.push_back({b.drag_coefficient * b.frontal_area_m2, b.name, interpolate && b.bead});
+    std::vector<SegmentDragProperties> segments;
+    if (wires) {
+      for (const auto& s : chain.segments) segments.push_back({sc.environment.tether_drag_coefficient * s.material.diameter_m});
+    }
+    const AerodynamicDrag drag(environment, bodies, segments);
+    std::vector<Eigen::Vector3d> forces(r.size(), Eigen::Vector3d::Zero());
+    drag.add_forces(context, forces);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const auto& f : forces) sum += f;
+    return sum;
+  };
+  const double interpolated = (wire_drag_N(true, true) - wire_drag_N(true, false)).norm();
+  const double evaluated = (wire_drag_N(false, true) - wire_drag_N(false, false)).norm();
+  RecordProperty("relative", std::to_string(std::abs(interpolated / evaluated - 1.0)));
+  EXPECT_GT(evaluated, 1e-3);
+  EXPECT_NEAR(interpolated, evaluated, 1e-3 * evaluated);
 }
 
 // The leapfrog against RK4 on the shipped station keeping with 10 beads per segment and every

@@ -42,6 +42,8 @@ struct Body {
   //! Present when this body is the elevator: it crawls along the tether made of its two
   //! adjacent segments, moving natural length from one to the other.
   std::optional<ActuatorLimits> crawler;
+  //! A tether bead of an expanded chain (core/bead_chain.hpp), not a body of the scenario file.
+  bool bead = false;
 };
 
 //! A reel on one end of a segment: it pays out or hauls in that segment's natural length.

@@ -16,6 +16,13 @@
 // until the next call: within one control period the density changes by about 1e-4 of itself
 // (docs/physics.md, "Drag"). The floor of the model (a body below it) is then checked where
 // a density is evaluated: at each tick's start.
+//
+// The beads of a tether with mass (core/bead_chain.hpp) take their density log-linearly
+// between the tether's end bodies, rho = rho_a^(1-s) rho_b^s at the bead's place s along it:
+// the atmosphere is exponential with a scale height that changes slowly with height, so over
+// 10 km the log-density bends by ~(10 km)^2/8 x |dH/dh|/H^2 ~ 5e-4 (tested: the wires' drag
+// within 1e-3 of a density evaluated at every bead, measured 1.1e-4), and 30 Jacchia-Roberts
+// evaluations a tick are saved with 10 beads per segment.
 
 #include <memory>
 #include <vector>
@@ -28,6 +35,7 @@ namespace tecs::plant {
 struct BodyDragProperties {
   double drag_area_m2 = 0.0;  //!< Cd A [m^2]; 0: no drag on this body
   std::string name;           //!< for messages (a body below the atmosphere model's floor)
+  bool bead = false;          //!< a tether bead: its density from the nearest bodies either side
 };
 
 struct SegmentDragProperties {
@@ -49,6 +57,14 @@ class AerodynamicDrag final : public ExternalForce {
   double density_at(std::size_t body, const ForceContext& context) const;
   //! Whether body i feels drag at all (its own area, or a segment with a diameter next to it).
   bool needs_density(std::size_t body) const;
+  //! Every body's density at `context` into `out`: the bodies' own, then the beads' between.
+  void densities(const ForceContext& context, std::vector<double>& out) const;
+
+  struct BeadPlace {
+    std::size_t below = 0, above = 0;  //!< the nearest non-bead bodies either side
+    double fraction = 0.0;             //!< s: 0 at `below`, 1 at `above`
+  };
+  std::vector<BeadPlace> bead_places_;  //!< per body (used for beads only)
 
   std::shared_ptr<const EnvironmentModel> environment_;
   std::vector<BodyDragProperties> bodies_;
