@@ -111,9 +111,7 @@ int main(int argc, char** argv) {
                     m.elevator_long_thermal_line->frequency_Hz);
     }
     const auto& front = st.axes[0].spectrum;
-    auto front_line_g = [&](double f_Hz) {
-      return tecs::analysis::strongest_line(front, f_Hz - 2.0 * front.bin_width_Hz, f_Hz + 2.0 * front.bin_width_Hz).amplitude;
-    };
+    auto front_line_g = [&](double f_Hz) { return tecs::analysis::line_near(front, f_Hz).amplitude; };
     std::printf("| %s | %.0f / %.0f | %.2e | %.2e | %.2e | %.2e | %.2e | %.2e | %.2e | %s |\n", v.name.c_str(), tc, 1.3 * tc,
                 front.dc, st.axes[0].peak_fluctuation_g, front_line_g(m.orbital_frequency_Hz),
                 front_line_g(2.0 * m.orbital_frequency_Hz),

@@ -45,8 +45,7 @@ StationKeepingMetrics station_keeping_metrics(const RunData& run, const BodyAcce
   m.station_side_line = strongest_line(station.axes[1].spectrum, 0.0, sf.frequency_Hz.back());
   m.station_long_thermal_line = thermal_line(station.axes[2].spectrum);
   const auto& el = elevator.axes[2].spectrum;
-  m.elevator_long_orbital_line =
-      strongest_line(el, m.orbital_frequency_Hz - 2.0 * el.bin_width_Hz, m.orbital_frequency_Hz + 2.0 * el.bin_width_Hz);
+  m.elevator_long_orbital_line = line_near(el, m.orbital_frequency_Hz);
   m.elevator_long_thermal_line = thermal_line(el);
 
   const double gradient = 3.0 * omega * omega / core::kStandardGravity_m_per_s2;  // [g per m]

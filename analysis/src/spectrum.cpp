@@ -124,6 +124,10 @@ SpectralLine interpolated_line(const AmplitudeSpectrum& s, std::size_t i) {
   return line;
 }
 
+SpectralLine line_near(const AmplitudeSpectrum& s, double f_Hz) {
+  return strongest_line(s, f_Hz - 2.0 * s.bin_width_Hz, f_Hz + 2.0 * s.bin_width_Hz);
+}
+
 SpectralLine strongest_line(const AmplitudeSpectrum& s, double f_lo_Hz, double f_hi_Hz) {
   std::size_t best = 0;
   bool found = false;

@@ -4,9 +4,10 @@
 // steps, the density evaluated at every stage (Plant::run_free_to); --every-tick stops at
 // every tick instead, as under control.
 #include <algorithm>
-#include <iostream>
 #include <memory>
 #include <string>
+
+#include <spdlog/spdlog.h>
 
 #include "commands.hpp"
 #include "run_driver.hpp"
@@ -34,8 +35,8 @@ int run_sim(const SimOptions& opt) {
     return drive_run({"sim", opt.out, opt.quiet}, scenario, plant, [&] { plant.step(); });
   }
   scenario.environment.density_update = core::Environment::DensityUpdate::evaluation;
-  std::cout << "tecs sim: dopri45 steps across the control ticks (outputs by dense output, the density at every "
-               "stage; --every-tick to stop at each tick)\n";
+  spdlog::info("tecs sim: t = 0 s: dopri45 steps across the control ticks (outputs by dense output, the density at "
+               "every stage; --every-tick to stop at each tick)");
   plant::Plant plant(scenario);
   const std::int64_t per_output = plant.timing().ticks_per_output, ticks = plant.timing().ticks;
   return drive_run({"sim", opt.out, opt.quiet}, scenario, plant,

@@ -59,12 +59,8 @@ RadialEquilibrium solve_chain_equilibrium(const Scenario& sc, std::size_t lowest
   const std::size_t station = reference_body_index(sc);
   const std::size_t k = std::min(std::max<std::size_t>(lowest_links, 1), s);
   auto raised = [k](std::size_t i) { return static_cast<double>(std::min(i, k)) / static_cast<double>(k); };
-  const double share_0 = sc.bodies.front().mass_kg / total_mass_kg;
-  double station_height_per_length = station == 0 ? -(1.0 - share_0) : share_0;
-  if (k > 1) {
-    station_height_per_length = raised(station);
-    for (std::size_t i = 0; i < n; ++i) station_height_per_length -= sc.bodies[i].mass_kg * raised(i) / total_mass_kg;
-  }
+  double station_height_per_length = raised(station);
+  for (std::size_t i = 0; i < n; ++i) station_height_per_length -= sc.bodies[i].mass_kg * raised(i) / total_mass_kg;
 
   std::vector<double> rho(n);
   constexpr int kMaxIterations = 100;

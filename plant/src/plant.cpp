@@ -164,12 +164,12 @@ void Plant::watch_terminator_free(const FreeStepper& stepper, double t_s) {
   if (cm.dot(environment_->sun(t_s).direction) >= 0.0) {
     terminator_.advance_sunward(t_s);
   } else {
-    Eigen::VectorXd x(state_.size());
-    auto margins_at = [&](double t) {
-      stepper.interpolate(t, x);
-      return environment_->shadow_margins(center_of_mass_m(x), t);
+    const ShadowMargins margins = environment_->shadow_margins(cm, t_s);
+    auto margins_at = [&](double t) {  // free_sample_ is free again: cm is taken
+      stepper.interpolate(t, free_sample_);
+      return environment_->shadow_margins(center_of_mass_m(free_sample_), t);
     };
-    terminator_.advance(t_s, environment_->shadow_margins(cm, t_s), margins_at);
+    terminator_.advance(t_s, margins, margins_at);
   }
   watched_to_s_ = t_s;
 }

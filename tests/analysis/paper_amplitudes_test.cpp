@@ -48,12 +48,6 @@ Analysis run_and_analyze(const core::Scenario& sc, const std::string& name) {
   return analyze(opt);
 }
 
-//! The strongest line within two bins of `f_Hz` (the interpolated line sits within a bin of
-//! its frequency; two allow for the orbital rate's own estimate).
-SpectralLine line_near(const AmplitudeSpectrum& s, double f_Hz) {
-  return strongest_line(s, f_Hz - 2.0 * s.bin_width_Hz, f_Hz + 2.0 * s.bin_width_Hz);
-}
-
 void expect_of_the_order(double ours, double paper_value, const std::string& what) {
   EXPECT_GE(std::abs(ours), paper_value / kOrderFactor) << what << ": " << ours << " g against order " << paper_value;
   EXPECT_LE(std::abs(ours), paper_value * kOrderFactor) << what << ": " << ours << " g against order " << paper_value;

@@ -75,6 +75,10 @@ AmplitudeSpectrum amplitude_spectrum(const std::vector<double>& x, double dt_s);
 //! band when it holds no bin.
 SpectralLine strongest_line(const AmplitudeSpectrum& s, double f_lo_Hz, double f_hi_Hz);
 
+//! The strongest line within two bins of f_Hz: a line's interpolated frequency is within a bin
+//! of its own, and two allow for the frequency's own estimate (the orbital rate's, say).
+SpectralLine line_near(const AmplitudeSpectrum& s, double f_Hz);
+
 //! The `count` strongest local maxima (bins higher than both neighbours), strongest first.
 std::vector<SpectralLine> strongest_local_maxima(const AmplitudeSpectrum& s, std::size_t count);
 
