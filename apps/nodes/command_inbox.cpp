@@ -23,10 +23,16 @@ CommandInbox::Source& CommandInbox::source(const std::string& name) {
   return sources_.back();
 }
 
+void CommandInbox::wait_from_the_start_for(const std::vector<std::string>& names) {
+  std::lock_guard<std::mutex> hold(lock_);
+  for (const auto& name : names) source(name).from_start = true;
+}
+
 void CommandInbox::expect(std::int64_t tick) {
   std::lock_guard<std::mutex> hold(lock_);
+  const bool first = expected_ < 0;
   for (auto& s : sources_) {
-    s.required = s.in && tick == expected_ + 1;  // it answered the tick before
+    s.required = first ? s.from_start : s.in && tick == expected_ + 1;  // in step from tick 0, or it answered the tick before
     s.in = false;
   }
   expected_ = tick;

@@ -34,6 +34,10 @@ class CommandInbox {
   CommandInbox(const dds::Reader<tecs_msg_ActuatorCommand>& reader, std::size_t segment_count, std::string active_source,
                OnComplete on_complete = nullptr);
 
+  //! Lockstep: the first expected tick also waits for these sources (the standbys, in step
+  //! from tick 0), not only for the active one; after it, a source is waited for while it
+  //! answered the tick before. Call before the first expect().
+  void wait_from_the_start_for(const std::vector<std::string>& sources);
   //! From now on keep the commands answering `tick` (others are dropped). Call before the
   //! tick's sensors are written, so that no answer can come before it is expected.
   void expect(std::int64_t tick);
@@ -68,6 +72,7 @@ class CommandInbox {
     dds_instance_handle_t writer = 0;   //!< of its last command
     bool in = false;                    //!< its command of the expected tick is in `command`
     bool required = false;              //!< lockstep: the expected tick waits for it (it answered the one before)
+    bool from_start = false;            //!< lockstep: the first expected tick waits for it (a standby)
     core::ActuatorCommand command;
   };
   void take();

@@ -40,6 +40,8 @@ class ControlAuthority {
 
   const std::string& active() const { return active_; }
   const std::string& previous() const { return previous_; }
+  //! The failover candidates named at the start, in order.
+  const std::vector<std::string>& standbys() const { return standbys_; }
   //! The source a failover from the active one goes to, among those that answered: the first
   //! standby named, else any other. Empty when none did.
   std::string failover_candidate(const std::vector<std::string>& answered) const;

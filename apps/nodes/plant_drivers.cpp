@@ -79,6 +79,7 @@ std::string run_lockstep(const DriverContext& c) {
     }
   };
   inbox.emplace(c.commands, c.segment_count, c.authority.active(), on_complete);
+  inbox->wait_from_the_start_for(c.authority.standbys());  // a standby computes every tick from tick 0
 
   std::string result = "completed";
   {

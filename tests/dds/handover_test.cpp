@@ -72,7 +72,8 @@ TEST(Handover, ScheduledSwapsAreBitIdenticalToTheInProcessTwin) {
 // applies its controller. The swaps must reach the plant before their ticks: at tick 150,000
 // of a lockstep run that is ~10 s after the launch on this machine, against the 1-3 s a swap
 // and its controller take to start and discover the stack even with the other test running
-// (at tick 60,000, 4 s in, a loaded machine once made it late).
+// (at tick 60,000, 4 s in, a loaded machine once made it late). Each swap then waits for its
+// tick, up to 25-35 s into the run: they wait up to 120 s (their default, 30 s, is too short).
 TEST(Handover, ALiveSwapAtNamedTicksIsBitIdenticalToItsTwin) {
   const fs::path dir = fresh_dir("handover_live");
   const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 18000.0);
@@ -82,10 +83,10 @@ TEST(Handover, ALiveSwapAtNamedTicksIsBitIdenticalToItsTwin) {
   const auto launched = read_json(dir / "stack/launch.json");
   const std::string run = " --domain " + std::to_string(launched["domain"].get<int>()) + " --partition " +
                           launched["partition"].get<std::string>();
-  Background to_passive(kTecs + " swap" + run + " --to passive --at-tick 150000 --scenario " + scenario.string() + " --log " +
+  Background to_passive(kTecs + " swap" + run + " --to passive --at-tick 150000 --timeout 120 --scenario " + scenario.string() + " --log " +
                             (dir / "passive.log").string(),
                         dir / "swap1.log");
-  Background back(kTecs + " swap" + run + " --to-source reel-controller --at-tick 170000", dir / "swap2.log");
+  Background back(kTecs + " swap" + run + " --to-source reel-controller --at-tick 170000 --timeout 120", dir / "swap2.log");
   ASSERT_TRUE(launcher.wait_for(120.0)) << read_text(dir / "launch.log");
   ASSERT_EQ(launcher.exit_code(), 0) << read_text(dir / "launch.log");
   ASSERT_TRUE(to_passive.wait_for(30.0));
@@ -131,7 +132,9 @@ TEST(Handover, FailoverBySigkillInLockstepIsBitIdentical) {
   EXPECT_EQ(handovers[0]["from"], "reel-controller");
   EXPECT_EQ(handovers[0]["to"], "reel-controller-standby");
   EXPECT_EQ(handovers[0]["reason"], "failover");
-  EXPECT_GT(handovers[0]["tick"].get<std::int64_t>(), 2000);
+  // The kill came once 200 rows were written (1 s apart: the last at tick 1990); the plant is
+  // stopped at the first tick the killed controller does not answer, at or after that one.
+  EXPECT_GE(handovers[0]["tick"].get<std::int64_t>(), 1990);
   EXPECT_EQ(read_json(dir / "stack/rate_group.json")["late_commands"], 0);
   // In lockstep the plant keeps the standby in step: it computed every one of the 30000 ticks.
   EXPECT_EQ(read_json(dir / "stack/rate_groups/reel-controller-standby.json")["cycles"], 30000);
