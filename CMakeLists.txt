@@ -31,10 +31,7 @@ enable_testing()
 
 add_subdirectory(core)
 add_subdirectory(exec)
-option(TECS_WITH_RECORDING "Build the MCAP recording library and its tests" ON)
-if(TECS_WITH_RECORDING)
-  add_subdirectory(recording)
-endif()
+add_subdirectory(recording)  # MCAP: the plant records every run
 add_subdirectory(plant)
 add_subdirectory(controllers)
 add_subdirectory(loop)

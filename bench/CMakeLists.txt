@@ -11,10 +11,8 @@ endfunction()
 tecs_add_bench(plant_bench tecs::core tecs::plant)
 tecs_add_bench(environment_bench tecs::core tecs::plant)
 
-if(TECS_WITH_RECORDING)
-  add_executable(recording_bench recording_bench.cpp)
-  target_link_libraries(recording_bench PRIVATE tecs::recording)
-endif()
+add_executable(recording_bench recording_bench.cpp)
+target_link_libraries(recording_bench PRIVATE tecs::recording)
 
 # The lockstep tick's message pattern with no DDS and no physics (plain UDP on loopback).
 add_executable(tick_floor_bench tick_floor_bench.cpp)

@@ -9,8 +9,18 @@ target_link_libraries(tecs_node_common PUBLIC tecs::dds tecs::exec tecs::core CL
 add_library(tecs_tick_node STATIC tick_node.cpp)
 target_link_libraries(tecs_tick_node PUBLIC tecs_node_common tecs::controllers)
 
-add_executable(tecs-plant plant_main.cpp plant_node.cpp plant_cycle.cpp plant_drivers.cpp command_inbox.cpp control_authority.cpp)
-target_link_libraries(tecs-plant PRIVATE tecs_node_common tecs::plant)
+# The recording (an MCAP file of the run's topics): the plant records in process
+# (plant_recording.cpp); tecs-recorder and `tecs record` for a plant that is not ours.
+add_library(tecs_recorder STATIC recording_session.cpp recorder.cpp)
+target_include_directories(tecs_recorder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tecs_recorder PUBLIC tecs_node_common tecs::dds tecs::cdr tecs::recording tecs::core
+                      PRIVATE nlohmann_json::nlohmann_json)
+add_executable(tecs-recorder recorder_main.cpp)
+target_link_libraries(tecs-recorder PRIVATE tecs_recorder)
+
+add_executable(tecs-plant plant_main.cpp plant_node.cpp plant_cycle.cpp plant_drivers.cpp command_inbox.cpp control_authority.cpp
+               plant_recording.cpp)
+target_link_libraries(tecs-plant PRIVATE tecs_node_common tecs::plant tecs_recorder)
 
 add_executable(tecs-reel-controller reel_controller_main.cpp)
 target_link_libraries(tecs-reel-controller PRIVATE tecs_tick_node tecs::controllers)
@@ -18,12 +28,3 @@ target_link_libraries(tecs-reel-controller PRIVATE tecs_tick_node tecs::controll
 add_executable(tecs-crawler crawler_main.cpp)
 target_link_libraries(tecs-crawler PRIVATE tecs_tick_node tecs::controllers)
 
-# The recorder (needs the MCAP library): tecs-recorder, and the library `tecs record` uses.
-if(TECS_WITH_RECORDING)
-  add_library(tecs_recorder STATIC recorder.cpp)
-  target_include_directories(tecs_recorder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(tecs_recorder PUBLIC tecs_node_common tecs::dds tecs::cdr tecs::recording tecs::core
-                        PRIVATE nlohmann_json::nlohmann_json)
-  add_executable(tecs-recorder recorder_main.cpp)
-  target_link_libraries(tecs-recorder PRIVATE tecs_recorder)
-endif()

@@ -1,7 +1,7 @@
 #include "control_authority.hpp"
 
 #include <algorithm>
-#include <iostream>
+#include "tecs/exec/log.hpp"
 
 namespace tecs::nodes {
 
@@ -25,9 +25,8 @@ std::string ControlAuthority::failover_candidate(const std::vector<std::string>&
 std::optional<std::string> ControlAuthority::due_at(std::int64_t k) {
   requests_.take([&](const tecs_msg_HandoverRequest& r) {
     pending_.push_back({r.to_source ? r.to_source : "", r.at_tick, r.request_id});
-    std::cerr << ("tecs-plant: handover request " + std::to_string(r.request_id) + ": to " + pending_.back().to +
-                  (r.at_tick >= 0 ? " at tick " + std::to_string(r.at_tick) : std::string(" at once")) + " (now at tick " +
-                  std::to_string(k) + ")\n");
+    exec::log::info("handover request {}: to {}{} (now at tick {})", r.request_id, pending_.back().to,
+                    r.at_tick >= 0 ? " at tick " + std::to_string(r.at_tick) : std::string(" at once"), k);
   });
   for (auto it = pending_.begin(); it != pending_.end(); ++it) {
     if (it->at_tick > k) continue;
@@ -51,7 +50,7 @@ void ControlAuthority::change(std::int64_t k, const std::string& to, const std::
   awaiting_first_answer_ = false;
   handovers_.push_back({k, previous_, active_, reason, reason == "reverted" ? request_id : -1});
   publish(k, reason, reason == "reverted" ? request_id : -1);
-  std::cerr << ("tecs-plant: tick " + std::to_string(k) + ": " + reason + ": " + previous_ + " -> " + active_ + "\n");
+  exec::log::warn("tick {}: {}: {} -> {}", k, reason, previous_, active_);
 }
 
 void ControlAuthority::publish(std::int64_t k, const std::string& reason, std::int64_t request_id) {

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -17,6 +16,7 @@
 #include "tecs/controllers/crawler_planner.hpp"
 #include "tecs/core/timing.hpp"
 #include "tecs/dds/codec.hpp"
+#include "tecs/exec/log.hpp"
 
 namespace {
 
@@ -42,7 +42,7 @@ int run(const tecs::nodes::NodeOptions& opt, const std::string& state_file) {
   planner->configure(scenario);
   if (!state_file.empty() && std::filesystem::exists(state_file)) {
     planner->restore_plan(nodes::read_text_file(state_file));
-    std::cerr << ("tecs-crawler: resumed from " + state_file + "\n");
+    tecs::exec::log::warn("resumed from {}", state_file);
   }
   std::uint64_t saved_version = planner->plan_version();
   if (!state_file.empty()) save_state(state_file, planner->plan_state());
@@ -81,9 +81,9 @@ int run(const tecs::nodes::NodeOptions& opt, const std::string& state_file) {
           save_state(state_file, planner->plan_state());
           saved_version = planner->plan_version();
         }
-        std::cerr << "tecs-crawler: maneuver request " << r.request_id << " accepted\n";
+        tecs::exec::log::info("maneuver request {} accepted", r.request_id);
       } catch (const std::exception& e) {
-        std::cerr << "tecs-crawler: maneuver request " << r.request_id << " refused: " << e.what() << "\n";
+        tecs::exec::log::error("maneuver request {} refused: {}", r.request_id, e.what());
       }
     });
   };
@@ -105,9 +105,10 @@ int main(int argc, char** argv) {
                  "planner restarted mid-run)");
   CLI11_PARSE(app, argc, argv);
   try {
+    const tecs::exec::log::Session log("crawler", opt.log);
     return run(opt, state_file);
   } catch (const std::exception& e) {
-    std::cerr << "tecs-crawler: error: " << e.what() << "\n";
+    tecs::exec::log::error("{}", e.what());
     return 1;
   }
 }

@@ -49,10 +49,19 @@ void add_node_options(CLI::App& app, NodeOptions& o, bool scenario_required) {
   app.add_option("--rt-priority", o.rt_priority,
                  "Run this node (every thread, DDS's too) under SCHED_FIFO at this priority, 1-99 (needs CAP_SYS_NICE)")
       ->check(CLI::Range(exec::kMinRtPriority, exec::kMaxRtPriority));
+  add_log_options(app, o.log);
   apply_when_parsed(app, [&o] {
     exec::run_on_cpus(o.cpus);
     exec::run_at_rt_priority(o.rt_priority);
   });
+}
+
+void add_log_options(CLI::App& app, exec::log::Options& o) {
+  app.add_option("--log-level", o.level,
+                 "Log level: trace, debug, info, warn, error, critical, off (default: SPDLOG_LEVEL, else info on a terminal, "
+                 "warn otherwise)")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
+  app.add_option("--log-file", o.file, "Also write the log to this file, at least at info (tecs launch: OUT/logs/NODE.log)");
 }
 
 void add_cpus_option(CLI::App& app, std::vector<int>& cpus) {

@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "tecs/core/scenario.hpp"
+#include "tecs/exec/log.hpp"
 
 namespace tecs::nodes {
 
@@ -25,12 +26,15 @@ struct NodeOptions {
   std::string health_report;      //!< write the rate group's health here as JSON at the end (empty: not written)
   std::vector<int> cpus;          //!< run on these CPUs only (empty: wherever the OS puts it)
   int rt_priority = 0;            //!< SCHED_FIFO priority of the whole process (0: the default policy)
+  exec::log::Options log;         //!< --log-level, --log-file
 };
 
 //! Adds the common options to a node's CLI11 app; --cpus and --rt-priority are applied as they
 //! are parsed, before the node makes its DDS participant (and so its threads).
 //! scenario_required: the plant's scenario is a file; the others may take the topic's.
 void add_node_options(CLI::App& app, NodeOptions& options, bool scenario_required = true);
+//! --log-level and --log-file (tecs::exec::log), for a node or a command.
+void add_log_options(CLI::App& app, exec::log::Options& options);
 //! --cpus alone (the recorder's), applied as it is parsed.
 void add_cpus_option(CLI::App& app, std::vector<int>& cpus);
 

@@ -1,12 +1,12 @@
 #include "plant_cycle.hpp"
 
 #include <algorithm>
-#include <iostream>
 
 #include <unistd.h>
 
 #include "tecs/exec/clock.hpp"
 #include "tecs/plant/sensor_actuator_mapping.hpp"
+#include "tecs/exec/log.hpp"
 
 namespace tecs::nodes {
 
@@ -26,6 +26,7 @@ PlantCycle::PlantCycle(const core::Scenario& scenario, plant::Plant& plant, plan
 }
 
 void PlantCycle::publish() {
+  exec::log::set_sim_time(plant_.tick(), plant_.time_ns());
   const plant::Measurements m = plant_.measure();
   plant::sense(m, reference_body_, frame_);
   for (std::size_t i = 0; i < m.bodies.size(); ++i) specific_force_[i] = m.bodies[i].specific_force_sbrf_m_per_s2;
@@ -45,13 +46,13 @@ void PlantCycle::advance(const core::ActuatorCommand* command, std::int64_t cycl
   } else if (!plant::command_fits(*command, scenario_, &why)) {
     ++health_.refused_inputs;
     ++health_.held_commands;
-    if (!refusing_) std::cerr << "tecs-plant: " << why << ": refused, holding the last command\n";
+    if (!refusing_) exec::log::error("{}: refused, holding the last command", why);
     refusing_ = true;
   } else {
     applied_.tick = command->tick;
     applied_.crawler_rate_m_per_s = command->crawler_rate_m_per_s;
     std::copy(command->reel_rate_m_per_s.begin(), command->reel_rate_m_per_s.end(), applied_.reel_rate_m_per_s.begin());
-    if (refusing_) std::cerr << "tecs-plant: tick " << k << ": tecs/ActuatorCommand fits again\n";
+    if (refusing_) exec::log::warn("tick {}: tecs/ActuatorCommand fits again", k);
     refusing_ = false;
   }
   plant_.apply(plant::actuator_commands(applied_));

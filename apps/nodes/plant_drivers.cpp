@@ -4,13 +4,13 @@
 #include <chrono>
 #include <condition_variable>
 #include <exception>
-#include <iostream>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
 
 #include "tecs/exec/clock.hpp"
 #include "tecs/exec/rate_group.hpp"
+#include "tecs/exec/log.hpp"
 
 namespace tecs::nodes {
 
@@ -39,7 +39,7 @@ std::string run_open_loop(const DriverContext& c) {
       c.cycle.advance(&stopped, cycle_start, 0);
     }
   } catch (const std::exception& e) {
-    std::cerr << "tecs-plant: error: " << e.what() << "\n";
+    exec::log::error("{}", e.what());
     return std::string("failed: ") + e.what();
   }
   return "completed";
@@ -107,7 +107,7 @@ std::string run_lockstep(const DriverContext& c) {
         }
         const std::int64_t now = exec::monotonic_ns();
         if (c.cycle.tick() != watched_tick) {
-          if (reported) std::cerr << "tecs-plant: commands for tick " << watched_tick << " arrived; running again\n";
+          if (reported) exec::log::warn("commands for tick {} arrived; running again", watched_tick);
           watched_tick = c.cycle.tick();
           watched_since = now;
           reported = false;
@@ -125,8 +125,8 @@ std::string run_lockstep(const DriverContext& c) {
           reason = "failover";
         } else if (c.authority.awaiting_first_answer() && waited_s > c.handover_timeout_s &&
                    std::find(answered.begin(), answered.end(), c.authority.previous()) != answered.end()) {
-          std::cerr << ("tecs-plant: tick " + std::to_string(watched_tick) + ": " + active + " has not answered within " +
-                        std::to_string(c.handover_timeout_s) + " s of its handover: staying with " + c.authority.previous() + "\n");
+          exec::log::warn("tick {}: {} has not answered within {} s of its handover: staying with {}", watched_tick, active,
+                          std::to_string(c.handover_timeout_s), c.authority.previous());
           to = c.authority.previous();
           reason = "reverted";
         }
@@ -142,9 +142,8 @@ std::string run_lockstep(const DriverContext& c) {
         for (const auto& late : inbox->lagging()) {
           const bool late_gone = !inbox->source_alive(late);
           if (!late_gone && !(inbox->arrived() && waited_s > c.handover_timeout_s)) continue;
-          std::cerr << ("tecs-plant: tick " + std::to_string(watched_tick) + ": " + late +
-                        (late_gone ? " is gone" : " has not answered within " + std::to_string(c.handover_timeout_s) + " s") +
-                        ": not waiting for it\n");
+          exec::log::warn("tick {}: {}{}: not waiting for it", watched_tick, late,
+                          late_gone ? " is gone" : " has not answered within " + std::to_string(c.handover_timeout_s) + " s");
           held.unlock();
           inbox->drop(late);
           held.lock();
@@ -152,7 +151,7 @@ std::string run_lockstep(const DriverContext& c) {
         if ((gone || waited_s > 1.0) && !reported) {
           const std::string what = "waiting for the tecs/ActuatorCommand of tick " + std::to_string(watched_tick) + " (" +
                                    active + ")" + (gone ? ": its writer is gone (waiting for a replacement)" : "");
-          std::cerr << "tecs-plant: " << what << "\n";
+          exec::log::warn("{}", what);
           // Said with the lock released: the peer's answer may be waiting for it.
           held.unlock();
           c.status.write(watched_tick, dds::NodeState::waiting, what);
@@ -172,7 +171,7 @@ std::string run_lockstep(const DriverContext& c) {
     state.stopping = true;  // a callback waiting for the lock returns at once
   }
   inbox->detach();  // outside the lock: a callback in progress may need it to return
-  if (result.rfind("failed: ", 0) == 0) std::cerr << "tecs-plant: error: " << result.substr(8) << "\n";
+  if (result.rfind("failed: ", 0) == 0) exec::log::error("{}", result.substr(8));
   return result;
 }
 
@@ -230,7 +229,7 @@ std::string run_realtime(const DriverContext& c, exec::PeriodErrorHistogram& per
       c.cycle.advance(in ? &command : nullptr, cycle_start, deadline + c.control_period_ns);
     }
   } catch (const std::exception& e) {
-    std::cerr << "tecs-plant: error: " << e.what() << "\n";
+    exec::log::error("{}", e.what());
     result = std::string("failed: ") + e.what();
   }
   period_errors_ns = rate_group.period_errors();

@@ -5,13 +5,13 @@
 // (tecs/Scenario, tecs/RunControl). Links the plant and the executive, no control law. It writes the run's
 // output folder (the same as `tecs run`), flushing every row, and says which peer it is
 // waiting for, and since which tick, instead of hanging.
-#include <iostream>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "node_options.hpp"
 #include "plant_node.hpp"
+#include "tecs/exec/log.hpp"
 
 int main(int argc, char** argv) {
   tecs::nodes::PlantNodeOptions opt;
@@ -42,11 +42,26 @@ int main(int argc, char** argv) {
                  "Readers of the per-instance telemetry topics (SegmentTelemetry, AccelSample, NavSample) to wait for "
                  "before the first tick (a recorder of them; default 0)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--record", opt.recording.file,
+                 "Record the run's topics to this MCAP file from inside the plant, off its hot path (tecs launch does; "
+                 "docs/tools.md)");
+  app.add_option("--record-topics", opt.recording.choice.topics, "Topics to record (default: every TECS topic)");
+  app.add_option("--record-every", opt.recording.choice.record_every,
+                 "Of the per-tick topics (telemetry, commands, guidance) record only ticks that are multiples of N")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--record-compression", opt.recording.choice.compression, "Chunk compression: zstd, lz4 or none")
+      ->check(CLI::IsMember({"zstd", "lz4", "none"}));
+  app.add_option("--record-cpus", opt.recording.cpus, "CPUs of the recording thread (default: the plant's)")
+      ->delimiter(',')
+      ->check(CLI::Range(0, 1023));
   CLI11_PARSE(app, argc, argv);
+  opt.recording.choice.first_tick = 0;
+  opt.recording.choice.commands_every_tick = opt.mode == "lockstep";
   try {
+    const tecs::exec::log::Session log("plant", opt.node.log);
     return tecs::nodes::run_plant_node(opt);
   } catch (const std::exception& e) {
-    std::cerr << "tecs-plant: error: " << e.what() << "\n";
+    tecs::exec::log::error("{}", e.what());
     return 1;
   }
 }

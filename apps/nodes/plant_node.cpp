@@ -3,7 +3,6 @@
 #include <chrono>
 #include <csignal>
 #include <fstream>
-#include <iostream>
 #include <set>
 #include <thread>
 
@@ -22,13 +21,13 @@
 #include "tecs/exec/real_time_priority.hpp"
 #include "tecs/plant/plant.hpp"
 #include "tecs/plant/run_output.hpp"
+#include "tecs/exec/log.hpp"
+#include "tecs/exec/stop_signal.hpp"
 
 namespace tecs::nodes {
 
 namespace {
 
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
 
 // The peers a run needs before its first tick, and who is missing.
 struct Peers {
@@ -114,8 +113,7 @@ std::uint32_t command_writers(const PlantNodeOptions& opt) {
 }  // namespace
 
 int run_plant_node(const PlantNodeOptions& opt) {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const exec::StopOnSignal stop_on_signal;
   const std::string yaml = read_text_file(opt.node.scenario_path);
   const core::Scenario scenario = core::parse_scenario(yaml, opt.node.scenario_path);
   plant::Plant plant(scenario);
@@ -126,6 +124,10 @@ int run_plant_node(const PlantNodeOptions& opt) {
   const dds::TimeMode mode = realtime ? dds::TimeMode::realtime : dds::TimeMode::lockstep;
 
   dds::Domain domain(opt.node.domain, dds::load_config(opt.node.dds_config), opt.node.partition);
+  // Its readers before the plant's own: a controller that has matched the plant's command
+  // reader has seen them too (one participant announces them in order).
+  std::optional<PlantRecording> recording;
+  if (!opt.recording.file.empty()) recording.emplace(domain, opt.recording);
   dds::enable_write_batching();  // publish_telemetry flushes each tick
   dds::TelemetryWriters telemetry(domain, scenario.segments.size(), scenario.bodies.size());
   dds::Reader<tecs_msg_ActuatorCommand> commands(domain);
@@ -146,17 +148,25 @@ int run_plant_node(const PlantNodeOptions& opt) {
                     static_cast<std::uint32_t>(opt.expected_instance_readers), want_commands, command_writers(opt)};
   status.write(-1, dds::NodeState::starting, "waiting for peers");
   const std::int64_t match_deadline = exec::monotonic_ns() + static_cast<std::int64_t>(opt.node.match_timeout_s * 1e9);
-  while (!peers.matched()) {
-    if (g_stop) return 2;
+  std::vector<std::pair<std::string, std::uint32_t>> recorded_writers;
+  if (recording && want_commands) recorded_writers.emplace_back("tecs/ActuatorCommand", command_writers(opt));
+  if (recording && want_commands && has_planner) recorded_writers.emplace_back("tecs/Guidance", 1);
+  auto missing = [&] {
+    const std::string r = recording ? recording->unmatched(recorded_writers) : std::string();
+    return peers.missing() + (r.empty() ? "" : " (the recording's readers of" + r + ")");
+  };
+  while (!missing().empty()) {
+    if (exec::stop_requested()) return 2;
     if (exec::monotonic_ns() > match_deadline) {
-      std::cerr << "tecs-plant: error: peers not matched within " << opt.node.match_timeout_s << " s:" << peers.missing()
-                << " (domain " << domain.id() << ", partition " << domain.partition() << ")\n";
-      run_control.write(0, 0, dds::RunState::failed, "peers not matched:" + peers.missing());
+      exec::log::error("peers not matched within {} s:{} (domain {}, partition {})", opt.node.match_timeout_s, missing(),
+                       domain.id(), domain.partition());
+      run_control.write(0, 0, dds::RunState::failed, "peers not matched:" + missing());
       return 1;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 
+  if (recording) recording->start();
   output.write(plant.measure());
   const std::int64_t start_ns = exec::monotonic_ns() + 20'000'000;
   run_control.write(0, 0, dds::RunState::running);
@@ -174,14 +184,14 @@ int run_plant_node(const PlantNodeOptions& opt) {
                               opt.failover_ticks,
                               timing.control_period_ns,
                               start_ns,
-                              &g_stop};
+                              exec::stop_flag()};
   exec::PeriodErrorHistogram period_errors_ns;
   const std::string status_text = realtime ? run_realtime(context, period_errors_ns) : run_lockstep(context);
   cycle.finish_progress();
   const bool completed = status_text == "completed";
   // The end of the run: the nodes stop on it.
   run_control.write(plant.tick(), plant.time_ns(),
-                    completed ? dds::RunState::finished : (g_stop ? dds::RunState::stopped : dds::RunState::failed),
+                    completed ? dds::RunState::finished : (exec::stop_requested() ? dds::RunState::stopped : dds::RunState::failed),
                     completed ? "" : status_text);
   cycle.publish_health();
   const double wall_s = static_cast<double>(exec::monotonic_ns() - start_ns) * 1e-9;
@@ -192,10 +202,10 @@ int run_plant_node(const PlantNodeOptions& opt) {
   write_health_report((std::filesystem::path(opt.out_dir) / "rate_group.json").string(), rg);
   write_health_report(opt.node.health_report, rg);
   status.write(plant.tick(), completed ? dds::NodeState::finished : dds::NodeState::failed, status_text);
-  std::cout << "tecs-plant: " << scenario.name << ": " << status_text << " at tick " << plant.tick() << ", " << wall_s
-            << " s wall\n";
-  if (completed) return 0;
-  return g_stop ? 2 : 1;
+  exec::log::info("{}: {} at tick {}, {:.3f} s wall", scenario.name, status_text, plant.tick(), wall_s);
+  const bool recording_lost = recording && recording->finish(opt.record_linger_s, wall_s).lost > 0;
+  if (completed) return recording_lost ? 3 : 0;
+  return exec::stop_requested() ? 2 : 1;
 }
 
 }  // namespace tecs::nodes

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "node_options.hpp"
+#include "plant_recording.hpp"
 
 namespace tecs::nodes {
 
@@ -20,9 +21,12 @@ struct PlantNodeOptions {
   int failover_ticks = 2;                //!< real time: ticks the active source may miss before another takes over
   int expected_frame_readers = -1;       //!< tecs/SensorFrame readers before tick 0; -1: the scenario's nodes
   int expected_instance_readers = 0;     //!< readers of the per-instance telemetry topics before tick 0
+  PlantRecordingOptions recording;       //!< the plant's own recording (file empty: none)
+  double record_linger_s = 3.0;          //!< after the final tick, record until the other nodes' writers are gone, at most this long [s]
 };
 
-//! Returns the exit status: 0 completed, 1 failed (a peer lost, bad input), 2 stopped by a signal.
+//! Returns the exit status: 0 completed, 1 failed (a peer lost, bad input), 2 stopped by a
+//! signal, 3 completed but its recording lost samples (recording.json says which).
 int run_plant_node(const PlantNodeOptions& options);
 
 }  // namespace tecs::nodes

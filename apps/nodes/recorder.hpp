@@ -1,31 +1,19 @@
 #pragma once
-// The recorder: subscribes to every TECS topic (all_topics(): a topic added to tecs.idl and
-// topics.hpp is recorded with no change here) and writes one MCAP file. Per topic a schema
-// (encoding omgidl, name the IDL type, data the whole tecs.idl) and a channel (encoding cdr);
-// per sample its CDR bytes as DDS carried them (dds_takecdr), logged at the sim time of its
-// Stamp, with a per-channel sequence number. Used by the tecs-recorder node (started by
-// `tecs launch`) and by `tecs record`.
+// The recorder node: subscribes to every TECS topic (all_topics(): a topic added to tecs.idl and
+// topics.hpp is recorded with no change here) and writes one MCAP file through a
+// RecordingSession (recording_session.hpp: what is written, how losses are counted). Used by
+// `tecs record` and by the tecs-recorder node, which `tecs launch` starts when the plant is not
+// its own (--without plant); otherwise the plant records (plant_recording.hpp).
 //
-// No sample is lost: every reader is reliable (best effort only where the writer offers no
-// more: NodeStatus) with KEEP_ALL history and unlimited resources, so nothing that arrived is
-// overwritten before it is taken — a KEEP_LAST 1 reader, as the nodes use, keeps only the
-// newest sample of each instance. A reliable writer resends what a reader missed from its own
-// history (qos.hpp: writers keep 1000 samples per instance), and only to readers it has
-// matched: samples written before a writer knew of the recorder are never sent to it. Hence the
-// start-up order:
+// A reliable writer resends what a reader missed from its own history (qos.hpp: writers keep
+// 1000 samples per instance), and only to readers it has matched: samples written before a
+// writer knew of the recorder are never sent to it. Hence the start-up order:
 //   1. readers of every topic but the telemetry ones (commands, heartbeats, the scenario);
 //   2. wait until the writers named by --wait-for are matched (the command sources), then a
 //      short settling time (DDS says when we see a writer, not when it sees us);
 //   3. readers of the telemetry topics, the time master's (SensorFrame) last. The plant starts
 //      its first tick only when it has matched them (tecs-plant --expect-peers counts the
 //      recorder), and the command writers answer only after that first tick.
-// Losses are still counted, never assumed away: DDS's sample-lost and sample-rejected counts
-// per reader, and ticks missing per instance (instances told apart by their @key values, read
-// through the schema). Telemetry: the time master writes every instance every tick, so any tick
-// missing between an instance's first sample (or --first-tick) and the last telemetry tick is
-// lost. Commands: answered every tick in lockstep only (in real time a late node skips ticks),
-// so their missing ticks count as lost with --commands-every-tick and are reported otherwise
-// (guidance, planned a tick ahead, from the run's second tick on).
 // (A keep-last writer that overwrites a sample before the recorder acknowledged it sends DDS a
 // GAP, which DDS does not count as lost: only the ticks show it.) Any loss makes the exit
 // status 3 and is in the statistics file. Heartbeats (NodeStatus, best effort) are recorded as
@@ -38,6 +26,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "recording_session.hpp"
+
 namespace tecs::nodes {
 
 struct RecorderOptions {
@@ -46,22 +36,15 @@ struct RecorderOptions {
   std::optional<std::string> dds_config;
   std::string out_file;                   //!< the MCAP file
   std::string stats_file;                 //!< JSON statistics; "" = beside the MCAP file, <stem>.json
-  std::vector<std::string> topics;        //!< topic names to record; empty: every TECS topic
+  RecordingChoice choice;                 //!< topics, compression, chunk size, decimation, how losses count
   std::vector<std::string> wait_for;      //!< "tecs/ActuatorCommand" or "tecs/ActuatorCommand=2": writers to match first
   std::optional<std::string> scenario;    //!< publish this scenario file on tecs/Scenario (a plant that does not; ours does)
   double match_timeout_s = 30.0;          //!< longest wait for the --wait-for writers [s]
   double settle_s = 0.1;                  //!< after they match, before the telemetry readers [s]
-  bool stop_on_final_tick = true;         //!< stop after a sample whose `final_tick` member is true (tecs/RunControl)
   double linger_s = 3.0;                  //!< after the final tick, record until the writers are gone, at most this long [s]
   double max_duration_s = 0.0;            //!< stop after this many wall seconds (0: no limit) [s]
-  std::optional<std::int64_t> first_tick; //!< the run's first tick, when known (a launch: 0): earlier ones missing are lost
-  bool commands_every_tick = false;       //!< lockstep: every tick has its commands (missing ones are lost)
-  std::string compression = "zstd";       //!< zstd, lz4 or none
-  std::uint64_t chunk_size_bytes = 1024 * 1024;
   double flush_interval_s = 1.0;          //!< close a chunk at least this often (wall time) [s]
-  bool quiet = false;
-  std::vector<int> cpus;  //!< run on these CPUs only (empty: wherever the OS puts it)
-  std::string name = "tecs-recorder";     //!< in messages
+  std::vector<int> cpus;                  //!< run on these CPUs only (empty: wherever the OS puts it)
 };
 
 //! Records until the final tick (and then until the telemetry and command writers are gone,
@@ -69,7 +52,8 @@ struct RecorderOptions {
 //! 0 recorded with no loss; 1 error; 2 stopped by a signal (the file is complete); 3 samples lost.
 int run_recorder(const RecorderOptions& options);
 
-//! Adds the recorder's options to a CLI11 app (shared by tecs-recorder and `tecs record`).
+//! Adds the recorder's options to a CLI11 app (shared by tecs-recorder and `tecs record`); the
+//! log's options are the caller's (add_log_options).
 void add_recorder_options(CLI::App& app, RecorderOptions& options);
 
 }  // namespace tecs::nodes

@@ -1,11 +1,12 @@
 // tecs-recorder: records every TECS topic of a run into one MCAP file (recorder.hpp). Started
-// by `tecs launch` (unless --no-record) with the run's domain and partition; `tecs record`
-// does the same from the command-line tool.
-#include <iostream>
+// by `tecs launch` when the plant is not its own (--without plant; ours records itself) with the
+// run's domain and partition; `tecs record` does the same from the command-line tool.
 
 #include <CLI/CLI.hpp>
 
+#include "node_options.hpp"
 #include "recorder.hpp"
+#include "tecs/exec/log.hpp"
 
 int main(int argc, char** argv) {
   tecs::nodes::RecorderOptions opt;
@@ -14,11 +15,14 @@ int main(int argc, char** argv) {
                "Exit status: 0 recorded, no loss; 1 error; 2 stopped by a signal; 3 samples lost.\n"
                "Example: tecs-recorder --domain 7 --partition tecs-1 --out out/crawl/recording.mcap"};
   tecs::nodes::add_recorder_options(app, opt);
+  tecs::exec::log::Options log;
+  tecs::nodes::add_log_options(app, log);
   CLI11_PARSE(app, argc, argv);
   try {
+    const tecs::exec::log::Session session("recorder", log);
     return tecs::nodes::run_recorder(opt);
   } catch (const std::exception& e) {
-    std::cerr << "tecs-recorder: error: " << e.what() << "\n";
+    tecs::exec::log::error("{}", e.what());
     return 1;
   }
 }

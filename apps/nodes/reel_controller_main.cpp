@@ -3,7 +3,6 @@
 // and writes one tecs/ActuatorCommand (every reel and the crawler drive). Started by
 // `tecs launch`, or by hand in place of it (`tecs launch --without reel-controller` prints the
 // command line). Links the control laws and the executive, no plant code.
-#include <iostream>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +13,7 @@
 #include "tecs/controllers/reel_controller.hpp"
 #include "tecs/core/timing.hpp"
 #include "tecs/dds/codec.hpp"
+#include "tecs/exec/log.hpp"
 
 namespace {
 
@@ -92,9 +92,11 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   try {
+    const tecs::exec::log::Session log(!opt.source.empty() ? opt.source : (opt.standby ? "reel-controller-standby" : "reel-controller"),
+                                       opt.node.log);
     return run(opt);
   } catch (const std::exception& e) {
-    std::cerr << "tecs-reel-controller: error: " << e.what() << "\n";
+    tecs::exec::log::error("{}", e.what());
     return 1;
   }
 }

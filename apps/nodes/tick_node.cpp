@@ -5,7 +5,6 @@
 #include <condition_variable>
 #include <csignal>
 #include <exception>
-#include <iostream>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -19,13 +18,13 @@
 #include "tecs/exec/clock.hpp"
 #include "tecs/exec/rate_group.hpp"
 #include "tecs/exec/tick_slot.hpp"
+#include "tecs/exec/log.hpp"
+#include "tecs/exec/stop_signal.hpp"
 
 namespace tecs::nodes {
 
 namespace {
 
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
 
 constexpr std::int64_t kSecond_ns = 1'000'000'000LL;
 
@@ -45,20 +44,18 @@ core::Guidance guidance_prototype(const core::Scenario& sc) {
 // Says an input problem once per episode: the first held tick, then when it clears.
 class HoldReport {
  public:
-  explicit HoldReport(std::string node) : node_(std::move(node)) {}
   void held(std::int64_t tick, const std::string& why) {
     ++count_;
-    if (!open_) std::cerr << (node_ + ": tick " + std::to_string(tick) + ": " + why + ": holding the last command\n");
+    if (!open_) exec::log::warn("tick {}: {}: holding the last command", tick, why);
     open_ = true;
   }
   void ok(std::int64_t tick) {
-    if (open_) std::cerr << (node_ + ": tick " + std::to_string(tick) + ": inputs good again after " + std::to_string(count_) + " held ticks\n");
+    if (open_) exec::log::warn("tick {}: inputs good again after {} held ticks", tick, count_);
     open_ = false;
     count_ = 0;
   }
 
  private:
-  std::string node_;
   bool open_ = false;
   std::int64_t count_ = 0;
 };
@@ -75,7 +72,7 @@ class TickNode {
         guidance_slot_(guidance_prototype(sc)),
         sensors_(frame_prototype(sc)),
         guidance_(guidance_prototype(sc)),
-        report_(law.node) {
+        report_() {
     if (law.reads_guidance) guidance_reader_.emplace(domain);
   }
 
@@ -191,7 +188,7 @@ void TickNode::on_run_control() {
 
 void TickNode::run_ready_ticks() {
   std::lock_guard<std::mutex> hold(lock_);
-  if (finished_ || error_ || g_stop) return;
+  if (finished_ || error_ || exec::stop_requested()) return;
   try {
     for (;;) {
       // From the oldest frame in the mailbox: a node that joins a running stack (swapped in,
@@ -229,6 +226,7 @@ void TickNode::cycle(std::int64_t k, bool realtime) {
   const std::int64_t start = exec::monotonic_ns();
   if (law_.idle) law_.idle();
   const std::int64_t time_ns = k * period_ns_;
+  exec::log::set_sim_time(k, time_ns);
   const bool need_guidance = guidance_needed(k);
   if (!sensors_slot_.copy(k, sensors_)) {
     // Real time only: lockstep runs a tick when its frame is in.
@@ -264,7 +262,7 @@ void TickNode::publish_health(std::int64_t tick) {
 
 std::optional<int> TickNode::supervise(std::unique_lock<std::mutex>& held) {
   if (error_) {
-    std::cerr << law_.node << ": error: " << *error_ << "\n";
+    exec::log::error("{}", *error_);
     status_.write(last_tick_, dds::NodeState::failed, *error_);
     return 1;
   }
@@ -272,14 +270,14 @@ std::optional<int> TickNode::supervise(std::unique_lock<std::mutex>& held) {
     status_.write(last_tick_, dds::NodeState::finished, finish_message_);
     return 0;
   }
-  if (g_stop) {
+  if (exec::stop_requested()) {
     status_.write(last_tick_, dds::NodeState::finished, "stopped by a signal");
     return 2;
   }
   const std::int64_t now = exec::monotonic_ns();
   const std::int64_t last_tick = last_tick_;
   if (reported_silence_ && last_tick != reported_tick_) {
-    std::cerr << law_.node << ": the plant is back at tick " << last_tick << "\n";
+    exec::log::warn("the plant is back at tick {}", last_tick);
     reported_silence_ = false;
   }
   const double silent_s = static_cast<double>(now - last_heard_ns_) * 1e-9;
@@ -287,7 +285,7 @@ std::optional<int> TickNode::supervise(std::unique_lock<std::mutex>& held) {
   if (silent_s > 1.0 && !reported_silence_) {
     const std::string what = last_tick < 0 ? "no tecs/SensorFrame from the plant yet"
                                            : "the plant has been silent since tick " + std::to_string(last_tick);
-    std::cerr << law_.node << ": " << what << "\n";
+    exec::log::warn("{}", what);
     held.unlock();
     status_.write(last_tick, dds::NodeState::waiting, what);
     held.lock();
@@ -298,7 +296,7 @@ std::optional<int> TickNode::supervise(std::unique_lock<std::mutex>& held) {
     const std::string what = last_tick < 0 ? "no tecs/SensorFrame from the plant within " + std::to_string(limit_s) + " s"
                                            : "lost the plant: silent since tick " + std::to_string(last_tick) + " for " +
                                                  std::to_string(silent_s) + " s";
-    std::cerr << law_.node << ": error: " << what << "\n";
+    exec::log::error("{}", what);
     status_.write(last_tick, dds::NodeState::failed, what);
     return 1;
   }
@@ -322,18 +320,17 @@ int TickNode::lockstep() {
     // and the ticks hold from then on, without waiting, until guidance comes again.
     const std::int64_t now = exec::monotonic_ns();
     if (guidance_lost_ && guidance_slot_.newest_tick() >= next_tick_) {
-      std::cerr << law_.node << ": tecs/Guidance is back at tick " << guidance_slot_.newest_tick() << "\n";
+      exec::log::warn("tecs/Guidance is back at tick {}", guidance_slot_.newest_tick());
       guidance_lost_ = false;
     }
     if (waiting_since_ns_ == 0 || guidance_lost_) continue;
     const double waited_s = static_cast<double>(now - waiting_since_ns_) * 1e-9;
     if (waited_s > 1.0 && !reported_guidance_wait_) {
-      std::cerr << law_.node << ": waiting for tecs/Guidance of tick " << next_tick_ << " (the crawler planner)\n";
+      exec::log::warn("waiting for tecs/Guidance of tick {} (the crawler planner)", next_tick_);
       reported_guidance_wait_ = true;
     }
     if (waited_s > opt_.peer_timeout_s) {
-      std::cerr << law_.node << ": lost the crawler planner: no tecs/Guidance of tick " << next_tick_ << " within "
-                << opt_.peer_timeout_s << " s\n";
+      exec::log::error("lost the crawler planner: no tecs/Guidance of tick {} within {} s", next_tick_, opt_.peer_timeout_s);
       guidance_lost_ = true;
       waiting_since_ns_ = 0;
       held.unlock();
@@ -357,7 +354,7 @@ int TickNode::realtime() {
   held.unlock();
   int exit_status = 0;
   for (;;) {
-    if (!rg.wait_for_cycle(k, &g_stop)) {
+    if (!rg.wait_for_cycle(k, exec::stop_flag())) {
       held.lock();
       exit_status = supervise(held).value_or(2);
       break;
@@ -370,7 +367,7 @@ int TickNode::realtime() {
     // The tick's inputs, waited for until the end of its input window, half a period after the
     // cycle's deadline: a plant a little late costs no command (docs/dds.md, real time).
     const std::chrono::steady_clock::time_point window_end{std::chrono::nanoseconds(rg.deadline_ns(k) + period_ns_ / 2)};
-    input_arrived_.wait_until(held, window_end, [&] { return inputs_in(k) || finished_ || error_ || g_stop; });
+    input_arrived_.wait_until(held, window_end, [&] { return inputs_in(k) || finished_ || error_ || exec::stop_requested(); });
     try {
       cycle(k, true);
     } catch (const std::exception& e) {  // a write failed: DDS itself
@@ -395,8 +392,7 @@ int TickNode::realtime() {
 }
 
 int TickNode::run(const dds::Domain& domain) {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const exec::StopOnSignal stop_on_signal;
   last_heard_ns_ = exec::monotonic_ns();
   auto on_error = [this](const std::string& what) { fail("taking a sample: " + what); };
   dds::DataListener control_listener(run_control_.handle(), [this] { on_run_control(); }, on_error);
@@ -406,16 +402,16 @@ int TickNode::run(const dds::Domain& domain) {
   {
     std::unique_lock<std::mutex> held(lock_);
     const std::int64_t deadline = exec::monotonic_ns() + static_cast<std::int64_t>(opt_.match_timeout_s * 1e9);
-    while (!mode_ && !g_stop) {
+    while (!mode_ && !exec::stop_requested()) {
       changed_.wait_for(held, std::chrono::milliseconds(10));
       if (exec::monotonic_ns() > deadline) {
         const std::string what = "no tecs/RunControl from the plant within " + std::to_string(opt_.match_timeout_s) + " s";
-        std::cerr << law_.node << ": error: " << what << "\n";
+        exec::log::error("{}", what);
         status_.write(-1, dds::NodeState::failed, what);
         return 1;
       }
     }
-    if (g_stop) return 2;
+    if (exec::stop_requested()) return 2;
   }
   health_writer_.emplace(domain, law_.node, *mode_, period_ns_);
   std::optional<dds::DataListener> guidance_listener;
@@ -425,10 +421,10 @@ int TickNode::run(const dds::Domain& domain) {
   {
     const std::int64_t deadline = exec::monotonic_ns() + static_cast<std::int64_t>(opt_.match_timeout_s * 1e9);
     while (law_.output_readers && law_.output_readers() == 0) {
-      if (g_stop) return 2;
+      if (exec::stop_requested()) return 2;
       if (exec::monotonic_ns() > deadline) {
         const std::string what = "no reader of its output within " + std::to_string(opt_.match_timeout_s) + " s";
-        std::cerr << law_.node << ": error: " << what << "\n";
+        exec::log::error("{}", what);
         status_.write(-1, dds::NodeState::failed, what);
         return 1;
       }

@@ -12,9 +12,6 @@ add_executable(tecs
 target_include_directories(tecs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
 target_link_libraries(tecs PRIVATE tecs_node_common tecs::exec tecs::core tecs::plant tecs::loop tecs::controllers tecs::analysis tecs::dds nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)
 
-# Recording tools (need the MCAP library): record, export, verify, replay.
-if(TECS_WITH_RECORDING)
-  target_sources(tecs PRIVATE record_command.cpp recording_decoders.cpp export_command.cpp verify_command.cpp verify_compare.cpp verify_recording.cpp replay_command.cpp)
-  target_link_libraries(tecs PRIVATE tecs_recorder tecs::cdr tecs::recording)
-  target_compile_definitions(tecs PRIVATE TECS_HAVE_RECORDING=1)
-endif()
+# The recording tools: record, export, verify, replay.
+target_sources(tecs PRIVATE record_command.cpp recording_decoders.cpp export_command.cpp verify_command.cpp verify_compare.cpp verify_recording.cpp replay_command.cpp)
+target_link_libraries(tecs PRIVATE tecs_recorder tecs::cdr tecs::recording)

@@ -24,7 +24,6 @@ CommandRunner add_swap_command(CLI::App& app);
 //! `tecs analyze RUN [--out DIR]`: the paper's acceleration analysis of a run: figures and report.
 CommandRunner add_analyze_command(CLI::App& app);
 
-#ifdef TECS_HAVE_RECORDING
 //! `tecs record --domain D --partition P --out FILE`: every topic to one MCAP file.
 CommandRunner add_record_command(CLI::App& app);
 //! `tecs export FILE --csv DIR`: every topic of a recording to CSV, decoded by its schemas.
@@ -33,6 +32,5 @@ CommandRunner add_export_command(CLI::App& app);
 CommandRunner add_verify_command(CLI::App& app);
 //! `tecs replay FILE`: publish recorded topics back on DDS.
 CommandRunner add_replay_command(CLI::App& app);
-#endif
 
 }  // namespace tecs::apps

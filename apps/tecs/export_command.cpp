@@ -24,6 +24,7 @@
 
 #include "commands.hpp"
 #include "recording_decoders.hpp"
+#include "tecs/exec/log.hpp"
 
 namespace tecs::apps {
 
@@ -107,7 +108,7 @@ int run_export(const ExportOptions& opt) {
     columns[m.channel.topic].add(fields);
     ++messages;
   });
-  if (error) std::cerr << "tecs export: note: " << error->to_string() << "\n";
+  if (error) exec::log::warn("{}", error->to_string());
 
   // Pass 2: the rows, one file per topic and instance.
   fs::create_directories(opt.csv_dir);
@@ -156,9 +157,8 @@ int run_export(const ExportOptions& opt) {
   }
   std::ofstream(fs::path(opt.csv_dir) / "export.json") << index.dump(2) << "\n";
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "tecs export: " << opt.file << ": " << messages << " messages of " << columns.size() << " topics to "
-            << files.size() << " CSV files in " << opt.csv_dir << " (" << wall_s << " s, "
-            << static_cast<std::uint64_t>(wall_s > 0 ? static_cast<double>(messages) / wall_s : 0.0) << " messages/s)\n";
+  exec::log::info("{}: {} messages of {} topics to {} CSV files in {} ({:.3f} s, {} messages/s)", opt.file, messages, columns.size(),
+                  files.size(), opt.csv_dir, wall_s, static_cast<std::uint64_t>(wall_s > 0 ? static_cast<double>(messages) / wall_s : 0.0));
   // A recording cut short (recorder killed) exports what its complete chunks hold.
   return error && reader.data_complete() ? 1 : 0;
 }

@@ -4,8 +4,10 @@
 // flushes its output). A node that dies ends the run with its name and exit status, and a
 // non-zero status of the launcher. `--without NODE` leaves a node out so that another
 // implementation — another binary, another host, a bench box — answers on the same topics.
-// Every topic is recorded to OUT/recording.mcap by a tecs-recorder node unless --no-record;
-// the plant waits for the recorder's telemetry readers (--expect-peers) before its first tick.
+// Every topic is recorded to OUT/recording.mcap unless --no-record: by the plant itself, off its
+// hot path (plant_recording.hpp), or, when the plant is not ours (--without plant), by a
+// tecs-recorder node, whose telemetry readers the plant waits for (--expect-peers). Each node
+// logs to the terminal and to OUT/logs/NODE.log.
 // The per-instance telemetry topics repeat what tecs/SensorFrame carries: recorded only with
 // --record-instances. Each node writes its rate group's health (--health-report) to
 // OUT/rate_groups/NODE.json; the launcher gathers them into rate_group.json (`nodes`).
@@ -19,7 +21,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -38,7 +39,9 @@
 #include "idle_pollers.hpp"
 #include "node_placement.hpp"
 #include "tecs/exec/cpu_placement.hpp"
+#include "tecs/exec/log.hpp"
 #include "tecs/exec/real_time_priority.hpp"
+#include "tecs/exec/stop_signal.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/dds/domain.hpp"
 #include "tecs/dds/topic_registry.hpp"
@@ -51,8 +54,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-volatile std::sig_atomic_t g_signal = 0;
-void on_signal(int s) { g_signal = s; }
 
 const std::vector<std::string> kNodes = {"plant", "reel-controller", "crawler"};
 
@@ -68,6 +69,9 @@ struct LaunchOptions {
   bool pin = false;
   std::vector<std::string> cpu;  // NODE=CPUS
   bool record_instances = false;  // the per-instance telemetry topics too
+  std::vector<std::string> record_topics;  // empty: every topic but the per-instance ones
+  std::int64_t record_every = 1;   // per-tick topics: every Nth tick
+  std::string recorder = "plant";  // who records: the plant in process, or a tecs-recorder process
   int rt_priority = 0;            // SCHED_FIFO priority of the nodes (0: the default policy)
   bool idle_poll = false;         // keep every CPU busy at idle priority while the run lasts
   std::vector<std::string> standby;  // nodes to back with a hot standby (reel-controller)
@@ -217,24 +221,38 @@ void report_real_time(const fs::path& rate_group, bool idle_poll) {
     return std::string(text);
   };
   const auto late = rg.value("late_commands", 0), overruns = rg.value("overruns", 0);
-  std::cout << "tecs launch: real time (" << rg.value("scheduling", std::string("?")) << "): " << rg.value("ticks", 0)
-            << " ticks, " << late << " late commands, " << overruns << " overruns; " << line(rg) << " (" << rate_group.string() << ")\n";
+  exec::log::info("real time ({}): {} ticks, {} late commands, {} overruns; {} ({})", rg.value("scheduling", std::string("?")),
+                  rg.value("ticks", 0), late, overruns, line(rg), rate_group.string());
   bool late_anywhere = late > 0 || overruns > 0;
   const nlohmann::json nodes = rg.value("nodes", nlohmann::json::object());
   for (const auto& [name, g] : nodes.items()) {
     if (name == "plant" || !g.contains("period_error_ns")) continue;
-    std::cout << "tecs launch:   " << name << ": " << g.value("cycles", 0) << " cycles, " << g.value("late_inputs", 0)
-              << " late inputs, " << g.value("held_commands", 0) << " held, " << g.value("slips", 0) << " slips; " << line(g) << "\n";
+    exec::log::info("  {}: {} cycles, {} late inputs, {} held, {} slips; {}", name, g.value("cycles", 0), g.value("late_inputs", 0),
+                    g.value("held_commands", 0), g.value("slips", 0), line(g));
     late_anywhere = late_anywhere || g.value("late_inputs", 0) > 0 || g.value("slips", 0) > 0;
   }
   if (late_anywhere && !idle_poll) {
-    std::cout << "tecs launch: on a VM most late commands and overruns come from idle vCPUs halting between ticks: "
-                 "--idle-poll (with --rt-priority N) removes them (docs/dds.md, real time)\n";
+    exec::log::info("on a VM most late commands and overruns come from idle vCPUs halting between ticks: "
+                    "--idle-poll (with --rt-priority N) removes them (docs/dds.md, real time)");
   }
 }
 
-int launch(const LaunchOptions& opt) {
-  const core::Scenario scenario = core::load_scenario(opt.scenario);  // refuse a bad scenario before anything starts
+// What a launch starts, decided before anything starts.
+struct LaunchPlan {
+  core::Scenario scenario;
+  fs::path out;
+  std::uint32_t domain = 0;
+  std::string partition;
+  std::map<std::string, std::string> cpus;
+  std::vector<std::pair<std::string, std::vector<std::string>>> nodes;  // node and its command line, in start order
+  std::vector<std::string> without;
+  std::map<std::string, int> respawn;
+  bool standby = false;
+  bool plant_records = false;     // the plant records in process (ours)
+  bool recorder_process = false;  // a tecs-recorder node records (the plant is not ours)
+};
+
+void check_options(const LaunchOptions& opt) {
   for (const auto& w : opt.without) {
     if (std::find(kNodes.begin(), kNodes.end(), w) == kNodes.end()) {
       throw std::runtime_error("--without " + w + ": no such node (nodes: plant, reel-controller, crawler)");
@@ -250,38 +268,51 @@ int launch(const LaunchOptions& opt) {
                                "): in lockstep it slows the loop (docs/dds.md)");
     }
   }
-  const bool has_crawler = scenario.crawler_index().has_value();
-  const std::set<std::string> without(opt.without.begin(), opt.without.end());
   for (const auto& n : opt.standby) {
     if (n != "reel-controller") throw std::runtime_error("--standby " + n + ": only the reel-controller has a hot standby");
   }
-  const bool standby = !opt.standby.empty();
-  const std::map<std::string, int> respawn = respawn_limits(opt.respawn);
-  const std::vector<Swap> swaps = parse_swaps(opt.swaps, standby);
+  if (opt.record_every < 1) throw std::runtime_error("--record-every " + std::to_string(opt.record_every) + ": expected N >= 1");
+}
+
+// The topics a launch records: --record-topics, or every one but the per-instance telemetry
+// (unless --record-instances).
+std::vector<std::string> recorded_topics(const LaunchOptions& opt) {
+  if (!opt.record_topics.empty()) return opt.record_topics;
+  std::vector<std::string> topics;
+  for (const auto& t : dds::all_topics()) {
+    if (opt.record_instances || !per_instance_topic(t)) topics.push_back(t.name);
+  }
+  return topics;
+}
+
+LaunchPlan plan_launch(const LaunchOptions& opt) {
+  check_options(opt);
+  LaunchPlan plan;
+  plan.scenario = core::load_scenario(opt.scenario);  // refuse a bad scenario before anything starts
+  const bool has_crawler = plan.scenario.crawler_index().has_value();
+  const std::set<std::string> without(opt.without.begin(), opt.without.end());
+  plan.without = opt.without;
+  plan.standby = !opt.standby.empty();
+  plan.respawn = respawn_limits(opt.respawn);
+  const std::vector<Swap> swaps = parse_swaps(opt.swaps, plan.standby);
   std::size_t swapped_in = 0;
   for (const auto& sw : swaps) swapped_in += sw.controller.empty() ? 0 : 1;
   const std::uint64_t run_id = static_cast<std::uint64_t>(getpid()) * 1000003ULL +
                                static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count() % 1000003);
-  const std::uint32_t domain = dds::domain_for_run(run_id);
-  const std::string partition = "tecs-" + std::to_string(getpid()) + "-" + std::to_string(run_id % 1000003);
-  const std::map<std::string, std::string> cpus = node_placement(opt.pin, opt.cpu, exec::available_cpus());
-  const fs::path out = opt.out.empty() ? fs::path("out") / scenario.name : fs::path(opt.out);
-  fs::create_directories(out);
-  std::error_code no_matter;
-  fs::remove(out / "rate_group.json", no_matter);  // a former run's: never reported as this one's
-  fs::remove_all(out / "rate_groups", no_matter);
-  fs::create_directories(out / "rate_groups");
-  fs::remove_all(out / "state", no_matter);  // a former run's planner state: never resumed by this one
-  fs::create_directories(out / "state");
+  plan.domain = dds::domain_for_run(run_id);
+  plan.partition = "tecs-" + std::to_string(getpid()) + "-" + std::to_string(run_id % 1000003);
+  plan.cpus = node_placement(opt.pin, opt.cpu, exec::available_cpus());
+  plan.out = opt.out.empty() ? fs::path("out") / plan.scenario.name : fs::path(opt.out);
+  plan.plant_records = !opt.no_record && opt.recorder == "plant" && !without.count("plant");
+  plan.recorder_process = !opt.no_record && !plan.plant_records;
+  const bool record = plan.plant_records || plan.recorder_process;
   const fs::path bin = self_dir();
-  const bool recording_built = fs::exists(bin / "tecs-recorder");
-  const bool record = !opt.no_record && recording_built;
-  if (!opt.no_record && !recording_built) {
-    std::cout << "tecs launch: not recording: this build has no tecs-recorder (configured with TECS_WITH_RECORDING=OFF)" << std::endl;
-  }
+  const fs::path logs = plan.out / "logs";
+  const std::vector<std::string> topics = recorded_topics(opt);
 
-  std::vector<std::string> common = {opt.scenario, "--domain", std::to_string(domain), "--partition", partition,
-                                     "--peer-timeout", std::to_string(opt.peer_timeout_s)};
+  std::vector<std::string> common = {opt.scenario, "--domain", std::to_string(plan.domain), "--partition", plan.partition,
+                                     "--peer-timeout", std::to_string(opt.peer_timeout_s), "--log-level",
+                                     exec::log::console_level_name()};
   if (!opt.dds_config.empty()) common.insert(common.end(), {"--dds-config", opt.dds_config});
   // node: plant, reel-controller, reel-controller-standby, reel-controller-X (swapped in; the
   // binary of reel-controller), crawler.
@@ -291,87 +322,107 @@ int launch(const LaunchOptions& opt) {
     }
     return nullptr;
   };
+  auto plant_argv = [&](std::vector<std::string>& a) {
+    a.insert(a.end(), {"--out", plan.out.string(), "--mode", opt.mode});
+    // SensorFrame readers before the first tick: the reel controller (and its standby), the
+    // crawler planner (also when left out: their replacements read it too) and the recording.
+    if (record || plan.standby || swapped_in > 0) {
+      a.insert(a.end(), {"--expect-peers", std::to_string(1 + (plan.standby ? 1 : 0) + swapped_in + (has_crawler ? 1 : 0) +
+                                                          (record ? 1 : 0))});
+    }
+    for (const auto& sw : swaps) a.insert(a.end(), {"--handover", std::to_string(sw.tick) + ":" + sw.source});
+    if (record && opt.record_instances) a.insert(a.end(), {"--expect-instance-readers", "1"});
+    if (plan.standby) a.insert(a.end(), {"--standby-source", kStandbySource});
+    a.insert(a.end(), {"--handover-timeout", std::to_string(opt.handover_timeout_s), "--failover-ticks",
+                       std::to_string(opt.failover_ticks)});
+    if (plan.plant_records) {
+      a.insert(a.end(), {"--record", (plan.out / "recording.mcap").string(), "--record-every", std::to_string(opt.record_every)});
+      a.push_back("--record-topics");
+      a.insert(a.end(), topics.begin(), topics.end());
+      if (plan.cpus.count("recorder")) a.insert(a.end(), {"--record-cpus", plan.cpus.at("recorder")});
+    }
+  };
   auto node_argv = [&](const std::string& node) {
     const Swap* swap = swap_of(node);
     const std::string binary = node == kStandbySource || swap ? "reel-controller" : node;
     std::vector<std::string> a = {(bin / ("tecs-" + binary)).string()};
     a.insert(a.end(), common.begin(), common.end());
-    if (node == "plant") {
-      a.insert(a.end(), {"--out", out.string(), "--mode", opt.mode});
-      // SensorFrame readers before the first tick: the reel controller (and its standby), the
-      // crawler planner (also when left out: their replacements read it too) and the recorder.
-      if (record || standby || swapped_in > 0) {
-        a.insert(a.end(), {"--expect-peers", std::to_string(1 + (standby ? 1 : 0) + swapped_in + (has_crawler ? 1 : 0) +
-                                                            (record ? 1 : 0))});
-      }
-      for (const auto& sw : swaps) a.insert(a.end(), {"--handover", std::to_string(sw.tick) + ":" + sw.source});
-      if (record && opt.record_instances) a.insert(a.end(), {"--expect-instance-readers", "1"});
-      if (standby) a.insert(a.end(), {"--standby-source", kStandbySource});
-      a.insert(a.end(), {"--handover-timeout", std::to_string(opt.handover_timeout_s), "--failover-ticks",
-                         std::to_string(opt.failover_ticks)});
-    }
+    a.insert(a.end(), {"--log-file", (logs / (node + ".log")).string()});
+    if (node == "plant") plant_argv(a);
     if (swap) {
       a.insert(a.end(), {"--controller", swap->controller, "--source", node, "--from-tick", std::to_string(swap->tick)});
     } else if (binary == "reel-controller" && !opt.controller.empty()) {
       a.insert(a.end(), {"--controller", opt.controller});
     }
     if (node == kStandbySource) a.push_back("--standby");
-    if (node == "crawler") a.insert(a.end(), {"--state-file", (out / "state" / "crawler.state").string()});
+    if (node == "crawler") a.insert(a.end(), {"--state-file", (plan.out / "state" / "crawler.state").string()});
     const std::string placed = node == kStandbySource ? "reel-controller" : node;
-    if (cpus.count(placed)) a.insert(a.end(), {"--cpus", cpus.at(placed)});
-    a.insert(a.end(), {"--health-report", (out / "rate_groups" / (node + ".json")).string()});
+    if (plan.cpus.count(placed)) a.insert(a.end(), {"--cpus", plan.cpus.at(placed)});
+    a.insert(a.end(), {"--health-report", (plan.out / "rate_groups" / (node + ".json")).string()});
     if (opt.rt_priority != 0) a.insert(a.end(), {"--rt-priority", std::to_string(opt.rt_priority)});
     return a;
   };
-
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  std::vector<Child> children;
-  nlohmann::json launch_record = {{"scenario", opt.scenario}, {"domain", domain}, {"partition", partition}, {"mode", opt.mode}};
-  if (!cpus.empty()) launch_record["cpus"] = cpus;
-  if (opt.rt_priority != 0) launch_record["rt_priority"] = opt.rt_priority;
-  std::optional<IdlePollers> pollers;
-  if (opt.idle_poll) {
-    const std::vector<int> poll_cpus = exec::available_cpus();
-    pollers.emplace(poll_cpus);
-    launch_record["idle_poll_cpus"] = poll_cpus;
-  }
-  std::cout << "tecs launch: " << scenario.name << " on DDS domain " << domain << ", partition " << partition << " ("
-            << opt.mode << ")" << std::endl;
   std::vector<std::string> nodes = kNodes;
-  if (standby) nodes.insert(nodes.begin() + 2, kStandbySource);
+  if (plan.standby) nodes.insert(nodes.begin() + 2, kStandbySource);
   for (const auto& sw : swaps) {
     if (!sw.controller.empty()) nodes.insert(nodes.end() - 1, sw.source);
   }
   for (const auto& node : nodes) {
     if (node == "crawler" && !has_crawler) continue;
-    const auto argv = node_argv(node);
+    plan.nodes.emplace_back(node, node_argv(node));
+  }
+  if (plan.recorder_process) {
+    std::vector<std::string> a = {(bin / "tecs-recorder").string(), "--domain", std::to_string(plan.domain), "--partition",
+                                  plan.partition, "--out", (plan.out / "recording.mcap").string(),
+                                  "--wait-for", "tecs/ActuatorCommand=" + std::to_string(1 + (plan.standby ? 1 : 0) + swapped_in),
+                                  "--first-tick", "0", "--record-every", std::to_string(opt.record_every),
+                                  "--log-level", exec::log::console_level_name(), "--log-file", (logs / "recorder.log").string()};
+    if (has_crawler) a.insert(a.end(), {"--wait-for", "tecs/Guidance"});
+    if (opt.mode == "lockstep") a.push_back("--commands-every-tick");
+    a.push_back("--topics");
+    a.insert(a.end(), topics.begin(), topics.end());
+    if (!opt.dds_config.empty()) a.insert(a.end(), {"--dds-config", opt.dds_config});
+    if (plan.cpus.count("recorder")) a.insert(a.end(), {"--cpus", plan.cpus.at("recorder")});
+    plan.nodes.emplace_back("recorder", a);
+  }
+  return plan;
+}
+
+// A former run's files in the output folder are never taken for this one's.
+void prepare_output(const fs::path& out) {
+  fs::create_directories(out);
+  std::error_code no_matter;
+  fs::remove(out / "rate_group.json", no_matter);
+  fs::remove(out / "recording.mcap", no_matter);
+  fs::remove(out / "recording.json", no_matter);
+  for (const char* dir : {"rate_groups", "state", "logs"}) {  // the planner's state: never resumed by a new run
+    fs::remove_all(out / dir, no_matter);
+    fs::create_directories(out / dir);
+  }
+}
+
+// The recording's account (recording.json): a line when it lost samples.
+bool recording_lost(const fs::path& out) {
+  std::ifstream in(out / "recording.json");
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  return !j.is_discarded() && j.value("lost", 0) > 0;
+}
+
+// Starts the nodes and watches them to the end of the run: restarts what may be restarted,
+// goes on when a backed controller dies, stops the rest when the plant ends or a node dies.
+int supervise(const LaunchPlan& plan, nlohmann::json& launch_record) {
+  const std::set<std::string> without(plan.without.begin(), plan.without.end());
+  std::vector<Child> children;
+  for (const auto& [node, argv] : plan.nodes) {
     if (without.count(node)) {
-      std::cout << "tecs launch: without " << node << ": start your own on the same topics, e.g.\n  " << quoted(argv)
-                << std::endl;
+      exec::log::info("without {}: start your own on the same topics, e.g.\n  {}", node, quoted(argv));
       launch_record["without"].push_back(node);
       continue;
     }
     children.push_back({node, spawn(argv), argv});
     launch_record["nodes"][node] = {{"pid", children.back().pid}, {"command", quoted(argv)}};
   }
-  if (record) {
-    std::vector<std::string> a = {(bin / "tecs-recorder").string(), "--domain", std::to_string(domain), "--partition", partition,
-                                  "--out", (out / "recording.mcap").string(),
-                                  "--wait-for", "tecs/ActuatorCommand=" + std::to_string(1 + (standby ? 1 : 0) + swapped_in),
-                                  "--first-tick", "0"};
-    if (has_crawler) a.insert(a.end(), {"--wait-for", "tecs/Guidance"});
-    if (opt.mode == "lockstep") a.push_back("--commands-every-tick");
-    a.push_back("--topics");
-    for (const auto& t : dds::all_topics()) {
-      if (opt.record_instances || !per_instance_topic(t)) a.push_back(t.name);
-    }
-    if (!opt.dds_config.empty()) a.insert(a.end(), {"--dds-config", opt.dds_config});
-    if (cpus.count("recorder")) a.insert(a.end(), {"--cpus", cpus.at("recorder")});
-    children.push_back({"recorder", spawn(a), a});
-    launch_record["nodes"]["recorder"] = {{"pid", children.back().pid}, {"command", quoted(a)}};
-  }
-  std::ofstream(out / "launch.json") << launch_record.dump(2) << "\n";
+  std::ofstream(plan.out / "launch.json") << launch_record.dump(2) << "\n";
 
   auto stop_all = [&](int sig) {
     for (auto& c : children) {
@@ -382,11 +433,11 @@ int launch(const LaunchOptions& opt) {
   bool stopping = false;
   auto stop_deadline = std::chrono::steady_clock::time_point::max();
   while (std::any_of(children.begin(), children.end(), [](const Child& c) { return c.running; })) {
-    if (g_signal && !stopping) {
-      std::cerr << "tecs launch: " << strsignal(g_signal) << ": stopping every node\n";
+    if (exec::stop_requested() && !stopping) {
+      exec::log::warn("{}: stopping every node", strsignal(exec::stop_signal()));
       stop_all(SIGTERM);
       stopping = true;
-      exit_status = 128 + g_signal;
+      exit_status = 128 + exec::stop_signal();
       stop_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     }
     int status = 0;
@@ -398,43 +449,49 @@ int launch(const LaunchOptions& opt) {
         c.status = status;
         launch_record["nodes"][c.node]["exit"] = describe(status);
         const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-        if (c.forced && c.node == "recorder" && !g_signal && exit_status == 0) {
+        if (c.forced && c.node == "recorder" && !exec::stop_requested() && exit_status == 0) {
           // It had not seen the final tick: the recording ends early, and its tail is not even
           // counted as lost (the recorder cannot know how many ticks it missed).
-          std::cerr << "tecs launch: the recorder had not caught up when it was stopped: " << (out / "recording.mcap").string()
-                    << " ends before the final tick (see recording.json)\n";
+          exec::log::error("the recorder had not caught up when it was stopped: {} ends before the final tick (see recording.json)",
+                           (plan.out / "recording.mcap").string());
           exit_status = 1;
         }
+        if (c.node == "plant" && WIFEXITED(status) && WEXITSTATUS(status) == 3) {
+          exec::log::error("the run completed, but its recording lost samples: see {}", (plan.out / "recording.json").string());
+          exit_status = 1;
+          stopping = true;
+          stop_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+          continue;
+        }
         // A node that may be restarted is, while the run goes on (the plant waits for it).
-        if (!stopping && !ok && respawn.count(c.node) && c.respawns < respawn.at(c.node)) {
+        if (!stopping && !ok && plan.respawn.count(c.node) && c.respawns < plan.respawn.at(c.node)) {
           ++c.respawns;
-          std::cerr << "tecs launch: node " << c.node << " (pid " << c.pid << ") died: " << describe(status) << "; restarting it ("
-                    << c.respawns << " of " << respawn.at(c.node) << ")\n";
+          exec::log::warn("node {} (pid {}) died: {}; restarting it ({} of {})", c.node, c.pid, describe(status), c.respawns,
+                          plan.respawn.at(c.node));
           const pid_t old_pid = c.pid;
           c.pid = spawn(c.argv);
           c.running = true;
           launch_record["respawns"].push_back({{"node", c.node}, {"pid", old_pid}, {"exit", describe(status)}, {"new_pid", c.pid}});
           launch_record["nodes"][c.node]["pid"] = c.pid;
           launch_record["nodes"][c.node].erase("exit");
-          std::ofstream(out / "launch.json") << launch_record.dump(2) << "\n";
+          std::ofstream(plan.out / "launch.json") << launch_record.dump(2) << "\n";
           continue;
         }
         // The active reel controller, or its standby, may die: the plant fails over to (or goes on
         // without) the other, and the run goes on.
-        const bool backed = standby && (c.node == "reel-controller" || c.node == kStandbySource) &&
+        const bool backed = plan.standby && (c.node == "reel-controller" || c.node == kStandbySource) &&
                             std::any_of(children.begin(), children.end(), [](const Child& o) {
                               return o.running && (o.node == "reel-controller" || o.node == kStandbySource);
                             });
         if (!stopping && !ok && backed) {
-          std::cerr << "tecs launch: node " << c.node << " (pid " << c.pid << ") died: " << describe(status)
-                    << (c.node == kStandbySource ? "; the active controller goes on without a standby\n"
-                                                 : "; the plant fails over to " + std::string(kStandbySource) + "\n");
+          exec::log::warn("node {} (pid {}) died: {}{}", c.node, c.pid, describe(status),
+                          c.node == kStandbySource ? "; the active controller goes on without a standby"
+                                                   : "; the plant fails over to " + std::string(kStandbySource));
           continue;
         }
         if (!stopping && (!ok || c.node == "plant")) {
           if (!ok) {
-            std::cerr << "tecs launch: node " << c.node << " (pid " << c.pid << ") died: " << describe(status)
-                      << "; stopping the run\n";
+            exec::log::error("node {} (pid {}) died: {}; stopping the run", c.node, c.pid, describe(status));
             exit_status = 1;
           }
           // The plant finished (or a node died): the others stop on the final tick; give them a moment.
@@ -442,7 +499,7 @@ int launch(const LaunchOptions& opt) {
           stop_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(ok ? 5 : 1);
           if (!ok) stop_all(SIGTERM);
         } else if (!ok && exit_status == 0 && !(WIFEXITED(status) && WEXITSTATUS(status) == 2)) {
-          std::cerr << "tecs launch: node " << c.node << " (pid " << c.pid << ") ended: " << describe(status) << "\n";
+          exec::log::error("node {} (pid {}) ended: {}", c.node, c.pid, describe(status));
           exit_status = 1;
         }
       }
@@ -453,19 +510,47 @@ int launch(const LaunchOptions& opt) {
       stop_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
       for (auto& c : children) {
         if (!c.running) continue;
-        std::cerr << "tecs launch: node " << c.node << " (pid " << c.pid << ") did not stop; sent SIGTERM\n";
+        exec::log::warn("node {} (pid {}) did not stop; sent SIGTERM", c.node, c.pid);
         c.forced = true;
       }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  gather_rate_groups(out);
-  launch_record["handovers"] = handovers_of(out / "rate_group.json");
-  std::ofstream(out / "launch.json") << launch_record.dump(2) << "\n";
-  if (opt.mode == "realtime" && !without.count("plant")) report_real_time(out / "rate_group.json", opt.idle_poll);
-  std::cout << "tecs launch: " << (exit_status == 0 ? "completed" : "ended with errors") << "; output: " << out.string()
-            << " (timeseries.csv, summary.json, rate_group.json, launch.json"
-            << (record ? ", recording.mcap, recording.json" : "") << ")\n";
+  return exit_status;
+}
+
+int launch(const LaunchOptions& opt) {
+  const LaunchPlan plan = plan_launch(opt);
+  prepare_output(plan.out);
+  const exec::StopOnSignal stop_on_signal;
+  nlohmann::json launch_record = {{"scenario", opt.scenario}, {"domain", plan.domain}, {"partition", plan.partition}, {"mode", opt.mode}};
+  if (!plan.cpus.empty()) launch_record["cpus"] = plan.cpus;
+  if (opt.rt_priority != 0) launch_record["rt_priority"] = opt.rt_priority;
+  std::optional<IdlePollers> pollers;
+  if (opt.idle_poll) {
+    const std::vector<int> poll_cpus = exec::available_cpus();
+    pollers.emplace(poll_cpus);
+    launch_record["idle_poll_cpus"] = poll_cpus;
+  }
+  exec::log::info("{} on DDS domain {}, partition {} ({}); node logs in {}", plan.scenario.name, plan.domain, plan.partition, opt.mode,
+                  (plan.out / "logs").string());
+  int exit_status = supervise(plan, launch_record);
+  const bool record = plan.plant_records || plan.recorder_process;
+  if (record && exit_status == 0 && recording_lost(plan.out)) exit_status = 1;
+  gather_rate_groups(plan.out);
+  launch_record["handovers"] = handovers_of(plan.out / "rate_group.json");
+  std::ofstream(plan.out / "launch.json") << launch_record.dump(2) << "\n";
+  if (opt.mode == "realtime" && std::find(opt.without.begin(), opt.without.end(), "plant") == opt.without.end()) {
+    report_real_time(plan.out / "rate_group.json", opt.idle_poll);
+  }
+  const std::string what = fmt::format("{}; output: {} (timeseries.csv, summary.json, rate_group.json, launch.json, logs/{})",
+                                       exit_status == 0 ? "completed" : "ended with errors", plan.out.string(),
+                                       record ? ", recording.mcap, recording.json" : "");
+  if (exit_status == 0) {
+    exec::log::info("{}", what);
+  } else {
+    exec::log::error("{}", what);
+  }
   return exit_status;
 }
 
@@ -491,9 +576,18 @@ CommandRunner add_launch_command(CLI::App& app) {
   cmd->add_flag("--record-instances", opt->record_instances,
                 "Record the per-instance telemetry topics too (SegmentTelemetry, AccelSample, NavSample: what "
                 "tecs/SensorFrame carries, one sample per segment or body; about twice the recorder's cost)");
+  cmd->add_option("--recorder", opt->recorder,
+                  "Who records: plant (in the plant process, off its hot path; default) or process (a tecs-recorder node, "
+                  "always so when the plant is left out)")
+      ->check(CLI::IsMember({"plant", "process"}));
+  cmd->add_option("--record-topics", opt->record_topics,
+                  "Topics to record (default: every topic but the per-instance telemetry)");
+  cmd->add_option("--record-every", opt->record_every,
+                  "Of the per-tick topics (telemetry, commands, guidance) record every Nth tick only (long runs)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--pin", opt->pin,
-                "Pin the nodes to CPUs: plant and crawler on the last CPU, reel controller and recorder on the one before "
-                "(the fastest lockstep layout on two CPUs)");
+                "Pin the nodes to CPUs: plant and crawler on the last CPU, reel controller and the recording thread on the "
+                "one before (the fastest lockstep layout on two CPUs)");
   cmd->add_option("--cpu", opt->cpu, "NODE=CPUS: run a node on these CPUs (e.g. plant=1, recorder=0,1); repeatable, over --pin");
   cmd->add_option("--rt-priority", opt->rt_priority,
                   "Real time: run the plant, reel controller and crawler (every thread) under SCHED_FIFO at this priority, "

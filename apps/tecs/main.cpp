@@ -1,12 +1,32 @@
 // tecs — the one entry point of the Tether Elevator/Crawler System prototype.
 #include <exception>
-#include <iostream>
 #include <map>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "node_options.hpp"
+#include "tecs/exec/log.hpp"
+
+namespace {
+
+// An argument that names no command is an error, also with --help after it (CLI11 would take
+// it as a positional of the top level and show the main help with status 0).
+std::string unknown_command(int argc, char** argv, const std::map<std::string, tecs::apps::CommandRunner>& runners) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--log-level" || a == "--log-file") {
+      ++i;  // its value
+      continue;
+    }
+    if (a.empty() || a[0] == '-') continue;
+    return runners.count(a) ? std::string() : a;
+  }
+  return {};
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -16,18 +36,27 @@ int main(int argc, char** argv) {
       "  tecs analyze out/crawl\n"
       "  tecs verify out/crawl/recording.mcap --controller paper"};
   app.require_subcommand(1);
+  app.fallthrough();  // --log-level and --log-file after the command name too
+  tecs::exec::log::Options log;
+  tecs::nodes::add_log_options(app, log);
   std::map<std::string, tecs::apps::CommandRunner> runners;
   runners["sim"] = tecs::apps::add_sim_command(app);
   runners["run"] = tecs::apps::add_run_command(app);
   runners["launch"] = tecs::apps::add_launch_command(app);
   runners["swap"] = tecs::apps::add_swap_command(app);
   runners["analyze"] = tecs::apps::add_analyze_command(app);
-#ifdef TECS_HAVE_RECORDING
   runners["record"] = tecs::apps::add_record_command(app);
   runners["export"] = tecs::apps::add_export_command(app);
   runners["verify"] = tecs::apps::add_verify_command(app);
   runners["replay"] = tecs::apps::add_replay_command(app);
-#endif
+  for (auto* sub : app.get_subcommands({})) sub->fallthrough();
+  if (const std::string bad = unknown_command(argc, argv, runners); !bad.empty()) {
+    const tecs::exec::log::Session session("tecs", {});
+    std::string known;
+    for (const auto& [name, run] : runners) known += (known.empty() ? "" : ", ") + name;
+    tecs::exec::log::error("tecs: no command {} (commands: {}; tecs --help)", bad, known);
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -36,9 +65,10 @@ int main(int argc, char** argv) {
   for (const auto& [name, run] : runners) {
     if (app.got_subcommand(name)) {
       try {
+        const tecs::exec::log::Session session("tecs-" + name, log);
         return run();
       } catch (const std::exception& e) {
-        std::cerr << "tecs " << name << ": error: " << e.what() << '\n';
+        tecs::exec::log::error("tecs {}: {}", name, e.what());
         return 1;
       }
     }

@@ -9,7 +9,6 @@ namespace tecs::apps {
 
 CommandRunner add_record_command(CLI::App& app) {
   auto opt = std::make_shared<nodes::RecorderOptions>();
-  opt->name = "tecs record";
   auto* cmd = app.add_subcommand(
       "record",
       "Record every TECS topic on a DDS domain and partition to one MCAP file (CDR as DDS carried it,\n"

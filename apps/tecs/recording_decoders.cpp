@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <stdexcept>
+#include "tecs/exec/log.hpp"
 
 namespace tecs::apps {
 
@@ -40,10 +41,8 @@ void RecordingDecoders::decode(const recording::MessageView& m, std::vector<cdr:
 
 recording::McapReader open_recording(const std::string& file, const std::string& command) {
   recording::McapReader r(file);
-  for (const auto& issue : r.issues()) std::cerr << command << ": note: " << issue.to_string() << "\n";
-  if (!r.data_complete()) {
-    std::cerr << command << ": note: " << file << " is incomplete (recorder killed?): reading its complete chunks\n";
-  }
+  for (const auto& issue : r.issues()) exec::log::warn("{}: {}", command, issue.to_string());
+  if (!r.data_complete()) exec::log::warn("{}: {} is incomplete (recorder killed?): reading its complete chunks", command, file);
   return r;
 }
 

@@ -34,6 +34,7 @@
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/dds/raw_endpoints.hpp"
 #include "tecs/dds/topic_registry.hpp"
+#include "tecs/exec/log.hpp"
 
 namespace tecs::apps {
 
@@ -186,8 +187,7 @@ int run_replay(const ReplayOptions& opt) {
     }
     if (missing.empty()) break;
     if (Clock::now() > match_deadline) {
-      std::cerr << "tecs replay: error: not matched within " << opt.match_timeout_s << " s:" << missing << " (domain "
-                << opt.domain << ", partition " << opt.partition << ")\n";
+      exec::log::error("not matched within {} s:{} (domain {}, partition {})", opt.match_timeout_s, missing, opt.domain, opt.partition);
       return 1;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -240,7 +240,7 @@ int run_replay(const ReplayOptions& opt) {
       });
       if (got) break;
       if (Clock::now() > deadline) {
-        std::cerr << "tecs replay: no " << opt.answer << " for tick " << k << " within " << opt.answer_timeout_s << " s\n";
+        exec::log::error("no {} for tick {} within {} s", opt.answer, k, opt.answer_timeout_s);
         failed = true;
         return;
       }
@@ -327,10 +327,10 @@ int run_replay(const ReplayOptions& opt) {
   // Everything written reaches every reader that has matched before this process goes.
   for (const auto& [t, w] : writers) {
     if (!w->wait_for_acks(opt.match_timeout_s)) {
-      std::cerr << "tecs replay: warning: " << t << ": not every reader acknowledged within " << opt.match_timeout_s << " s\n";
+      exec::log::warn("{}: not every reader acknowledged within {} s", t, opt.match_timeout_s);
     }
   }
-  if (read_error && reader.data_complete()) std::cerr << "tecs replay: " << read_error->to_string() << "\n";
+  if (read_error && reader.data_complete()) exec::log::warn("{}", read_error->to_string());
   const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
 
   std::cout << "tecs replay: " << opt.file << ": " << published << " messages of " << used_topics.size() << " topics";
@@ -380,7 +380,7 @@ CommandRunner add_replay_command(CLI::App& app) {
     try {
       return run_replay(*opt);
     } catch (const std::invalid_argument& e) {
-      std::cerr << "tecs replay: error: " << e.what() << "\n";
+      exec::log::error("{}", e.what());
       return 2;
     }
   };

@@ -9,20 +9,15 @@
 
 #include "progress.hpp"
 #include "tecs/plant/run_output.hpp"
+#include "tecs/exec/stop_signal.hpp"
+#include "tecs/exec/log.hpp"
 
 namespace tecs::apps {
-
-namespace {
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
-}  // namespace
 
 int drive_run(const RunDriverOptions& opt, const core::Scenario& scenario, plant::Plant& plant,
               const std::function<void()>& step) {
   plant::RunOutput output(opt.out_dir, scenario);
-  g_stop = 0;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const exec::StopOnSignal stop_on_signal;
   Progress progress(!opt.quiet && isatty(STDERR_FILENO), static_cast<double>(plant.timing().duration_ns) * 1e-9);
   const auto start = std::chrono::steady_clock::now();
   auto wall_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
@@ -33,7 +28,7 @@ int drive_run(const RunDriverOptions& opt, const core::Scenario& scenario, plant
   std::string status = "completed";
   try {
     while (plant.tick() < ticks) {
-      if (g_stop) {
+      if (exec::stop_requested()) {
         status = "interrupted at tick " + std::to_string(plant.tick());
         break;
       }
@@ -48,9 +43,13 @@ int drive_run(const RunDriverOptions& opt, const core::Scenario& scenario, plant
   }
   progress.finish();
   output.finish(plant.measure(), plant.integrator().stats(), plant.initial_equilibrium(), wall_s(), status);
-  std::cout << "tecs " << opt.command << ": " << scenario.name << ": " << status << ", " << plant.time_s()
-            << " s simulated in " << wall_s() << " s wall\n"
-            << "output: " << output.dir().string() << " (timeseries.csv, summary.json)\n";
+  const std::string what = fmt::format("{}: {}, {} s simulated in {:.3f} s wall; output: {} (timeseries.csv, summary.json)",
+                                       scenario.name, status, plant.time_s(), wall_s(), output.dir().string());
+  if (status == "completed") {
+    exec::log::info("{}", what);
+  } else {
+    exec::log::error("{}", what);
+  }
   return status == "completed" ? 0 : 1;
 }
 

@@ -26,6 +26,7 @@
 #include "commands.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"
+#include "tecs/exec/log.hpp"
 
 extern char** environ;
 
@@ -79,7 +80,7 @@ pid_t start_controller(const SwapOptions& opt, const std::string& source) {
   if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
   std::string line;
   for (const auto& a : argv) line += (line.empty() ? "" : " ") + a;
-  std::cout << "tecs swap: started " << source << " (pid " << pid << "): " << line << std::endl;
+  exec::log::info("started {} (pid {}): {}", source, pid, line);
   return pid;
 }
 
@@ -95,8 +96,7 @@ int run_swap(const SwapOptions& opt) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(opt.timeout_s);
   while (requests.matched_readers() == 0) {
     if (std::chrono::steady_clock::now() > deadline) {
-      std::cerr << "tecs swap: error: no plant on domain " << opt.domain << ", partition " << opt.partition << " within "
-                << opt.timeout_s << " s\n";
+      exec::log::error("no plant on domain {}, partition {} within {} s", opt.domain, opt.partition, opt.timeout_s);
       return 1;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -108,8 +108,7 @@ int run_swap(const SwapOptions& opt) {
                   .at_tick = opt.at_tick});
   requests.flush();
   requests.wait_for_acks(5.0);
-  std::cout << "tecs swap: asked the plant to apply " << source
-            << (opt.at_tick >= 0 ? " from tick " + std::to_string(opt.at_tick) : std::string(" at once")) << std::endl;
+  exec::log::info("asked the plant to apply {}{}", source, opt.at_tick >= 0 ? " from tick " + std::to_string(opt.at_tick) : std::string(" at once"));
   // The plant's word: its tecs/ControlAuthority naming the source (or going back from it).
   std::optional<std::int64_t> applied_from;
   std::optional<std::string> went_back;
@@ -123,13 +122,11 @@ int run_swap(const SwapOptions& opt) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   if (applied_from) {
-    std::cout << "tecs swap: the plant applies " << source << " from tick " << *applied_from << "\n";
+    exec::log::info("the plant applies {} from tick {}", source, *applied_from);
     return 0;
   }
-  std::cerr << "tecs swap: error: "
-            << (went_back ? "the plant went back to " + *went_back + ": " + source + " did not answer"
-                          : "the plant did not apply " + source + " within " + std::to_string(opt.timeout_s) + " s")
-            << "\n";
+  exec::log::error("{}", went_back ? "the plant went back to " + *went_back + ": " + source + " did not answer"
+                                   : "the plant did not apply " + source + " within " + std::to_string(opt.timeout_s) + " s");
   return 1;
 }
 
@@ -161,7 +158,7 @@ CommandRunner add_swap_command(CLI::App& app) {
     try {
       return run_swap(*opt);
     } catch (const std::invalid_argument& e) {
-      std::cerr << "tecs swap: error: " << e.what() << "\n";
+      exec::log::error("{}", e.what());
       return 2;
     }
   };

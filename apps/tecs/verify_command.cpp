@@ -35,6 +35,7 @@
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/dds/raw_endpoints.hpp"
 #include "tecs/dds/topic_registry.hpp"
+#include "tecs/exec/log.hpp"
 
 namespace tecs::apps {
 
@@ -176,7 +177,7 @@ int run_verify(const VerifyOptions& opt) {
   const Outcome out = !opt.controller.empty() ? verify_controller(opt, run, cmp)
                       : !opt.planner.empty()  ? verify_planner(opt, run, cmp)
                                               : verify_external(opt, run, cmp);
-  if (out.note) std::cout << "tecs verify: note: " << *out.note << "\n";
+  if (out.note) exec::log::warn("{}", *out.note);
   std::string notes;
   if (out.missing) notes += "; " + std::to_string(out.missing) + " ticks without a recorded answer skipped (the recorded node did not answer them)";
   if (out.held) notes += "; " + std::to_string(out.held) + " ticks whose recorded command was held skipped (its law did not run on them)";
@@ -351,13 +352,13 @@ CommandRunner add_verify_command(CLI::App& app) {
     try {
       return run_verify(*opt);
     } catch (const UnusableRecording& e) {
-      std::cerr << "tecs verify: error: " << e.what() << "\n";
+      exec::log::error("{}", e.what());
       return 2;
     } catch (const core::ScenarioError& e) {
-      std::cerr << "tecs verify: error: " << e.what() << "\n";
+      exec::log::error("{}", e.what());
       return 2;
     } catch (const std::invalid_argument& e) {
-      std::cerr << "tecs verify: error: " << e.what() << "\n";
+      exec::log::error("{}", e.what());
       return 2;
     }
   };

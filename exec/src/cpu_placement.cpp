@@ -47,4 +47,17 @@ void run_on_cpus(const std::vector<int>& cpus, const std::string& option) {
   }
 }
 
+void run_this_thread_on_cpus(const std::vector<int>& cpus, const std::string& option) {
+  if (cpus.empty()) return;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  for (int c : cpus) {
+    if (c < 0 || c >= CPU_SETSIZE) throw std::runtime_error(option + ": CPU " + std::to_string(c) + " does not exist");
+    CPU_SET(c, &set);
+  }
+  if (sched_setaffinity(0, sizeof set, &set) != 0) {
+    throw std::runtime_error(option + ": sched_setaffinity: " + std::strerror(errno));
+  }
+}
+
 }  // namespace tecs::exec

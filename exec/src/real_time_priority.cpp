@@ -5,10 +5,13 @@
 
 #include <cerrno>
 #include <cstring>
-#include <iostream>
 #include <stdexcept>
 
 namespace tecs::exec {
+
+namespace {
+int g_announced_priority = 0;
+}  // namespace
 
 void run_at_rt_priority(int priority, const std::string& option) {
   if (priority == 0) return;
@@ -31,9 +34,11 @@ void run_at_rt_priority(int priority, const std::string& option) {
     }
     throw std::runtime_error(what + ": " + why);
   }
-  // One write for the whole line: the launcher's children share its stderr.
-  std::cerr << (std::string(program_invocation_short_name) + ": running under SCHED_FIFO at priority " + std::to_string(priority) + "\n");
+  // Said once the node's log is up (this runs while its command line is parsed).
+  g_announced_priority = priority;
 }
+
+int announced_rt_priority() { return g_announced_priority; }
 
 bool running_real_time() {
   const int policy = sched_getscheduler(0);

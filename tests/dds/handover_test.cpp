@@ -225,7 +225,7 @@ TEST(Respawn, AControllerAndAPlannerKilledMidCrawlAreRestarted) {
   ASSERT_EQ(record["respawns"].size(), 2u) << record.dump(2);
   EXPECT_EQ(record["respawns"][0]["node"], "reel-controller");
   EXPECT_EQ(record["respawns"][1]["node"], "crawler");
-  EXPECT_NE(read_text(dir / "launch.log").find("tecs-crawler: resumed from"), std::string::npos) << read_text(dir / "launch.log");
+  EXPECT_NE(read_text(dir / "launch.log").find(" crawler [tick -] resumed from"), std::string::npos) << read_text(dir / "launch.log");
   // The Station-elevator distance at the end: the last row's upper_inner.length[m].
   const std::string csv = read_text(dir / "stack/timeseries.csv");
   const std::string header = csv.substr(0, csv.find('\n'));

@@ -106,7 +106,7 @@ TEST(NodeContract, BadGuidanceIsHeldNeverCommanded) {
   ASSERT_EQ(launcher.exit_code(), 0) << read_text(dir / "launch.log");
 
   const std::string log = read_text(dir / "launch.log");
-  EXPECT_NE(log.find("reel-controller: tick 50: input refused: tick 50: guidance reel_feedforward_m_per_s[0] is not finite"),
+  EXPECT_NE(log.find("reel-controller [tick 50, 5.000 s] tick 50: input refused: tick 50: guidance reel_feedforward_m_per_s[0] is not finite"),
             std::string::npos)
       << log;
   const auto rg = read_json(dir / "stack/rate_group.json");

@@ -142,7 +142,7 @@ TEST(Stack, RealTimeModeReportsItsPeriodAndJitter) {
   EXPECT_LE(each["max"].get<int>(), 300);
   RecordProperty("median_period_error_ns", std::to_string(rg["period_error_ns"]["median"].get<double>()));
   // The launcher sums it up in one line, from the same file.
-  const std::string summary = "tecs launch: real time (SCHED_OTHER): 300 ticks, " + std::to_string(rg["late_commands"].get<int>()) +
+  const std::string summary = "tecs-launch [tick -] real time (SCHED_OTHER): 300 ticks, " + std::to_string(rg["late_commands"].get<int>()) +
                               " late commands, " + std::to_string(rg["overruns"].get<int>()) + " overruns; period error median ";
   EXPECT_NE(read_text(dir / "launch.log").find(summary), std::string::npos) << summary << "\n" << read_text(dir / "launch.log");
 }
@@ -197,12 +197,12 @@ TEST(Stack, RealTimeAtAFifoPriorityWithIdlePollers) {
   ASSERT_EQ(launch.exit_code(), 0) << read_text(dir / "launch.log");
 
   const std::string log = read_text(dir / "launch.log");
-  for (const std::string node : {"tecs-plant", "tecs-reel-controller", "tecs-crawler"}) {
-    EXPECT_NE(log.find(node + ": running under SCHED_FIFO at priority 3"), std::string::npos) << node << "\n" << log;
+  for (const std::string node : {"plant", "reel-controller", "crawler"}) {
+    EXPECT_NE(log.find(" " + node + " [tick -] running under SCHED_FIFO at priority 3"), std::string::npos) << node << "\n" << log;
   }
   const auto rg = read_json(dir / "stack/rate_group.json");
   EXPECT_EQ(rg["scheduling"], "SCHED_FIFO 3");
-  EXPECT_NE(log.find("tecs launch: real time (SCHED_FIFO 3): 300 ticks, "), std::string::npos) << log;
+  EXPECT_NE(log.find("tecs-launch [tick -] real time (SCHED_FIFO 3): 300 ticks, "), std::string::npos) << log;
   EXPECT_EQ(log.find("--idle-poll (with --rt-priority N) removes them"), std::string::npos) << "no hint when the pollers ran";
   EXPECT_EQ(rg["ticks"], 300);
   const auto launched = read_json(dir / "stack/launch.json");
@@ -310,7 +310,7 @@ pid_t running_recorder(const fs::path& dir, std::size_t rows) {
 TEST(Stack, AStalledRecorderDoesNotStopTheLoopAndItsLossIsCounted) {
   const fs::path dir = fresh_dir("stack_stalled_recorder");
   const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 4000.0);
-  Background launcher(kTecs + " launch " + scenario.string() + " --out " + (dir / "stack").string(), dir / "launch.log");
+  Background launcher(kTecs + " launch " + scenario.string() + " --recorder process --out " + (dir / "stack").string(), dir / "launch.log");
   const pid_t recorder = running_recorder(dir, 5);
   ASSERT_GT(recorder, 0) << read_text(dir / "launch.log");
   ASSERT_EQ(kill(recorder, SIGSTOP), 0);
@@ -345,7 +345,7 @@ TEST(Stack, AStalledRecorderDoesNotStopTheLoopAndItsLossIsCounted) {
 TEST(Stack, ARecorderThatCannotCatchUpFailsTheLaunch) {
   const fs::path dir = fresh_dir("stack_recorder_behind");
   const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 1000.0);
-  Background launcher(kTecs + " launch " + scenario.string() + " --out " + (dir / "stack").string(), dir / "launch.log");
+  Background launcher(kTecs + " launch " + scenario.string() + " --recorder process --out " + (dir / "stack").string(), dir / "launch.log");
   const pid_t recorder = running_recorder(dir, 2);
   ASSERT_GT(recorder, 0) << read_text(dir / "launch.log");
   ASSERT_EQ(kill(recorder, SIGSTOP), 0);

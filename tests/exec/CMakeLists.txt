@@ -1,4 +1,4 @@
-# The flight-side executive (exec/): rate groups, deadlines, mailboxes, placement, priority.
+# The flight-side executive (exec/): rate groups, deadlines, mailboxes, placement, priority, the log.
 tecs_add_test(deadline_wait_test deadline_wait_test.cpp LIBS tecs::exec)
 tecs_add_test(wall_second_ticks_test wall_second_ticks_test.cpp LIBS tecs::exec)
 tecs_add_test(period_error_histogram_test period_error_histogram_test.cpp LIBS tecs::exec)
@@ -7,3 +7,4 @@ tecs_add_test(tick_slot_test tick_slot_test.cpp LIBS tecs::exec)
 tecs_add_test(cpu_placement_test cpu_placement_test.cpp LIBS tecs::exec)
 target_sources(cpu_placement_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/tecs/node_placement.cpp)
 target_include_directories(cpu_placement_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/tecs)
+tecs_add_test(log_test log_test.cpp LIBS tecs::exec)

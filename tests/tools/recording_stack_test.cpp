@@ -661,17 +661,18 @@ TEST(RecordingLaunch, NoRecordLeavesTheRecorderOut) {
 
 // A recorder killed mid-run (SIGKILL): the launcher ends the run naming it, and every complete
 // chunk of its file is readable: export and verify work on what is there.
+// The plant records (in process): killed by SIGKILL mid-run, it leaves every complete chunk readable.
 TEST(RecordingLaunch, AKilledRecorderLeavesItsCompleteChunksReadable) {
   const fs::path dir = fresh_dir("recording_killed");
   const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 15000.0);
   Background launcher(kTecs + " launch " + scenario.string() + " --out " + (dir / "stack").string(), dir / "launch.log");
   const fs::path mcap = dir / "stack/recording.mcap";
   ASSERT_TRUE(eventually([&] { return fs::exists(mcap) && fs::file_size(mcap) > 2'000'000; }, 30.0)) << read_text(dir / "launch.log");
-  const pid_t recorder = read_json(dir / "stack/launch.json")["nodes"]["recorder"]["pid"].get<pid_t>();
-  ASSERT_EQ(kill(recorder, SIGKILL), 0);
+  const pid_t plant = read_json(dir / "stack/launch.json")["nodes"]["plant"]["pid"].get<pid_t>();
+  ASSERT_EQ(kill(plant, SIGKILL), 0);
   ASSERT_TRUE(launcher.wait_for(30.0)) << read_text(dir / "launch.log");
   EXPECT_NE(launcher.exit_code(), 0);
-  EXPECT_NE(read_text(dir / "launch.log").find("node recorder (pid " + std::to_string(recorder) + ") died: killed by signal 9"),
+  EXPECT_NE(read_text(dir / "launch.log").find("node plant (pid " + std::to_string(plant) + ") died: killed by signal 9"),
             std::string::npos)
       << read_text(dir / "launch.log");
   rec::McapReader r(mcap);

@@ -15,6 +15,11 @@ namespace tecs::exec {
 //! (system calls; call it before the rate group starts).
 void run_on_cpus(const std::vector<int>& cpus, const std::string& option = "--cpus");
 
+//! Moves the calling thread alone onto `cpus` (none: leaves it), which may lie outside what the
+//! process was restricted to (a helper thread of a pinned node, on another core). Throws
+//! std::runtime_error naming `option` when the kernel refuses. Not real-time safe.
+void run_this_thread_on_cpus(const std::vector<int>& cpus, const std::string& option);
+
 //! The CPUs this process may run on, lowest first. Not real-time safe.
 std::vector<int> available_cpus();
 

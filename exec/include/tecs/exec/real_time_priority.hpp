@@ -21,6 +21,8 @@ void run_at_rt_priority(int priority, const std::string& option = "--rt-priority
 //! True when the calling thread runs under a real-time policy (SCHED_FIFO or SCHED_RR). A
 //! system call: not for the cycle (the deadline wait asks it once per thread).
 bool running_real_time();
+//! The SCHED_FIFO priority run_at_rt_priority set (0: none), for the node to log.
+int announced_rt_priority();
 
 //! The calling thread's scheduling, as rate_group.json reports it: "SCHED_FIFO 20", "SCHED_OTHER".
 //! Not real-time safe (makes a string).

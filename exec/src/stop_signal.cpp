@@ -1,0 +1,25 @@
+#include "tecs/exec/stop_signal.hpp"
+
+namespace tecs::exec {
+
+namespace {
+volatile std::sig_atomic_t g_signal = 0;
+void on_signal(int s) { g_signal = s; }
+}  // namespace
+
+StopOnSignal::StopOnSignal() {
+  g_signal = 0;
+  previous_int_ = std::signal(SIGINT, on_signal);
+  previous_term_ = std::signal(SIGTERM, on_signal);
+}
+
+StopOnSignal::~StopOnSignal() {
+  std::signal(SIGINT, previous_int_ == SIG_ERR ? SIG_DFL : previous_int_);
+  std::signal(SIGTERM, previous_term_ == SIG_ERR ? SIG_DFL : previous_term_);
+}
+
+bool stop_requested() { return g_signal != 0; }
+int stop_signal() { return static_cast<int>(g_signal); }
+const volatile std::sig_atomic_t* stop_flag() { return &g_signal; }
+
+}  // namespace tecs::exec
