@@ -1,3 +1,4 @@
-# Executables: they only wire libraries to the command line (and, later, to DDS).
-add_subdirectory(tecs)
+# Executables: they only wire libraries to the command line and to DDS.
 add_subdirectory(nodes)
+add_subdirectory(bridge)
+add_subdirectory(tecs)

@@ -2,14 +2,16 @@
 # Installs, from Debian 12's packages, whatever TECS needs and this machine lacks.
 # Idempotent and fast when everything is there: apt-get runs only for missing packages.
 set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
 
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libspdlog-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libeigen3-dev libspdlog-dev libfmt-dev libgtest-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libzstd-dev liblz4-dev
   cyclonedds-dev cyclonedds-tools
   gnuplot-nox
+  libwebsocketpp-dev libasio-dev
 )
 
 missing=()
@@ -19,7 +21,23 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# Node.js runs the live view's test client (tests/bridge): Debian's nodejs and npm, unless a
+# node is there already (another packaging of it brings its own npm).
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  missing+=(nodejs npm)
+fi
+
+# The test client's packages, from the npm registry, into tests/bridge/node_modules.
+install_test_client() {
+  local dir="$top/tests/bridge"
+  if [ ! -d "$dir/node_modules/@foxglove/ws-protocol" ]; then
+    echo "install-deps: npm packages of the live view's test client (tests/bridge/package.json)" >&2
+    npm install --prefix "$dir" --no-audit --no-fund --loglevel=error >/dev/null
+  fi
+}
+
 if [ ${#missing[@]} -eq 0 ]; then
+  install_test_client
   exit 0
 fi
 
@@ -31,3 +49,4 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
 apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+install_test_client

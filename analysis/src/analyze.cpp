@@ -48,7 +48,7 @@ std::string elevator_name(const AnalyzeOptions& opt, const RunData& run) {
 
 Analysis analyze(const AnalyzeOptions& opt) {
   Analysis a;
-  a.run = read_run(opt.run, opt.scenario);
+  a.run = read_run(opt.run, opt.scenario, opt.readers);
   a.out_dir = opt.out ? *opt.out : default_output_folder(opt.run);
   a.station = opt.station;
   a.elevator = elevator_name(opt, a.run);

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tecs/core/scenario_loader.hpp"
+#include "tecs/core/text_file.hpp"
 
 namespace tecs::analysis {
 
@@ -16,11 +17,11 @@ namespace fs = std::filesystem;
 
 namespace {
 std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RunDataError(path.string() + ": cannot be opened");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  try {
+    return core::read_text_file(path);
+  } catch (const core::FileError& e) {
+    throw RunDataError(e.what());
+  }
 }
 
 std::vector<std::string_view> split(std::string_view line, char sep) {

@@ -64,17 +64,17 @@ std::vector<std::unique_ptr<RunReader>> run_readers() {
   return readers;
 }
 
-RunData read_run(const std::filesystem::path& path, const std::optional<std::filesystem::path>& scenario_file) {
+RunData read_run(const std::filesystem::path& path, const std::optional<std::filesystem::path>& scenario_file,
+                 const std::vector<std::shared_ptr<const RunReader>>& more) {
   if (!std::filesystem::exists(path)) throw RunDataError(path.string() + ": no such file or folder");
-  const auto readers = run_readers();
+  std::vector<std::shared_ptr<const RunReader>> readers = more;
+  for (auto& r : run_readers()) readers.push_back(std::move(r));
   for (const auto& r : readers) {
     if (r->accepts(path)) return r->read(path, scenario_file);
   }
   std::string kinds;
   for (const auto& r : readers) kinds += "\n  " + r->kind();
-  std::string hint;
-  if (path.extension() == ".mcap") hint = " (MCAP recordings cannot be analysed yet)";
-  throw RunDataError(path.string() + ": not a run this build can read" + hint + "; it reads:" + kinds);
+  throw RunDataError(path.string() + ": not a run this reader can read; it reads:" + kinds);
 }
 
 }  // namespace tecs::analysis

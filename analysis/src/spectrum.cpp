@@ -9,10 +9,12 @@
 
 #include <unsupported/Eigen/FFT>
 
+#include "tecs/core/constants.hpp"
+
 namespace tecs::analysis {
 
 namespace {
-constexpr double kPi = std::numbers::pi;
+using core::kPi;
 constexpr double kMaxDirectCost = 2e8;  // n · (largest prime factor): kissfft's work for length n
 
 std::size_t largest_prime_factor(std::size_t n) {

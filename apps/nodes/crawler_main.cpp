@@ -17,6 +17,7 @@
 #include "tecs/core/timing.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/core/text_file.hpp"
 
 namespace {
 
@@ -35,13 +36,13 @@ void save_state(const std::string& path, const std::string& state) {
 
 int run(const tecs::nodes::NodeOptions& opt, const std::string& state_file) {
   using namespace tecs;
-  dds::Domain domain(opt.domain, dds::load_config(opt.dds_config), opt.partition);
+  dds::Domain domain(opt.dds.domain, dds::load_config(opt.dds.config), opt.dds.partition);
   const nodes::NodeScenario ns = nodes::node_scenario(opt, domain);
   const core::Scenario& scenario = ns.scenario;
   auto planner = controllers::make_crawler_planner("mht");
   planner->configure(scenario);
   if (!state_file.empty() && std::filesystem::exists(state_file)) {
-    planner->restore_plan(nodes::read_text_file(state_file));
+    planner->restore_plan(core::read_text_file(state_file));
     tecs::exec::log::warn("resumed from {}", state_file);
   }
   std::uint64_t saved_version = planner->plan_version();

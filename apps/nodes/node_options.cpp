@@ -37,10 +37,7 @@ void add_node_options(CLI::App& app, NodeOptions& o, bool scenario_required) {
                                                     : "Scenario YAML file (default: the run's tecs/Scenario, as the plant publishes it)");
   scenario->check(CLI::ExistingFile);
   if (scenario_required) scenario->required();
-  app.add_option("--domain", o.domain, "DDS domain id of the run (1-230)")->required()->check(CLI::Range(0, 232));
-  app.add_option("--partition", o.partition, "DDS partition of the run")->required();
-  app.add_option("--dds-config", o.dds_config, "Cyclone DDS configuration file (default: built-in, loopback only)")
-      ->check(CLI::ExistingFile);
+  add_dds_options(app, o.dds);
   app.add_option("--peer-timeout", o.peer_timeout_s, "Seconds a silent peer is waited for before it is lost")
       ->check(CLI::PositiveNumber);
   app.add_option("--match-timeout", o.match_timeout_s, "Seconds to wait for peers at start-up")->check(CLI::PositiveNumber);
@@ -54,6 +51,17 @@ void add_node_options(CLI::App& app, NodeOptions& o, bool scenario_required) {
     exec::run_on_cpus(o.cpus);
     exec::run_at_rt_priority(o.rt_priority);
   });
+}
+
+void add_dds_options(CLI::App& app, DdsRun& run, const std::string& whose, bool required) {
+  auto* domain = app.add_option("--domain", run.domain, "DDS domain id " + whose + " (1-230)")->check(CLI::Range(0, 232));
+  auto* partition = app.add_option("--partition", run.partition, "DDS partition " + whose);
+  if (required) {
+    domain->required();
+    partition->required();
+  }
+  app.add_option("--dds-config", run.config, "Cyclone DDS configuration file (default: built-in, loopback only)")
+      ->check(CLI::ExistingFile);
 }
 
 void add_log_options(CLI::App& app, exec::log::Options& o) {

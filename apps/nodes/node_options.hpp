@@ -16,11 +16,16 @@
 
 namespace tecs::nodes {
 
-struct NodeOptions {
-  std::string scenario_path;      //!< empty: configure from the run's tecs/Scenario topic
+//! The DDS run a node or a tool joins: --domain, --partition, --dds-config.
+struct DdsRun {
   std::uint32_t domain = 0;
   std::string partition;
-  std::optional<std::string> dds_config;
+  std::optional<std::string> config;  //!< Cyclone DDS configuration file; none: the built-in one (loopback only)
+};
+
+struct NodeOptions {
+  std::string scenario_path;      //!< empty: configure from the run's tecs/Scenario topic
+  DdsRun dds;
   double peer_timeout_s = 10.0;   //!< a peer silent this long is lost [s]
   double match_timeout_s = 30.0;  //!< peers not matched within this at start-up [s]
   std::string health_report;      //!< write the rate group's health here as JSON at the end (empty: not written)
@@ -33,6 +38,9 @@ struct NodeOptions {
 //! are parsed, before the node makes its DDS participant (and so its threads).
 //! scenario_required: the plant's scenario is a file; the others may take the topic's.
 void add_node_options(CLI::App& app, NodeOptions& options, bool scenario_required = true);
+//! --domain, --partition and --dds-config into `run`; `whose` says what they name ("of the run",
+//! "to publish on"); required: --domain and --partition must be given.
+void add_dds_options(CLI::App& app, DdsRun& run, const std::string& whose = "of the run", bool required = true);
 //! --log-level and --log-file (tecs::exec::log), for a node or a command.
 void add_log_options(CLI::App& app, exec::log::Options& options);
 //! --cpus alone (the recorder's), applied as it is parsed.

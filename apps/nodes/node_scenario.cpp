@@ -8,23 +8,16 @@
 
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/dds/endpoints.hpp"
+#include "tecs/core/text_file.hpp"
 #include "tecs/exec/clock.hpp"
 
 namespace tecs::nodes {
-
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 NodeScenario node_scenario(const NodeOptions& opt, const dds::Domain& domain) {
   NodeScenario n;
   if (!opt.scenario_path.empty()) {
     n.source = opt.scenario_path;
-    n.yaml = read_text_file(opt.scenario_path);
+    n.yaml = core::read_text_file(opt.scenario_path);
     n.scenario = core::parse_scenario(n.yaml, opt.scenario_path);
     return n;
   }

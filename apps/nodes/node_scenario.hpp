@@ -21,7 +21,4 @@ struct NodeScenario {
 //! Throws std::runtime_error when no tecs/Scenario sample comes within the match timeout.
 NodeScenario node_scenario(const NodeOptions& options, const dds::Domain& domain);
 
-//! The text of a file; throws naming it when it cannot be read.
-std::string read_text_file(const std::string& path);
-
 }  // namespace tecs::nodes

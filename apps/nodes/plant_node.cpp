@@ -23,6 +23,7 @@
 #include "tecs/plant/run_output.hpp"
 #include "tecs/exec/log.hpp"
 #include "tecs/exec/stop_signal.hpp"
+#include "tecs/core/text_file.hpp"
 
 namespace tecs::nodes {
 
@@ -114,7 +115,7 @@ std::uint32_t command_writers(const PlantNodeOptions& opt) {
 
 int run_plant_node(const PlantNodeOptions& opt) {
   const exec::StopOnSignal stop_on_signal;
-  const std::string yaml = read_text_file(opt.node.scenario_path);
+  const std::string yaml = core::read_text_file(opt.node.scenario_path);
   const core::Scenario scenario = core::parse_scenario(yaml, opt.node.scenario_path);
   plant::Plant plant(scenario);
   plant::RunOutput output(opt.out_dir, scenario);
@@ -123,7 +124,7 @@ int run_plant_node(const PlantNodeOptions& opt) {
   const auto& timing = plant.timing();
   const dds::TimeMode mode = realtime ? dds::TimeMode::realtime : dds::TimeMode::lockstep;
 
-  dds::Domain domain(opt.node.domain, dds::load_config(opt.node.dds_config), opt.node.partition);
+  dds::Domain domain(opt.node.dds.domain, dds::load_config(opt.node.dds.config), opt.node.dds.partition);
   // Its readers before the plant's own: a controller that has matched the plant's command
   // reader has seen them too (one participant announces them in order).
   std::optional<PlantRecording> recording;

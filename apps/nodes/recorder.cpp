@@ -5,11 +5,11 @@
 #include <thread>
 
 #include "node_options.hpp"
-#include "node_scenario.hpp"
 #include "tecs/exec/stop_signal.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/core/text_file.hpp"
 
 namespace tecs::nodes {
 
@@ -22,7 +22,7 @@ Clock::duration seconds(double s) { return std::chrono::duration_cast<Clock::dur
 // The scenario on tecs/Scenario (transient-local), for a plant that does not publish it.
 std::optional<dds::Writer<tecs_msg_ScenarioText>> publish_scenario(const dds::Domain& domain, const std::optional<std::string>& path) {
   if (!path) return std::nullopt;
-  const std::string yaml = read_text_file(*path);
+  const std::string yaml = core::read_text_file(*path);
   const core::Scenario sc = core::parse_scenario(yaml, *path);  // refuse a bad one
   std::optional<dds::Writer<tecs_msg_ScenarioText>> writer(std::in_place, domain);
   tecs_msg_ScenarioText m{};
@@ -79,12 +79,9 @@ std::string record_until_done(RecordingSession& session, const RecorderOptions& 
 }  // namespace
 
 void add_recorder_options(CLI::App& app, RecorderOptions& o) {
-  app.add_option("--domain", o.domain, "DDS domain id of the run (1-230)")->required()->check(CLI::Range(0, 232));
-  app.add_option("--partition", o.partition, "DDS partition of the run")->required();
+  add_dds_options(app, o.dds);
   app.add_option("--out", o.out_file, "MCAP file to write (its folder is created)")->required();
   app.add_option("--stats", o.stats_file, "Statistics JSON (default: beside the MCAP file, <name>.json)");
-  app.add_option("--dds-config", o.dds_config, "Cyclone DDS configuration file (default: built-in, loopback only)")
-      ->check(CLI::ExistingFile);
   app.add_option("--topics", o.choice.topics, "Topics to record (default: every TECS topic)");
   app.add_option("--record-every", o.choice.record_every,
                  "Of the per-tick topics (telemetry, commands, guidance) record only ticks that are multiples of N")
@@ -112,12 +109,12 @@ int run_recorder(const RecorderOptions& opt) {
   std::vector<std::pair<std::string, std::uint32_t>> waits;
   for (const auto& w : opt.wait_for) waits.push_back(parse_wait_for(w));
 
-  dds::Domain domain(opt.domain, dds::load_config(opt.dds_config), opt.partition);
+  dds::Domain domain(opt.dds.domain, dds::load_config(opt.dds.config), opt.dds.partition);
   RecordingSession session(domain, opt.out_file, opt.choice);
   session.unmatched(waits);  // refuses a --wait-for topic that is not recorded
   session.open_readers(false);  // 1. everything but telemetry
   const auto scenario_writer = publish_scenario(domain, opt.scenario);
-  exec::log::info("recording {} topics on DDS domain {}, partition {} to {}", session.topic_count(), opt.domain, opt.partition,
+  exec::log::info("recording {} topics on DDS domain {}, partition {} to {}", session.topic_count(), opt.dds.domain, opt.dds.partition,
                   opt.out_file);
   wait_for_writers(session, opt, waits);  // 2.
   std::this_thread::sleep_for(std::chrono::duration<double>(opt.settle_s));

@@ -26,14 +26,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include "node_options.hpp"
 #include "recording_session.hpp"
 
 namespace tecs::nodes {
 
 struct RecorderOptions {
-  std::uint32_t domain = 0;
-  std::string partition;
-  std::optional<std::string> dds_config;
+  DdsRun dds;                             //!< --domain, --partition, --dds-config
   std::string out_file;                   //!< the MCAP file
   std::string stats_file;                 //!< JSON statistics; "" = beside the MCAP file, <stem>.json
   RecordingChoice choice;                 //!< topics, compression, chunk size, decimation, how losses count

@@ -28,7 +28,7 @@ struct Options {
 
 int run(const Options& opt) {
   using namespace tecs;
-  dds::Domain domain(opt.node.domain, dds::load_config(opt.node.dds_config), opt.node.partition);
+  dds::Domain domain(opt.node.dds.domain, dds::load_config(opt.node.dds.config), opt.node.dds.partition);
   const nodes::NodeScenario ns = nodes::node_scenario(opt.node, domain);
   const core::Scenario& scenario = ns.scenario;
   auto controller = controllers::make_reel_controller(opt.controller.empty() ? scenario.control.reel_controller : opt.controller);

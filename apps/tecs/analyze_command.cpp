@@ -7,6 +7,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "mcap_run_reader.hpp"
 #include "tecs/analysis/analyze.hpp"
 
 namespace tecs::apps {
@@ -25,6 +26,7 @@ struct AnalyzeCliOptions {
 int run_analyze(const AnalyzeCliOptions& o) {
   analysis::AnalyzeOptions opt;
   opt.run = o.run;
+  opt.readers.push_back(std::make_shared<McapRunReader>());
   if (!o.out.empty()) opt.out = o.out;
   if (!o.scenario.empty()) opt.scenario = o.scenario;
   opt.station = o.station;
@@ -58,9 +60,10 @@ CommandRunner add_analyze_command(CLI::App& app) {
       "longitudinal) in g, their amplitude spectra with the DC removed (Hann window, scaling 2/sum(w): a sine of\n"
       "amplitude A reads A) and DC values; the paper's Figs. 4-5 (station keeping) or 6-7 (a crawl, chosen from the\n"
       "crawler's travel) as PNG made with gnuplot; a report (report.md, report.html) with the key numbers beside\n"
-      "the paper's. RUN is an output folder of `tecs sim`, `tecs run` or `tecs launch` (MCAP recordings: not yet).\n"
-      "Example: tecs run scenarios/station_keeping.yaml --out out/sk && tecs analyze out/sk   (writes out/sk/analysis/)");
-  cmd->add_option("run", opt->run, "Run to analyse: an output folder (holding timeseries.csv and summary.json)")
+      "the paper's. RUN is an output folder of `tecs sim`, `tecs run` or `tecs launch`, or a recording (FILE.mcap).\n"
+      "Example: tecs run scenarios/station_keeping.yaml --out out/sk && tecs analyze out/sk   (writes out/sk/analysis/)\n"
+      "         tecs analyze out/sk/recording.mcap --out out/sk/from_recording");
+  cmd->add_option("run", opt->run, "Run to analyse: an output folder (holding timeseries.csv and summary.json), or a recording (FILE.mcap)")
       ->required()
       ->check(CLI::ExistingPath);
   cmd->add_option("--out", opt->out, "Folder for the report and figures (created; default RUN/analysis)");

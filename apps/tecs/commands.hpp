@@ -30,6 +30,8 @@ CommandRunner add_record_command(CLI::App& app);
 CommandRunner add_export_command(CLI::App& app);
 //! `tecs verify FILE --controller NAME`: replay the recorded telemetry into a controller, compare its commands.
 CommandRunner add_verify_command(CLI::App& app);
+//! `tecs bridge --domain D --partition P --port N`: a running stack live in Foxglove Studio.
+CommandRunner add_bridge_command(CLI::App& app);
 //! `tecs replay FILE`: publish recorded topics back on DDS.
 CommandRunner add_replay_command(CLI::App& app);
 

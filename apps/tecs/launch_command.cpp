@@ -72,6 +72,7 @@ struct LaunchOptions {
   std::vector<std::string> record_topics;  // empty: every topic but the per-instance ones
   std::int64_t record_every = 1;   // per-tick topics: every Nth tick
   std::string recorder = "plant";  // who records: the plant in process, or a tecs-recorder process
+  int live_port = 0;               // > 0: a tecs bridge on this port (Foxglove Studio, live)
   int rt_priority = 0;            // SCHED_FIFO priority of the nodes (0: the default policy)
   bool idle_poll = false;         // keep every CPU busy at idle priority while the run lasts
   std::vector<std::string> standby;  // nodes to back with a hot standby (reel-controller)
@@ -385,6 +386,13 @@ LaunchPlan plan_launch(const LaunchOptions& opt) {
     if (plan.cpus.count("recorder")) a.insert(a.end(), {"--cpus", plan.cpus.at("recorder")});
     plan.nodes.emplace_back("recorder", a);
   }
+  if (opt.live_port > 0) {
+    plan.nodes.emplace_back("bridge", std::vector<std::string>{(bin / "tecs").string(), "bridge", "--domain", std::to_string(plan.domain),
+                                                               "--partition", plan.partition, "--port", std::to_string(opt.live_port),
+                                                               "--log-level", exec::log::console_level_name(), "--log-file",
+                                                               (logs / "bridge.log").string()});
+    if (!opt.dds_config.empty()) plan.nodes.back().second.insert(plan.nodes.back().second.end(), {"--dds-config", opt.dds_config});
+  }
   return plan;
 }
 
@@ -580,6 +588,10 @@ CommandRunner add_launch_command(CLI::App& app) {
                   "Who records: plant (in the plant process, off its hot path; default) or process (a tecs-recorder node, "
                   "always so when the plant is left out)")
       ->check(CLI::IsMember({"plant", "process"}));
+  cmd->add_option("--live", opt->live_port,
+                  "PORT: serve the run live to Foxglove Studio on ws://localhost:PORT (a tecs bridge node; Foxglove's default "
+                  "port is 8765)")
+      ->check(CLI::Range(1, 65535));
   cmd->add_option("--record-topics", opt->record_topics,
                   "Topics to record (default: every topic but the per-instance telemetry)");
   cmd->add_option("--record-every", opt->record_every,

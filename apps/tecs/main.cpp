@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   runners["export"] = tecs::apps::add_export_command(app);
   runners["verify"] = tecs::apps::add_verify_command(app);
   runners["replay"] = tecs::apps::add_replay_command(app);
+  runners["bridge"] = tecs::apps::add_bridge_command(app);
   for (auto* sub : app.get_subcommands({})) sub->fallthrough();
   if (const std::string bad = unknown_command(argc, argv, runners); !bad.empty()) {
     const tecs::exec::log::Session session("tecs", {});

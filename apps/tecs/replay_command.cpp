@@ -29,6 +29,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "node_options.hpp"
 #include "recording_decoders.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"
@@ -42,9 +43,7 @@ namespace {
 
 struct ReplayOptions {
   std::string file;
-  std::uint32_t domain = 0;
-  std::string partition;
-  std::string dds_config;
+  nodes::DdsRun dds;
   std::string mode = "lockstep";
   std::vector<std::string> topics;
   std::string answer = "tecs/ActuatorCommand";
@@ -114,18 +113,11 @@ std::string first_difference(RecordingDecoders& decoders, const recording::Messa
   return "the bytes differ";
 }
 
-int run_replay(const ReplayOptions& opt) {
+// The topics replay publishes: those asked (or, in lockstep, the plant's sensors and the
+// planner's guidance; else every recorded topic). Throws std::invalid_argument naming a topic
+// that is not a TECS topic, not in the file, or the answer itself.
+std::vector<std::string> replayed_topics(const ReplayOptions& opt, const recording::McapReader& reader) {
   const bool lockstep = opt.mode == "lockstep";
-  if (lockstep && opt.loops != 1) {
-    throw std::invalid_argument("--loop " + std::to_string(opt.loops) +
-                                ": lockstep replays once (the unit under test's state would carry over into the next pass); "
-                                "use --mode scaled or fast");
-  }
-  recording::McapReader reader = open_recording(opt.file, "tecs replay");
-  RecordingDecoders decoders(opt.file);
-
-  // Topics: those asked (or, in lockstep, the plant's sensors and the planner's guidance; else
-  // every recorded topic).
   std::set<std::string> recorded;
   for (const auto& [id, c] : reader.channels()) recorded.insert(c.topic);
   std::vector<std::string> topics = opt.topics;
@@ -142,206 +134,245 @@ int run_replay(const ReplayOptions& opt) {
       throw std::invalid_argument("--topics " + t + ": that is the answer lockstep waits for (the unit under test writes it)");
     }
   }
+  return topics;
+}
 
-  dds::Domain domain(opt.domain, dds::load_config(opt.dds_config.empty() ? std::nullopt : std::optional<std::string>(opt.dds_config)),
-                     opt.partition);
-  dds::enable_write_batching();
-  std::map<std::string, std::unique_ptr<dds::RawWriter>> writers;
-  for (const auto& t : topics) writers[t] = std::make_unique<dds::RawWriter>(domain, *find_topic(t));
-  std::unique_ptr<dds::RawReader> answers;
-  std::optional<dds::WaitSet> waitset;
-  std::optional<dds::RunControlWriter> run_control;
-  std::unique_ptr<dds::RawWriter> scenario_writer;
-  // Lockstep: the answer of tick k is stamped k (guidance, planned a tick ahead: k + 1).
-  const std::int64_t answer_offset = opt.answer == "tecs/Guidance" ? 1 : 0;
-  if (lockstep) {
-    // In the plant's place: the scenario and the run control, before anything else, so that a
-    // node configuring from them can start.
-    const RecordedRun run = recorded_run(reader, decoders);
-    if (run.scenario && !writers.count("tecs/Scenario")) {
-      scenario_writer = std::make_unique<dds::RawWriter>(domain, *find_topic("tecs/Scenario"));
-      scenario_writer->write(*run.scenario);
-      scenario_writer->flush();
-    }
-    run_control.emplace(domain, run.ticks, run.control_period_ns, dds::TimeMode::lockstep);
-    run_control->write(0, 0, dds::RunState::running);
-    const dds::TopicInfo* a = find_topic(opt.answer);
-    if (!a) throw std::invalid_argument("--answer " + opt.answer + ": not a TECS topic");
-    answers = std::make_unique<dds::RawReader>(domain, *a, dds::RawHistory::keep_all);
-    waitset.emplace(domain);
-    waitset->attach(answers->handle());
+// One replay: its DDS endpoints, the recorded answers, and what it counted.
+class Replay {
+ public:
+  Replay(const ReplayOptions& opt, recording::McapReader& reader)
+      : opt_(opt), lockstep_(opt.mode == "lockstep"), reader_(reader), decoders_(opt.file),
+        domain_(opt.dds.domain, dds::load_config(opt.dds.config), opt.dds.partition),
+        answer_offset_(opt.answer == "tecs/Guidance" ? 1 : 0) {  // the answer of tick k is stamped k (guidance: k + 1)
+    dds::enable_write_batching();
+    for (const auto& t : replayed_topics(opt, reader)) writers_[t] = std::make_unique<dds::RawWriter>(domain_, *find_topic(t));
+    if (lockstep_) stand_in_for_the_plant();
   }
 
-  // Wait for the unit under test (lockstep) or the readers asked for.
-  const auto match_deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt.match_timeout_s));
-  for (;;) {
+  //! Until the unit under test (lockstep) or the readers asked for are matched; false on timeout.
+  bool wait_for_peers() {
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt_.match_timeout_s));
+    for (std::string missing = unmatched(); !missing.empty(); missing = unmatched()) {
+      if (Clock::now() > deadline) {
+        exec::log::error("not matched within {} s:{} (domain {}, partition {})", opt_.match_timeout_s, missing, opt_.dds.domain,
+                         opt_.dds.partition);
+        return false;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+  }
+
+  //! Publishes the recording --loop times (lockstep: once, tick by tick, each answer compared).
+  void publish() {
+    t0_ = Clock::now();
+    for (int loop = 0; loop < opt_.loops && !failed_; ++loop) {
+      first_log_ns_.reset();
+      loop_start_ = Clock::now();
+      read_error_ = reader_.for_each_message({}, [&](const recording::MessageView& m) { publish_one(m); });
+      flush_all();
+    }
+    if (lockstep_ && pending_ && !failed_) finish_tick(*pending_);
+    flush_all();
+    if (run_control_) run_control_->write(last_tick_.value_or(0) + 1, 0, failed_ ? dds::RunState::failed : dds::RunState::finished);
+    // Everything written reaches every reader that has matched before this process goes.
+    for (const auto& [t, w] : writers_) {
+      if (!w->wait_for_acks(opt_.match_timeout_s)) exec::log::warn("{}: not every reader acknowledged within {} s", t, opt_.match_timeout_s);
+    }
+    if (read_error_ && reader_.data_complete()) exec::log::warn("{}", read_error_->to_string());
+  }
+
+  //! The result on stdout; the exit status.
+  int report() const {
+    const double wall_s = std::chrono::duration<double>(Clock::now() - t0_).count();
+    std::cout << "tecs replay: " << opt_.file << ": " << published_ << " messages of " << used_topics_.size() << " topics";
+    if (first_tick_) std::cout << ", ticks " << *first_tick_ << ".." << *last_tick_;
+    std::cout << " on DDS domain " << opt_.dds.domain << ", partition " << opt_.dds.partition << " (" << opt_.mode << "), " << wall_s
+              << " s, " << static_cast<std::uint64_t>(wall_s > 0 ? static_cast<double>(published_) / wall_s : 0.0) << " messages/s\n";
+    if (!lockstep_) return 0;
+    std::cout << "answers: " << answered_ << " " << opt_.answer << ", " << identical_ << " identical to the recording";
+    if (first_mismatch_) std::cout << "; first difference: " << *first_mismatch_;
+    std::cout << "\n";
+    return !failed_ && answered_ > 0 && identical_ == answered_ ? 0 : 1;
+  }
+
+ private:
+  // In the plant's place: the scenario and the run control, before anything else, so that a
+  // node configuring from them can start; and a reader of the answers.
+  void stand_in_for_the_plant() {
+    const RecordedRun run = recorded_run(reader_, decoders_);
+    if (run.scenario && !writers_.count("tecs/Scenario")) {
+      scenario_writer_ = std::make_unique<dds::RawWriter>(domain_, *find_topic("tecs/Scenario"));
+      scenario_writer_->write(*run.scenario);
+      scenario_writer_->flush();
+    }
+    run_control_.emplace(domain_, run.ticks, run.control_period_ns, dds::TimeMode::lockstep);
+    run_control_->write(0, 0, dds::RunState::running);
+    const dds::TopicInfo* a = find_topic(opt_.answer);
+    if (!a) throw std::invalid_argument("--answer " + opt_.answer + ": not a TECS topic");
+    answers_ = std::make_unique<dds::RawReader>(domain_, *a, dds::RawHistory::keep_all);
+    waitset_.emplace(domain_);
+    waitset_->attach(answers_->handle());
+  }
+
+  std::string unmatched() {
     std::string missing;
-    if (lockstep) {
-      if (answers->matched_writers() == 0) missing += " a writer of " + opt.answer;
-      for (const auto& t : opt.wait_readers) {
-        if (writers.count(t) && writers[t]->matched_readers() == 0) missing += " a reader of " + t;
+    if (lockstep_) {
+      if (answers_->matched_writers() == 0) missing += " a writer of " + opt_.answer;
+      for (const auto& t : opt_.wait_readers) {
+        if (writers_.count(t) && writers_[t]->matched_readers() == 0) missing += " a reader of " + t;
       }
     }
-    for (const auto& [t, w] : writers) {
-      if (w->matched_readers() < opt.expect_readers) missing += " " + std::to_string(opt.expect_readers) + " readers of " + t;
+    for (const auto& [t, w] : writers_) {
+      if (w->matched_readers() < opt_.expect_readers) missing += " " + std::to_string(opt_.expect_readers) + " readers of " + t;
     }
-    if (missing.empty()) break;
-    if (Clock::now() > match_deadline) {
-      exec::log::error("not matched within {} s:{} (domain {}, partition {})", opt.match_timeout_s, missing, opt.domain, opt.partition);
-      return 1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    return missing;
   }
 
-  // Decoders of topics with a boolean final_tick, to know the final tick (not answered).
-  auto is_final = [&](const recording::MessageView& m) {
-    const cdr::StructDef& s = decoders.decoder(m).root();
+  // Whether a sample is the run's last (a boolean final_tick member set: not answered).
+  bool is_final(const recording::MessageView& m) {
+    const cdr::StructDef& s = decoders_.decoder(m).root();
     if (std::none_of(s.members.begin(), s.members.end(), [](const cdr::Member& x) { return x.name == "final_tick"; })) return false;
     std::vector<cdr::Field> f;
-    decoders.decode(m, f);
+    decoders_.decode(m, f);
     const cdr::Value* v = find_field(f, "final_tick");
     return v && v->kind == cdr::Value::Kind::boolean && v->b;
-  };
+  }
 
-  // Recorded answers by (tick, source): a run with a standby or a swap has several a tick; an
-  // answer is held against the recorded one of the same source.
-  std::map<std::pair<std::int64_t, std::string>, recording::Bytes> recorded_answers;
-  auto source_of = [&](const recording::MessageView& like, std::span<const std::byte> bytes) -> std::string {
+  // The source an answer names (recorded answers are kept by tick and source: a run with a
+  // standby or a swap has several a tick).
+  std::string source_of(const recording::MessageView& like, std::span<const std::byte> bytes) {
     std::vector<cdr::Field> f;
     try {
-      f = decoders.decoder(like).decode(bytes);
+      f = decoders_.decoder(like).decode(bytes);
     } catch (const std::exception&) {
       return "";
     }
     const cdr::Value* v = find_field(f, "source");
     return v && v->kind == cdr::Value::Kind::text ? v->s : "";
-  };
-  std::optional<recording::Message> answer_like;  // any recorded answer, for its channel and schema
-  std::uint64_t published = 0, answered = 0, identical = 0;
-  std::optional<std::string> first_mismatch;
-  std::optional<std::int64_t> pending, first_tick, last_tick;
-  bool pending_final = false, pending_frame = false, failed = false;
-  std::set<std::string> used_topics;
-  const auto t0 = Clock::now();
-  std::optional<std::uint64_t> first_log_ns;
+  }
 
-  auto flush_all = [&] {
-    for (auto& [t, w] : writers) w->flush();
-  };
+  // A view of the recorded answer's channel and schema, to decode an answer by.
+  recording::MessageView answer_view() const {
+    const recording::Channel& channel = reader_.channels().at(answer_like_->channel_id);
+    const auto schema = reader_.schemas().find(channel.schema_id);
+    return {channel, schema == reader_.schemas().end() ? nullptr : &schema->second, 0, 0, 0, answer_like_->data};
+  }
+
+  void flush_all() {
+    for (auto& [t, w] : writers_) w->flush();
+  }
+
   // Lockstep: the answer to tick k, compared with the recorded one.
-  auto finish_tick = [&](std::int64_t k) {
+  void finish_tick(std::int64_t k) {
     flush_all();
-    if (pending_final || !pending_frame) return;  // nobody answers a tick without sensors
-    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt.answer_timeout_s));
+    if (pending_final_ || !pending_frame_) return;  // nobody answers a tick without sensors
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt_.answer_timeout_s));
     std::optional<recording::Bytes> got;
     while (!got) {
-      answers->take([&](std::span<const std::byte> b, const dds_sample_info_t&) {
-        if (!got && cdr::read_stamp(b).tick == k + answer_offset) got = recording::Bytes(b.begin(), b.end());
+      answers_->take([&](std::span<const std::byte> b, const dds_sample_info_t&) {
+        if (!got && cdr::read_stamp(b).tick == k + answer_offset_) got = recording::Bytes(b.begin(), b.end());
       });
       if (got) break;
       if (Clock::now() > deadline) {
-        exec::log::error("no {} for tick {} within {} s", opt.answer, k, opt.answer_timeout_s);
-        failed = true;
+        exec::log::error("no {} for tick {} within {} s", opt_.answer, k, opt_.answer_timeout_s);
+        failed_ = true;
         return;
       }
-      waitset->wait(DDS_MSECS(50));
+      waitset_->wait(DDS_MSECS(50));
     }
-    ++answered;
-    std::string answered_by;
-    if (answer_like) {
-      const recording::Channel& channel = reader.channels().at(answer_like->channel_id);
-      const auto schema = reader.schemas().find(channel.schema_id);
-      const recording::MessageView like{channel, schema == reader.schemas().end() ? nullptr : &schema->second, 0, 0, 0,
-                                        answer_like->data};
-      answered_by = source_of(like, *got);
+    ++answered_;
+    const std::string answered_by = answer_like_ ? source_of(answer_view(), *got) : std::string();
+    const auto r = recorded_answers_.find({k + answer_offset_, answered_by});
+    if (r != recorded_answers_.end() && r->second == *got) {
+      ++identical_;
+    } else if (!first_mismatch_) {
+      first_mismatch_ = r == recorded_answers_.end()
+                            ? "tick " + std::to_string(k) + ": no recorded " + opt_.answer + " to compare with"
+                            : "tick " + std::to_string(k) + ", " + opt_.answer + " " + first_difference(decoders_, answer_view(), r->second, *got);
     }
-    const auto r = recorded_answers.find({k + answer_offset, answered_by});
-    if (r != recorded_answers.end() && r->second == *got) {
-      ++identical;
-    } else if (!first_mismatch) {
-      if (r == recorded_answers.end()) {
-        first_mismatch = "tick " + std::to_string(k) + ": no recorded " + opt.answer + " to compare with";
-      } else {
-        const recording::Channel& ch = reader.channels().at(answer_like->channel_id);
-        const auto sc = reader.schemas().find(ch.schema_id);
-        const recording::MessageView like{ch, sc == reader.schemas().end() ? nullptr : &sc->second, 0, 0, 0, answer_like->data};
-        first_mismatch = "tick " + std::to_string(k) + ", " + opt.answer + " " + first_difference(decoders, like, r->second, *got);
-      }
-    }
-  };
+  }
 
-  std::optional<recording::Issue> read_error;
-  for (int loop = 0; loop < opt.loops && !failed; ++loop) {
-  first_log_ns.reset();
-  auto loop_start = Clock::now();
-  read_error = reader.for_each_message({}, [&](const recording::MessageView& m) {
-    if (failed) return;
+  void publish_one(const recording::MessageView& m) {
+    if (failed_) return;
     std::int64_t tick = 0;
     try {
       tick = cdr::read_stamp(m.data).tick;
     } catch (const cdr::DecodeError&) {
       return;  // not a stamped TECS sample
     }
-    if (lockstep && m.channel.topic == opt.answer) {
-      recorded_answers[{tick, source_of(m, m.data)}] = recording::Bytes(m.data.begin(), m.data.end());
-      if (!answer_like) answer_like = m.to_message();
+    if (lockstep_ && m.channel.topic == opt_.answer) {
+      recorded_answers_[{tick, source_of(m, m.data)}] = recording::Bytes(m.data.begin(), m.data.end());
+      if (!answer_like_) answer_like_ = m.to_message();
       return;
     }
-    const auto w = writers.find(m.channel.topic);
-    if (w == writers.end()) return;
-    if ((opt.start && tick < *opt.start) || (opt.stop && tick > *opt.stop)) return;
+    const auto w = writers_.find(m.channel.topic);
+    if (w == writers_.end()) return;
+    if ((opt_.start && tick < *opt_.start) || (opt_.stop && tick > *opt_.stop)) return;
     const dds::QosProfile profile = find_topic(m.channel.topic)->profile;
-    const bool ticked = lockstep ? ticked_in_lockstep(profile) : profile == dds::QosProfile::telemetry;
-    if (lockstep && ticked) {
-      if (pending && tick != *pending) {
-        finish_tick(*pending);
-        pending_final = pending_frame = false;
-        if (failed) return;
+    const bool ticked = lockstep_ ? ticked_in_lockstep(profile) : profile == dds::QosProfile::telemetry;
+    if (lockstep_ && ticked) {
+      if (pending_ && tick != *pending_) {
+        finish_tick(*pending_);
+        pending_final_ = pending_frame_ = false;
+        if (failed_) return;
       }
-      pending = tick;
-      if (is_final(m)) pending_final = true;
-      if (profile == dds::QosProfile::telemetry) pending_frame = true;
-    } else if (opt.mode == "fast" && ticked) {
-      if (pending && tick != *pending) flush_all();  // a tick's samples leave together
-      pending = tick;
+      pending_ = tick;
+      if (is_final(m)) pending_final_ = true;
+      if (profile == dds::QosProfile::telemetry) pending_frame_ = true;
+    } else if (opt_.mode == "fast" && ticked) {
+      if (pending_ && tick != *pending_) flush_all();  // a tick's samples leave together
+      pending_ = tick;
     }
-    if (opt.mode == "scaled") {
-      if (!first_log_ns) first_log_ns = m.log_time_ns;
-      const double at_s = static_cast<double>(m.log_time_ns - std::min(*first_log_ns, m.log_time_ns)) * 1e-9 / opt.rate;
-      std::this_thread::sleep_until(loop_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(at_s)));
+    if (opt_.mode == "scaled") {
+      if (!first_log_ns_) first_log_ns_ = m.log_time_ns;
+      const double at_s = static_cast<double>(m.log_time_ns - std::min(*first_log_ns_, m.log_time_ns)) * 1e-9 / opt_.rate;
+      std::this_thread::sleep_until(loop_start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(at_s)));
     }
     w->second->write(m.data);
-    if (opt.mode == "scaled") w->second->flush();
-    ++published;
-    used_topics.insert(m.channel.topic);
+    if (opt_.mode == "scaled") w->second->flush();
+    ++published_;
+    used_topics_.insert(m.channel.topic);
     if (ticked) {
-      if (!first_tick) first_tick = tick;
-      last_tick = tick;
-    }
-  });
-  flush_all();
-  }
-  if (lockstep && pending && !failed) finish_tick(*pending);
-  flush_all();
-  if (run_control) run_control->write(last_tick.value_or(0) + 1, 0, failed ? dds::RunState::failed : dds::RunState::finished);
-  // Everything written reaches every reader that has matched before this process goes.
-  for (const auto& [t, w] : writers) {
-    if (!w->wait_for_acks(opt.match_timeout_s)) {
-      exec::log::warn("{}: not every reader acknowledged within {} s", t, opt.match_timeout_s);
+      if (!first_tick_) first_tick_ = tick;
+      last_tick_ = tick;
     }
   }
-  if (read_error && reader.data_complete()) exec::log::warn("{}", read_error->to_string());
-  const double wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
 
-  std::cout << "tecs replay: " << opt.file << ": " << published << " messages of " << used_topics.size() << " topics";
-  if (first_tick) std::cout << ", ticks " << *first_tick << ".." << *last_tick;
-  std::cout << " on DDS domain " << opt.domain << ", partition " << opt.partition << " (" << opt.mode << "), " << wall_s << " s, "
-            << static_cast<std::uint64_t>(wall_s > 0 ? static_cast<double>(published) / wall_s : 0.0) << " messages/s\n";
-  if (!lockstep) return 0;
-  std::cout << "answers: " << answered << " " << opt.answer << ", " << identical << " identical to the recording";
-  if (first_mismatch) std::cout << "; first difference: " << *first_mismatch;
-  std::cout << "\n";
-  return !failed && answered > 0 && identical == answered ? 0 : 1;
+  const ReplayOptions& opt_;
+  const bool lockstep_;
+  recording::McapReader& reader_;
+  RecordingDecoders decoders_;
+  dds::Domain domain_;
+  const std::int64_t answer_offset_;
+  std::map<std::string, std::unique_ptr<dds::RawWriter>> writers_;
+  std::unique_ptr<dds::RawReader> answers_;
+  std::optional<dds::WaitSet> waitset_;
+  std::optional<dds::RunControlWriter> run_control_;
+  std::unique_ptr<dds::RawWriter> scenario_writer_;
+  std::map<std::pair<std::int64_t, std::string>, recording::Bytes> recorded_answers_;
+  std::optional<recording::Message> answer_like_;  // any recorded answer, for its channel and schema
+  std::uint64_t published_ = 0, answered_ = 0, identical_ = 0;
+  std::optional<std::string> first_mismatch_;
+  std::optional<std::int64_t> pending_, first_tick_, last_tick_;
+  bool pending_final_ = false, pending_frame_ = false, failed_ = false;
+  std::set<std::string> used_topics_;
+  Clock::time_point t0_, loop_start_;
+  std::optional<std::uint64_t> first_log_ns_;
+  std::optional<recording::Issue> read_error_;
+};
+
+int run_replay(const ReplayOptions& opt) {
+  if (opt.mode == "lockstep" && opt.loops != 1) {
+    throw std::invalid_argument("--loop " + std::to_string(opt.loops) +
+                                ": lockstep replays once (the unit under test's state would carry over into the next pass); "
+                                "use --mode scaled or fast");
+  }
+  recording::McapReader reader = open_recording(opt.file, "tecs replay");
+  Replay replay(opt, reader);
+  if (!replay.wait_for_peers()) return 1;
+  replay.publish();
+  return replay.report();
 }
 
 }  // namespace
@@ -357,10 +388,7 @@ CommandRunner add_replay_command(CLI::App& app) {
       "Example: tecs-reel-controller SCENARIO --domain 9 --partition hil &\n"
       "         tecs replay out/crawl/recording.mcap --domain 9 --partition hil");
   cmd->add_option("file", opt->file, "MCAP recording")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--domain", opt->domain, "DDS domain id to publish on (1-230)")->required()->check(CLI::Range(0, 232));
-  cmd->add_option("--partition", opt->partition, "DDS partition to publish in")->required();
-  cmd->add_option("--dds-config", opt->dds_config, "Cyclone DDS configuration file (default: built-in, loopback only)")
-      ->check(CLI::ExistingFile);
+  nodes::add_dds_options(*cmd, opt->dds, "to publish on");
   cmd->add_option("--mode", opt->mode, "lockstep, scaled (recorded sim time / --rate) or fast")
       ->check(CLI::IsMember({"lockstep", "scaled", "fast"}));
   cmd->add_option("--topics", opt->topics,

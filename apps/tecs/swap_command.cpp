@@ -24,6 +24,7 @@
 #include <unistd.h>
 
 #include "commands.hpp"
+#include "node_options.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/exec/log.hpp"
@@ -37,9 +38,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct SwapOptions {
-  std::uint32_t domain = 0;
-  std::string partition;
-  std::string dds_config;
+  nodes::DdsRun dds;
   std::string to;         // an implementation to start
   std::string source;     // its source name (default reel-controller-TO)
   std::string to_source;  // or an existing source
@@ -55,12 +54,12 @@ pid_t start_controller(const SwapOptions& opt, const std::string& source) {
   const fs::path bin = fs::read_symlink("/proc/self/exe").parent_path() / "tecs-reel-controller";
   std::vector<std::string> argv = {bin.string()};
   if (!opt.scenario.empty()) argv.push_back(opt.scenario);
-  for (const std::string& a : {std::string("--domain"), std::to_string(opt.domain), std::string("--partition"), opt.partition,
+  for (const std::string& a : {std::string("--domain"), std::to_string(opt.dds.domain), std::string("--partition"), opt.dds.partition,
                                std::string("--controller"), opt.to, std::string("--source"), source}) {
     argv.push_back(a);
   }
   if (opt.at_tick >= 0) argv.insert(argv.end(), {"--from-tick", std::to_string(opt.at_tick)});
-  if (!opt.dds_config.empty()) argv.insert(argv.end(), {"--dds-config", opt.dds_config});
+  if (opt.dds.config) argv.insert(argv.end(), {"--dds-config", *opt.dds.config});
   std::vector<char*> args;
   for (auto& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
@@ -87,8 +86,7 @@ pid_t start_controller(const SwapOptions& opt, const std::string& source) {
 int run_swap(const SwapOptions& opt) {
   if (opt.to.empty() == opt.to_source.empty()) throw std::invalid_argument("give one of --to NAME and --to-source NAME");
   const std::string source = !opt.to_source.empty() ? opt.to_source : (!opt.source.empty() ? opt.source : "reel-controller-" + opt.to);
-  dds::Domain domain(opt.domain, dds::load_config(opt.dds_config.empty() ? std::nullopt : std::optional<std::string>(opt.dds_config)),
-                     opt.partition);
+  dds::Domain domain(opt.dds.domain, dds::load_config(opt.dds.config), opt.dds.partition);
   dds::Reader<tecs_msg_ControlAuthority> authority(domain);
   dds::Writer<tecs_msg_HandoverRequest> requests(domain);
   if (!opt.to.empty()) start_controller(opt, source);
@@ -96,7 +94,7 @@ int run_swap(const SwapOptions& opt) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(opt.timeout_s);
   while (requests.matched_readers() == 0) {
     if (std::chrono::steady_clock::now() > deadline) {
-      exec::log::error("no plant on domain {}, partition {} within {} s", opt.domain, opt.partition, opt.timeout_s);
+      exec::log::error("no plant on domain {}, partition {} within {} s", opt.dds.domain, opt.dds.partition, opt.timeout_s);
       return 1;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -141,10 +139,7 @@ CommandRunner add_swap_command(CLI::App& app) {
       "at the tick boundary; the handover is in launch.json and summary.json (handovers).\n"
       "Exit status: 0 applied; 1 not applied (the plant went back, or timed out).\n"
       "Example: tecs swap --domain 17 --partition tecs-123-456 --to passive --at-tick 20000");
-  cmd->add_option("--domain", opt->domain, "The run's DDS domain (launch.json)")->required()->check(CLI::Range(0, 232));
-  cmd->add_option("--partition", opt->partition, "The run's DDS partition (launch.json)")->required();
-  cmd->add_option("--dds-config", opt->dds_config, "Cyclone DDS configuration file (default: built-in, loopback only)")
-      ->check(CLI::ExistingFile);
+  nodes::add_dds_options(*cmd, opt->dds, "of the run (launch.json)");
   cmd->add_option("--to", opt->to, "Start our reel controller of this implementation (paper, passive, none) and apply it");
   cmd->add_option("--source", opt->source, "Its source name (default reel-controller-NAME)");
   cmd->add_option("--to-source", opt->to_source, "Apply a controller already answering, by its source name");

@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "node_options.hpp"
 #include "recording_decoders.hpp"
 #include "verify_compare.hpp"
 #include "verify_recording.hpp"
@@ -46,9 +47,7 @@ struct VerifyOptions {
   std::string controller;                  // in process: a reel controller
   std::string planner;                     // in process: a crawler planner
   std::string node;                        // external: reel-controller or crawler
-  std::uint32_t domain = 0;
-  std::string partition;
-  std::string dds_config;
+  nodes::DdsRun dds;
   std::string source = "reel-controller";  // whose recorded commands to hold a controller against
   std::string scenario;
   std::vector<std::string> tolerance;
@@ -166,7 +165,7 @@ int run_verify(const VerifyOptions& opt) {
   if (!opt.node.empty() && opt.node != "reel-controller" && opt.node != "crawler") {
     throw std::invalid_argument("--node " + opt.node + ": reel-controller or crawler");
   }
-  if (!opt.node.empty() && opt.partition.empty()) throw std::invalid_argument("--node needs --domain and --partition");
+  if (!opt.node.empty() && opt.dds.partition.empty()) throw std::invalid_argument("--node needs --domain and --partition");
   const Tolerances tolerances = Tolerances::parse(opt.tolerance, opt.relative);
   const RecordedRun run = read_recorded_run(opt.file, opt.scenario, opt.source);
   const bool guidance = !opt.planner.empty() || opt.node == "crawler";
@@ -181,8 +180,8 @@ int run_verify(const VerifyOptions& opt) {
   std::string notes;
   if (out.missing) notes += "; " + std::to_string(out.missing) + " ticks without a recorded answer skipped (the recorded node did not answer them)";
   if (out.held) notes += "; " + std::to_string(out.held) + " ticks whose recorded command was held skipped (its law did not run on them)";
-  const std::string what = opt.file + ": " + (opt.node.empty() ? who : opt.node + " on domain " + std::to_string(opt.domain) +
-                                                                           ", partition " + opt.partition) +
+  const std::string what = opt.file + ": " + (opt.node.empty() ? who : opt.node + " on domain " + std::to_string(opt.dds.domain) +
+                                                                           ", partition " + opt.dds.partition) +
                            " against the recorded " + (guidance ? std::string("tecs/Guidance") : "tecs/ActuatorCommand of " + opt.source);
   cmp.print(what, who, notes);
   if (out.refusal) std::cout << "error: " << *out.refusal << "\n";
@@ -238,8 +237,7 @@ Outcome verify_external(const VerifyOptions& opt, const RecordedRun& run, Compar
   const bool controller = opt.node == "reel-controller";
   const RecordedInputs in = recorded_inputs(opt.file);
   const core::Timing timing = core::control_timing(run.scenario.simulation);
-  dds::Domain domain(opt.domain, dds::load_config(opt.dds_config.empty() ? std::nullopt : std::optional<std::string>(opt.dds_config)),
-                     opt.partition);
+  dds::Domain domain(opt.dds.domain, dds::load_config(opt.dds.config), opt.dds.partition);
   dds::RawWriter frames(domain, topic_info("tecs/SensorFrame"));
   std::unique_ptr<dds::RawWriter> guidance;
   if (controller && !in.guidance.empty()) guidance = std::make_unique<dds::RawWriter>(domain, topic_info("tecs/Guidance"));
@@ -259,7 +257,7 @@ Outcome verify_external(const VerifyOptions& opt, const RecordedRun& run, Compar
   };
   while (!node_there()) {
     if (Clock::now() > match_by) {
-      throw UnusableRecording("no " + opt.node + " on domain " + std::to_string(opt.domain) + ", partition " + opt.partition +
+      throw UnusableRecording("no " + opt.node + " on domain " + std::to_string(opt.dds.domain) + ", partition " + opt.dds.partition +
                               " within 30 s");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -332,10 +330,7 @@ CommandRunner add_verify_command(CLI::App& app) {
   cmd->add_option("--controller", opt->controller, "A reel controller to verify in this process: " + names);
   cmd->add_option("--planner", opt->planner, "A crawler planner to verify in this process: mht");
   cmd->add_option("--node", opt->node, "A node process to verify (reel-controller or crawler), on --domain and --partition");
-  cmd->add_option("--domain", opt->domain, "--node: its DDS domain")->check(CLI::Range(0, 232));
-  cmd->add_option("--partition", opt->partition, "--node: its DDS partition");
-  cmd->add_option("--dds-config", opt->dds_config, "--node: Cyclone DDS configuration file (default: built-in, loopback only)")
-      ->check(CLI::ExistingFile);
+  nodes::add_dds_options(*cmd, opt->dds, "of the --node", false);
   cmd->add_option("--source", opt->source,
                   "The recorded controller to hold it against, by source name (default reel-controller; a run with a standby "
                   "or a swap has several); with --node, the source the node answers as");

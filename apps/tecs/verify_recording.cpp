@@ -44,22 +44,6 @@ class FieldReader {
   std::int64_t tick_;
 };
 
-core::Scenario recorded_scenario(recording::McapReader& reader, RecordingDecoders& decoders, const std::string& file) {
-  std::optional<core::Scenario> scenario;
-  std::vector<cdr::Field> fields;
-  recording::MessageFilter f;
-  f.topics = {"tecs/Scenario"};
-  reader.for_each_message(f, [&](const recording::MessageView& m) {
-    if (scenario) return;
-    decoders.decode(m, fields);
-    const cdr::Value* yaml = find_field(fields, "yaml");
-    if (!yaml || yaml->kind != cdr::Value::Kind::text) throw UnusableRecording(file + ": tecs/Scenario has no yaml text");
-    scenario = core::parse_scenario(yaml->s, file + ": tecs/Scenario");
-  });
-  if (!scenario) throw UnusableRecording(file + ": no tecs/Scenario sample: pass --scenario FILE");
-  return *scenario;
-}
-
 core::SensorFrame frame_of(const FieldReader& r, const cdr::StampValue& stamp, const core::Scenario& sc, const std::string& file) {
   const std::size_t segments = r.elements("segments", "tension_N");
   const std::size_t bodies = r.elements("bodies", "position_m[0]");
@@ -108,6 +92,22 @@ core::Guidance guidance_of(const FieldReader& r, const cdr::StampValue& stamp) {
 }
 
 }  // namespace
+
+core::Scenario recorded_scenario(recording::McapReader& reader, RecordingDecoders& decoders, const std::string& file) {
+  std::optional<core::Scenario> scenario;
+  std::vector<cdr::Field> fields;
+  recording::MessageFilter f;
+  f.topics = {"tecs/Scenario"};
+  reader.for_each_message(f, [&](const recording::MessageView& m) {
+    if (scenario) return;
+    decoders.decode(m, fields);
+    const cdr::Value* yaml = find_field(fields, "yaml");
+    if (!yaml || yaml->kind != cdr::Value::Kind::text) throw UnusableRecording(file + ": tecs/Scenario has no yaml text");
+    scenario = core::parse_scenario(yaml->s, file + ": tecs/Scenario");
+  });
+  if (!scenario) throw UnusableRecording(file + ": no tecs/Scenario sample: pass --scenario FILE");
+  return *scenario;
+}
 
 RecordedRun read_recorded_run(const std::string& file, const std::string& scenario_path, const std::string& source) {
   recording::McapReader reader = open_recording(file, "tecs verify");

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tecs/core/scenario.hpp"
+#include "recording_decoders.hpp"
 #include "tecs/core/signals.hpp"
 
 namespace tecs::apps {
@@ -33,6 +34,9 @@ struct RecordedRun {
   std::map<std::int64_t, RecordedCommand> commands;  //!< of the source asked
   bool complete = true;  //!< the file was closed (false: a recorder killed mid-run)
 };
+
+//! The recording's first tecs/Scenario sample, parsed; throws UnusableRecording when there is none.
+core::Scenario recorded_scenario(recording::McapReader& reader, RecordingDecoders& decoders, const std::string& file);
 
 //! Throws UnusableRecording naming the file, topic, tick and field of what does not fit.
 RecordedRun read_recorded_run(const std::string& file, const std::string& scenario_path, const std::string& source);

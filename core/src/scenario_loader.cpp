@@ -1,6 +1,7 @@
 // The scenario schema (docs/scenarios.md), one reader per section. Units of the file are
 // converted to SI here and nowhere else: km -> m, deg -> rad.
 #include "tecs/core/scenario_loader.hpp"
+#include "tecs/core/text_file.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -440,14 +441,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
 }
 
 Scenario load_scenario(const std::string& path) {
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) throw ScenarioError(path, 0, 0, "", "cannot open the scenario file: " + std::generic_category().message(errno));
   std::string text;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, n);
-  if (std::ferror(file.get())) {
-    throw ScenarioError(path, 0, 0, "", "cannot read the scenario file: " + std::generic_category().message(errno));
+  try {
+    text = read_text_file(path);
+  } catch (const FileError& e) {
+    throw ScenarioError(path, 0, 0, "", std::string("the scenario file ") + e.what());
   }
   return parse_scenario(text, path);
 }

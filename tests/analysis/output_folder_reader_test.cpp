@@ -134,7 +134,7 @@ TEST(ReadRun, RefusesWhatNoReaderTakes) {
   std::ofstream(dir / "run.mcap") << "not yet";
   const std::string e = error_of([&] { read_run(dir / "run.mcap"); });
   EXPECT_NE(e.find("run.mcap"), std::string::npos) << e;
-  EXPECT_NE(e.find("MCAP recordings cannot be analysed yet"), std::string::npos) << e;
+  EXPECT_NE(e.find("not a run this reader can read"), std::string::npos) << e;
   EXPECT_NE(e.find("output folder"), std::string::npos) << e;
   EXPECT_NE(error_of([&] { read_run(dir / "absent"); }).find("no such file or folder"), std::string::npos);
 }

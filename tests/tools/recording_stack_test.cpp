@@ -17,6 +17,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include <dds/ddsi/ddsi_cdrstream.h>
@@ -625,6 +626,99 @@ TEST_F(RecordedStack, ReplayLoops) {
 // Real time (100 Hz for 5 s, paced): the sensors are recorded whole; the reel controller runs its
 // own rate group, and where its inputs were late it sent its last command again (marked held);
 // verify, skipping the same ticks, still agrees bit for bit.
+// Every number of two JSON documents, side by side: equal within `relative` (and 1e-300 absolute,
+// for zeros); strings and shapes equal; the keys in `skip` (what names the source) left out.
+void expect_same_numbers(const nlohmann::json& a, const nlohmann::json& b, double relative, const std::string& at,
+                         const std::set<std::string>& skip) {
+  ASSERT_EQ(a.type(), b.type()) << at;
+  if (a.is_object()) {
+    for (const auto& [k, v] : a.items()) {
+      if (skip.count(k)) continue;
+      ASSERT_TRUE(b.contains(k)) << at << "." << k;
+      expect_same_numbers(v, b.at(k), relative, at + "." + k, skip);
+    }
+    EXPECT_EQ(a.size(), b.size()) << at;
+  } else if (a.is_array()) {
+    ASSERT_EQ(a.size(), b.size()) << at;
+    for (std::size_t i = 0; i < a.size(); ++i) expect_same_numbers(a[i], b[i], relative, at + "[" + std::to_string(i) + "]", skip);
+  } else if (a.is_number()) {
+    const double x = a.get<double>(), y = b.get<double>();
+    EXPECT_LE(std::abs(x - y), relative * std::max(std::abs(x), std::abs(y)) + 1e-300) << at << ": " << x << " vs " << y;
+  } else {
+    EXPECT_EQ(a, b) << at;
+  }
+}
+
+// `tecs analyze FILE.mcap` gives the report the run's output folder gives over the same rows:
+// every number of the analysis summary within 1e-9 relative (the recording's CMRF positions are
+// recomputed from the Station-relative ones: they differ from the plant's by ~1e-9 m in 10 km),
+// every row of the report's tables the same text. The same rows: the plant publishes a frame for
+// ticks 0 .. N-1, and its output folder has one row more, the final state at tick N (written
+// after the last tick); the folder is analysed here without it.
+TEST_F(RecordedStack, AnalysedFromTheRecordingItGivesTheOutputFoldersReport) {
+  const fs::path folder = dir / "analysis_folder", recorded = dir / "analysis_recording", rows = dir / "stack_rows";
+  fs::create_directories(rows);
+  fs::copy_file(dir / "stack/summary.json", rows / "summary.json", fs::copy_options::overwrite_existing);
+  std::string csv = read_text(dir / "stack/timeseries.csv");
+  const auto last = csv.rfind('\n', csv.size() - 2);
+  ASSERT_NE(csv.substr(last + 1).find(std::to_string(kTicks) + ","), std::string::npos) << "the final row is tick " << kTicks;
+  csv.resize(last + 1);
+  std::ofstream(rows / "timeseries.csv") << csv;
+  ASSERT_EQ(run_logged(kTecs + " analyze " + rows.string() + " --scenario " + scenario.string() + " --figures none --out " + folder.string(),
+                       dir / "an1.log", 60),
+            0)
+      << read_text(dir / "an1.log");
+  ASSERT_EQ(run_logged(kTecs + " analyze " + mcap.string() + " --figures none --out " + recorded.string(), dir / "an2.log", 60), 0)
+      << read_text(dir / "an2.log");
+  const auto a = read_json(folder / "analysis.json"), b = read_json(recorded / "analysis.json");
+  EXPECT_NE(b.at("source").get<std::string>().find("recording.mcap"), std::string::npos) << b.at("source");
+  expect_same_numbers(a, b, 1e-9, "summary", {"source", "notes", "figures", "report_md", "report_html"});
+  // The printed tables: the rows after the first line (which names the run's source).
+  auto table = [](const std::string& log) {
+    std::string kept;
+    std::istringstream in(log);
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("  ", 0) == 0) kept += line + "\n";
+    }
+    return kept;
+  };
+  EXPECT_FALSE(table(read_text(dir / "an1.log")).empty());
+  EXPECT_EQ(table(read_text(dir / "an1.log")), table(read_text(dir / "an2.log")));
+}
+
+// --record-every N: of the per-tick topics only ticks that are multiples of N, none lost, said in
+// the channels and recording.json; export and analyze read it (rows every lcm(N, 10) ticks).
+TEST(RecordingLaunch, ADecimatedRecordingExportsAndAnalyses) {
+  const fs::path dir = fresh_dir("recording_decimated");
+  const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 1100.0);
+  ASSERT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --record-every 20 --out " + (dir / "stack").string(),
+                       dir / "launch.log", 60),
+            0)
+      << read_text(dir / "launch.log");
+  const auto stats = read_json(dir / "stack/recording.json");
+  EXPECT_EQ(stats["lost"], 0) << stats.dump(2);
+  EXPECT_EQ(stats["record_every"], 20);
+  const auto& frames = stats["topics"]["tecs/SensorFrame"];
+  EXPECT_EQ(frames["messages"], kTicks / 20);  // ticks 0, 20, ..., 10980
+  EXPECT_EQ(frames["decimated"], kTicks - kTicks / 20);
+  EXPECT_EQ(stats["topics"]["tecs/ActuatorCommand"]["messages"], kTicks / 20);
+  EXPECT_EQ(stats["topics"]["tecs/Guidance"]["messages"], kTicks / 20);  // ticks 20, ..., 11000
+  EXPECT_EQ(stats["topics"]["tecs/Scenario"]["messages"], 1);
+  rec::McapReader r(dir / "stack/recording.mcap");
+  for (const auto& [id, c] : r.channels()) {
+    if (c.topic == "tecs/SensorFrame") EXPECT_EQ(c.metadata.at("tecs.record_every"), "20");
+  }
+  ASSERT_EQ(run_logged(kTecs + " export " + (dir / "stack/recording.mcap").string() + " --csv " + (dir / "csv").string(), dir / "export.log", 30), 0)
+      << read_text(dir / "export.log");
+  EXPECT_EQ(line_count(dir / "csv/tecs_SensorFrame.csv"), static_cast<std::size_t>(kTicks / 20 + 1));
+  ASSERT_EQ(run_logged(kTecs + " analyze " + (dir / "stack/recording.mcap").string() + " --figures none --out " + (dir / "an").string(),
+                       dir / "analyze.log", 60),
+            0)
+      << read_text(dir / "analyze.log");
+  const auto a = read_json(dir / "an/analysis.json");
+  EXPECT_DOUBLE_EQ(a["spectrum"]["sample_interval_s"].get<double>(), 2.0);  // lcm(20, 10) ticks of 0.1 s
+}
+
 TEST(RecordingLaunch, ARealTimeRunIsRecordedAndVerifies) {
   const fs::path dir = fresh_dir("recording_realtime");
   const fs::path scenario = station_keeping_at_100_hz(dir, 5.0);

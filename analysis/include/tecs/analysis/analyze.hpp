@@ -32,7 +32,8 @@ enum class FigureSet { automatic, station_keeping, maneuver, all, none };
 FigureSet parse_figure_set(const std::string& name);
 
 struct AnalyzeOptions {
-  std::filesystem::path run;                    //!< an output folder (an MCAP recording later)
+  std::filesystem::path run;                    //!< an output folder, or what one of `readers` accepts
+  std::vector<std::shared_ptr<const RunReader>> readers;  //!< tried before the built-in ones (tecs analyze: MCAP)
   std::optional<std::filesystem::path> out;     //!< default: RUN/analysis
   std::optional<std::filesystem::path> scenario;  //!< instead of the one the run names
   std::string station = "station";              //!< body names in the run's columns

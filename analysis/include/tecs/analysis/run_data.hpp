@@ -2,8 +2,10 @@
 // What the analysis reads from a run, whatever stored it: the time series (one column per
 // quantity, named with its unit as in `station.sf_front[m/s^2]`), the scenario that ran, and
 // a few facts of the run. A RunReader turns one kind of storage into RunData; read_run() picks
-// the reader that accepts the path. Today: the output folder of `tecs sim`, `tecs run` or `tecs launch`
-// (output_folder_reader.hpp). An MCAP recording reader plugs in as another RunReader.
+// the reader that accepts the path: the output folder of `tecs sim`, `tecs run` or `tecs launch`
+// (output_folder_reader.hpp), or one given by the caller (`tecs analyze` gives its MCAP
+// recording reader, apps/tecs/mcap_run_reader.hpp, which needs the recording libraries this
+// one does not link).
 
 #include <filesystem>
 #include <memory>
@@ -62,8 +64,10 @@ class RunReader {
 //! The readers this build has, in the order they are tried.
 std::vector<std::unique_ptr<RunReader>> run_readers();
 
-//! Reads the run at `path` with the first reader that accepts it; throws RunDataError naming
-//! the path and what kinds of run can be read when none does.
-RunData read_run(const std::filesystem::path& path, const std::optional<std::filesystem::path>& scenario_file = std::nullopt);
+//! Reads the run at `path` with the first reader that accepts it (`more` first, then
+//! run_readers()); throws RunDataError naming the path and what kinds of run can be read when
+//! none does.
+RunData read_run(const std::filesystem::path& path, const std::optional<std::filesystem::path>& scenario_file = std::nullopt,
+                 const std::vector<std::shared_ptr<const RunReader>>& more = {});
 
 }  // namespace tecs::analysis

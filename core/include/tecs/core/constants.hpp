@@ -1,9 +1,11 @@
 #pragma once
 // Physical constants shared by the plant and the controllers. SI units throughout.
 
+#include <numbers>
+
 namespace tecs::core {
 
-inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kDegToRad = kPi / 180.0;
 
 // Earth (WGS-84 / EGM-96 values).

@@ -1,0 +1,146 @@
+// The live view (`tecs bridge`, `tecs launch --live`), tested with a real client: the Foxglove
+// WebSocket protocol's own client library (@foxglove/ws-protocol) in Node.js, decoding with the
+// OMG IDL decoder Foxglove Studio uses (@foxglove/omgidl-serialization), against the run's own
+// output (timeseries.csv, written by the plant). And a client that stops reading: dropped from,
+// never waited for.
+#include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "../dds/process_helpers.hpp"
+
+namespace tecs::testing {
+namespace {
+
+const std::string kTecs = (bin_dir() / "tecs").string();
+const fs::path kClient = fs::path(TECS_SOURCE_DIR) / "tests/bridge/live_client.mjs";
+
+nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(read_text(p)); }
+
+// A TCP port on loopback that nothing listens on now.
+int free_port() {
+  const int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = 0;
+  bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t n = sizeof a;
+  getsockname(s, reinterpret_cast<sockaddr*>(&a), &n);
+  close(s);
+  return ntohs(a.sin_port);
+}
+
+// The run's time series by tick: column name -> value.
+std::map<long long, std::map<std::string, double>> rows_by_tick(const fs::path& csv) {
+  std::istringstream in(read_text(csv));
+  std::string header;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  for (std::istringstream h(header); std::getline(h, header, ',');) names.push_back(header);
+  std::map<long long, std::map<std::string, double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::map<std::string, double> row;
+    std::istringstream l(line);
+    std::string cell;
+    for (std::size_t i = 0; i < names.size() && std::getline(l, cell, ','); ++i) row[names[i]] = std::stod(cell);
+    rows[static_cast<long long>(row["tick"])] = row;
+  }
+  return rows;
+}
+
+// Waits for the bridge to listen (its log says so), at most 30 s.
+bool listening(const fs::path& log) {
+  return eventually([&] { return read_text(log).find("on ws://127.0.0.1:") != std::string::npos; }, 30.0);
+}
+
+TEST(Bridge, AFoxgloveClientGetsTheRunsValuesLive) {
+  const fs::path dir = fresh_dir("bridge_live");
+  const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 12000.0);
+  const int port = free_port();
+  Background launcher(kTecs + " launch " + scenario.string() + " --no-record --live " + std::to_string(port) + " --out " + (dir / "stack").string(),
+                      dir / "launch.log");
+  ASSERT_TRUE(listening(dir / "stack/logs/bridge.log")) << read_text(dir / "launch.log");
+  const int client = run_logged("node " + kClient.string() + " ws://127.0.0.1:" + std::to_string(port) + " tecs/SensorFrame 3000 " +
+                                    (dir / "client.json").string(),
+                                dir / "client.log", 120);
+  ASSERT_TRUE(launcher.wait_for(120.0)) << read_text(dir / "launch.log");
+  ASSERT_EQ(launcher.exit_code(), 0) << read_text(dir / "launch.log");
+  ASSERT_EQ(client, 0) << read_text(dir / "client.log");
+  const auto got = read_json(dir / "client.json");
+  EXPECT_TRUE(got["errors"].empty()) << got["errors"].dump();
+  EXPECT_EQ(got["serverInfo"]["capabilities"], nlohmann::json::array({"time"}));
+  EXPECT_EQ(got["channel"]["schemaName"], "tecs::msg::SensorFrame");
+  EXPECT_EQ(got["channel"]["schemaEncoding"], "omgidl");
+  EXPECT_EQ(got["channel"]["encoding"], "cdr");
+  ASSERT_EQ(got["messages"].size(), 3000u);
+  EXPECT_FALSE(got["times"].empty());
+  // Every decoded frame on an output row's tick holds the plant's own numbers, bit for bit
+  // (the CSV prints 17 significant digits; JSON the shortest that reads back the same double).
+  const auto rows = rows_by_tick(dir / "stack/timeseries.csv");
+  int compared = 0;
+  long long last_tick = -1;
+  for (const auto& m : got["messages"]) {
+    const auto& v = m["value"];
+    const long long tick = v["stamp"]["tick"].get<long long>();
+    EXPECT_GT(tick, last_tick) << "frames in order";
+    last_tick = tick;
+    EXPECT_EQ(m["timestamp"].get<long long>(), v["stamp"]["time_ns"].get<long long>());
+    const auto row = rows.find(tick);
+    if (row == rows.end()) continue;
+    EXPECT_EQ(v["bodies"][1]["specific_force_m_per_s2"][2].get<double>(), row->second.at("station.sf_long[m/s^2]")) << "tick " << tick;
+    EXPECT_EQ(v["bodies"][2]["specific_force_m_per_s2"][0].get<double>(), row->second.at("elevator.sf_front[m/s^2]")) << "tick " << tick;
+    EXPECT_EQ(v["segments"][1]["tension_N"].get<double>(), row->second.at("upper_inner.tension[N]")) << "tick " << tick;
+    EXPECT_EQ(v["crawler_travel_m"].get<double>(), row->second.at("crawler.travel[m]")) << "tick " << tick;
+    ++compared;
+  }
+  EXPECT_GE(compared, 20) << "3000 consecutive frames span 30 output rows (every 100 ticks)";
+  // What it sent that client, and that it dropped nothing (a few more than 3000 were in flight when it left).
+  const std::string log = read_text(dir / "stack/logs/bridge.log");
+  std::smatch sent;
+  ASSERT_TRUE(std::regex_search(log, sent, std::regex(R"((\d+) messages sent, none dropped)"))) << log;
+  EXPECT_GE(std::stoul(sent[1].str()), 3000u) << log;
+}
+
+// A client that subscribes and then stops reading: the bridge drops its messages once its
+// backlog passes --max-buffered, closes it after --slow-client, and the loop never waits: the
+// run completes every tick.
+TEST(Bridge, AClientThatStopsReadingIsDroppedNotWaitedFor) {
+  const fs::path dir = fresh_dir("bridge_slow");
+  const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 12000.0);
+  Background launcher(kTecs + " launch " + scenario.string() + " --no-record --out " + (dir / "stack").string(), dir / "launch.log");
+  ASSERT_TRUE(eventually([&] { return fs::exists(dir / "stack/launch.json") && read_text(dir / "stack/launch.json").find("partition") != std::string::npos; },
+                         30.0));
+  const auto launched = read_json(dir / "stack/launch.json");
+  const int port = free_port();
+  Background bridge(kTecs + " bridge --domain " + std::to_string(launched["domain"].get<int>()) + " --partition " +
+                        launched["partition"].get<std::string>() + " --port " + std::to_string(port) +
+                        " --max-buffered 65536 --slow-client 1 --log-level info",
+                    dir / "bridge.log");
+  ASSERT_TRUE(listening(dir / "bridge.log")) << read_text(dir / "bridge.log");
+  const int client = run_logged("node " + kClient.string() + " ws://127.0.0.1:" + std::to_string(port) + " tecs/SensorFrame 10 " +
+                                    (dir / "client.json").string() + " stall",
+                                dir / "client.log", 120);
+  ASSERT_TRUE(launcher.wait_for(120.0)) << read_text(dir / "launch.log");
+  EXPECT_EQ(launcher.exit_code(), 0) << read_text(dir / "launch.log");
+  EXPECT_EQ(read_json(dir / "stack/rate_group.json")["ticks"], 120000);
+  ASSERT_TRUE(bridge.wait_for(30.0)) << read_text(dir / "bridge.log");
+  EXPECT_EQ(bridge.exit_code(), 0) << read_text(dir / "bridge.log");
+  EXPECT_EQ(client, 0) << read_text(dir / "client.log");
+  const std::string log = read_text(dir / "bridge.log");
+  EXPECT_NE(log.find("bytes waiting for 1 s: closing it"), std::string::npos) << log;
+  EXPECT_TRUE(read_json(dir / "client.json")["channel"].is_object()) << read_text(dir / "client.json").substr(0, 400);
+}
+
+}  // namespace
+}  // namespace tecs::testing
