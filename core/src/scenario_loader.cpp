@@ -445,7 +445,7 @@ Scenario load_scenario(const std::string& path) {
   try {
     text = read_text_file(path);
   } catch (const FileError& e) {
-    throw ScenarioError(path, 0, 0, "", std::string("the scenario file ") + e.what());
+    throw ScenarioError(path, 0, 0, "", (e.opening() ? "cannot open the scenario file: " : "cannot read the scenario file: ") + e.reason());
   }
   return parse_scenario(text, path);
 }

@@ -9,12 +9,12 @@ namespace tecs::core {
 
 std::string read_text_file(const std::filesystem::path& path) {
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) throw FileError(path.string() + ": cannot be opened: " + std::generic_category().message(errno));
+  if (!file) throw FileError(path, true, std::generic_category().message(errno));
   std::string text;
   char buffer[1 << 16];
   std::size_t n = 0;
   while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, n);
-  if (std::ferror(file.get())) throw FileError(path.string() + ": cannot be read: " + std::generic_category().message(errno));
+  if (std::ferror(file.get())) throw FileError(path, false, std::generic_category().message(errno));
   return text;
 }
 

@@ -10,7 +10,15 @@ namespace tecs::core {
 
 class FileError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  FileError(const std::filesystem::path& path, bool opening, const std::string& reason)
+      : std::runtime_error(path.string() + (opening ? ": cannot be opened: " : ": cannot be read: ") + reason),
+        opening_(opening), reason_(reason) {}
+  bool opening() const { return opening_; }         //!< it could not be opened (else: not read to its end)
+  const std::string& reason() const { return reason_; }  //!< the system's word (strerror)
+
+ private:
+  bool opening_;
+  std::string reason_;
 };
 
 //! The file's bytes. Throws FileError "PATH: cannot be opened: REASON" (or "cannot be read").
