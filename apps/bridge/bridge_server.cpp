@@ -24,7 +24,7 @@ constexpr long kDrainPeriodMs = 10;
 
 struct Client {
   std::map<std::uint32_t, std::uint32_t> subscriptions;  // subscription id -> channel id
-  std::map<std::uint32_t, std::int64_t> last_sent_ns;   // channel id -> sim time of the last message sent
+  std::map<std::uint32_t, Clock::time_point> last_sent;  // channel id -> when its last message was sent (wall)
   std::uint64_t sent = 0, dropped = 0;
   std::optional<Clock::time_point> behind_since;         // its backlog above the limit since
   bool closing = false;                                  // closed for being too slow
@@ -182,12 +182,12 @@ class Bridge {
         if (f.path == "final_tick" && f.value.b && !final_at_) final_at_ = now;
       }
     }
-    const auto min_gap_ns = opt_.max_rate_hz > 0 ? static_cast<std::int64_t>(1e9 / opt_.max_rate_hz) : 0;
+    const auto min_gap = std::chrono::duration<double>(opt_.max_rate_hz > 0 ? 1.0 / opt_.max_rate_hz : 0.0);
     for (auto& [id, c] : clients_) {
       for (const auto& [sub, channel] : c.subscriptions) {
         if (channel != ch.info.id) continue;
-        auto last = c.last_sent_ns.find(channel);
-        if (min_gap_ns > 0 && last != c.last_sent_ns.end() && stamp.time_ns - last->second < min_gap_ns) continue;
+        const auto last = c.last_sent.find(channel);
+        if (opt_.max_rate_hz > 0 && last != c.last_sent.end() && now - last->second < min_gap) continue;  // decimated
         if (!can_take(id, c, now)) {
           ++c.dropped;
           continue;
@@ -195,7 +195,7 @@ class Bridge {
         const auto frame = message_frame(sub, log_ns, bytes);
         if (server_.send_binary(id, frame.data(), frame.size())) {
           ++c.sent;
-          c.last_sent_ns[channel] = stamp.time_ns;
+          c.last_sent[channel] = now;
         }
       }
     }

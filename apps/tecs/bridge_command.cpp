@@ -19,8 +19,9 @@ CommandRunner add_bridge_command(CLI::App& app) {
   cmd->add_option("--port", opt->port, "TCP port of the WebSocket server")->capture_default_str();
   cmd->add_option("--address", opt->address, "Address to listen on (default loopback only)")->capture_default_str();
   cmd->add_option("--topics", opt->topics, "Topics to offer (default: every TECS topic)");
-  cmd->add_option("--max-rate", opt->max_rate_hz, "Per client and channel, at most this many messages a second of sim time (0: all)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-rate", opt->max_rate_hz, "Per client and channel, at most this many messages a wall second (0: all)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--max-buffered", opt->max_buffered_bytes, "Bytes waiting in a client's socket above which its messages are dropped")
       ->capture_default_str();
   cmd->add_option("--slow-client", opt->slow_client_s, "Seconds a client may stay above --max-buffered before it is closed")

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -64,16 +65,32 @@ bool listening(const fs::path& log) {
   return eventually([&] { return read_text(log).find("on ws://127.0.0.1:") != std::string::npos; }, 30.0);
 }
 
+// A launch, and a bridge beside it on the run's domain and partition (launch.json), as a user
+// starts one for a stack already running.
+struct LaunchWithBridge {
+  Background launcher;
+  std::optional<Background> bridge;
+  int port = free_port();
+  LaunchWithBridge(const fs::path& dir, const fs::path& scenario, const std::string& bridge_options)
+      : launcher(kTecs + " launch " + scenario.string() + " --no-record --out " + (dir / "stack").string(), dir / "launch.log") {
+    if (!eventually([&] { return read_text(dir / "stack/launch.json").find("partition") != std::string::npos; }, 30.0)) return;
+    const auto launched = read_json(dir / "stack/launch.json");
+    bridge.emplace(kTecs + " bridge --domain " + std::to_string(launched["domain"].get<int>()) + " --partition " +
+                       launched["partition"].get<std::string>() + " --port " + std::to_string(port) + " --log-level info " + bridge_options,
+                   dir / "bridge.log");
+  }
+};
+
+// Every frame, undecimated (--max-rate 0), to hold each against the plant's own output.
 TEST(Bridge, AFoxgloveClientGetsTheRunsValuesLive) {
   const fs::path dir = fresh_dir("bridge_live");
   const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 12000.0);
-  const int port = free_port();
-  Background launcher(kTecs + " launch " + scenario.string() + " --no-record --live " + std::to_string(port) + " --out " + (dir / "stack").string(),
-                      dir / "launch.log");
-  ASSERT_TRUE(listening(dir / "stack/logs/bridge.log")) << read_text(dir / "launch.log");
-  const int client = run_logged("node " + kClient.string() + " ws://127.0.0.1:" + std::to_string(port) + " tecs/SensorFrame 3000 " +
+  LaunchWithBridge run(dir, scenario, "--max-rate 0");
+  ASSERT_TRUE(run.bridge && listening(dir / "bridge.log")) << read_text(dir / "launch.log") << read_text(dir / "bridge.log");
+  const int client = run_logged("node " + kClient.string() + " ws://127.0.0.1:" + std::to_string(run.port) + " tecs/SensorFrame 3000 " +
                                     (dir / "client.json").string(),
                                 dir / "client.log", 120);
+  Background& launcher = run.launcher;
   ASSERT_TRUE(launcher.wait_for(120.0)) << read_text(dir / "launch.log");
   ASSERT_EQ(launcher.exit_code(), 0) << read_text(dir / "launch.log");
   ASSERT_EQ(client, 0) << read_text(dir / "client.log");
@@ -106,7 +123,9 @@ TEST(Bridge, AFoxgloveClientGetsTheRunsValuesLive) {
   }
   EXPECT_GE(compared, 20) << "3000 consecutive frames span 30 output rows (every 100 ticks)";
   // What it sent that client, and that it dropped nothing (a few more than 3000 were in flight when it left).
-  const std::string log = read_text(dir / "stack/logs/bridge.log");
+  ASSERT_TRUE(run.bridge->wait_for(30.0)) << read_text(dir / "bridge.log");
+  EXPECT_EQ(run.bridge->exit_code(), 0) << read_text(dir / "bridge.log");
+  const std::string log = read_text(dir / "bridge.log");
   std::smatch sent;
   ASSERT_TRUE(std::regex_search(log, sent, std::regex(R"((\d+) messages sent, none dropped)"))) << log;
   EXPECT_GE(std::stoul(sent[1].str()), 3000u) << log;
@@ -118,28 +137,44 @@ TEST(Bridge, AFoxgloveClientGetsTheRunsValuesLive) {
 TEST(Bridge, AClientThatStopsReadingIsDroppedNotWaitedFor) {
   const fs::path dir = fresh_dir("bridge_slow");
   const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 12000.0);
-  Background launcher(kTecs + " launch " + scenario.string() + " --no-record --out " + (dir / "stack").string(), dir / "launch.log");
-  ASSERT_TRUE(eventually([&] { return fs::exists(dir / "stack/launch.json") && read_text(dir / "stack/launch.json").find("partition") != std::string::npos; },
-                         30.0));
-  const auto launched = read_json(dir / "stack/launch.json");
-  const int port = free_port();
-  Background bridge(kTecs + " bridge --domain " + std::to_string(launched["domain"].get<int>()) + " --partition " +
-                        launched["partition"].get<std::string>() + " --port " + std::to_string(port) +
-                        " --max-buffered 65536 --slow-client 1 --log-level info",
-                    dir / "bridge.log");
-  ASSERT_TRUE(listening(dir / "bridge.log")) << read_text(dir / "bridge.log");
-  const int client = run_logged("node " + kClient.string() + " ws://127.0.0.1:" + std::to_string(port) + " tecs/SensorFrame 10 " +
+  LaunchWithBridge run(dir, scenario, "--max-rate 0 --max-buffered 65536 --slow-client 1");
+  ASSERT_TRUE(run.bridge && listening(dir / "bridge.log")) << read_text(dir / "launch.log") << read_text(dir / "bridge.log");
+  const int client = run_logged("node " + kClient.string() + " ws://127.0.0.1:" + std::to_string(run.port) + " tecs/SensorFrame 10 " +
                                     (dir / "client.json").string() + " stall",
                                 dir / "client.log", 120);
-  ASSERT_TRUE(launcher.wait_for(120.0)) << read_text(dir / "launch.log");
-  EXPECT_EQ(launcher.exit_code(), 0) << read_text(dir / "launch.log");
+  ASSERT_TRUE(run.launcher.wait_for(120.0)) << read_text(dir / "launch.log");
+  EXPECT_EQ(run.launcher.exit_code(), 0) << read_text(dir / "launch.log");
   EXPECT_EQ(read_json(dir / "stack/rate_group.json")["ticks"], 120000);
-  ASSERT_TRUE(bridge.wait_for(30.0)) << read_text(dir / "bridge.log");
-  EXPECT_EQ(bridge.exit_code(), 0) << read_text(dir / "bridge.log");
+  ASSERT_TRUE(run.bridge->wait_for(30.0)) << read_text(dir / "bridge.log");
+  EXPECT_EQ(run.bridge->exit_code(), 0) << read_text(dir / "bridge.log");
   EXPECT_EQ(client, 0) << read_text(dir / "client.log");
   const std::string log = read_text(dir / "bridge.log");
   EXPECT_NE(log.find("bytes waiting for 1 s: closing it"), std::string::npos) << log;
   EXPECT_TRUE(read_json(dir / "client.json")["channel"].is_object()) << read_text(dir / "client.json").substr(0, 400);
+}
+
+// `tecs launch --live PORT`: the bridge comes and goes with the run (logs/bridge.log), and by
+// default decimates to 100 messages a wall second per channel: a client gets frames in order,
+// far fewer than the run makes.
+TEST(Bridge, LaunchLiveServesTheRunDecimated) {
+  const fs::path dir = fresh_dir("bridge_launch_live");
+  const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 12000.0);
+  const int port = free_port();
+  Background launcher(kTecs + " launch " + scenario.string() + " --no-record --live " + std::to_string(port) + " --out " + (dir / "stack").string(),
+                      dir / "launch.log");
+  ASSERT_TRUE(listening(dir / "stack/logs/bridge.log")) << read_text(dir / "launch.log");
+  const int client = run_logged("node " + kClient.string() + " ws://127.0.0.1:" + std::to_string(port) + " tecs/SensorFrame 0 " +
+                                    (dir / "client.json").string() + " tally",
+                                dir / "client.log", 120);
+  ASSERT_TRUE(launcher.wait_for(120.0)) << read_text(dir / "launch.log");
+  ASSERT_EQ(launcher.exit_code(), 0) << read_text(dir / "launch.log");
+  EXPECT_EQ(client, 0) << read_text(dir / "client.log");
+  const auto got = read_json(dir / "client.json");
+  EXPECT_GT(got["decoded"].get<int>(), 0) << read_text(dir / "client.log");
+  EXPECT_LT(got["decoded"].get<int>(), 120000) << "decimated";
+  EXPECT_EQ(got["closed"]["code"], 1001) << "closed by the server when the run ended (going away)";
+  EXPECT_NE(read_text(dir / "stack/logs/bridge.log").find("the run ended: closing 1 clients"), std::string::npos)
+      << read_text(dir / "stack/logs/bridge.log");
 }
 
 }  // namespace
