@@ -12,3 +12,5 @@ tecs_add_test(binary_contents_test binary_contents_test.cpp LIBS tecs::core)
 add_dependencies(binary_contents_test tecs-plant tecs-reel-controller tecs-crawler)
 # Controllers swapped while the loop runs: full-speed stacks, one at a time with the others.
 tecs_add_test(handover_test handover_test.cpp LIBS tecs::core RESOURCE_LOCK recorded_stack)
+# The command line's refusals (an unknown command, an unknown log level).
+tecs_add_test(command_line_test command_line_test.cpp LIBS tecs::core)

@@ -686,6 +686,49 @@ TEST_F(RecordedStack, AnalysedFromTheRecordingItGivesTheOutputFoldersReport) {
   EXPECT_EQ(table(read_text(dir / "an1.log")), table(read_text(dir / "an2.log")));
 }
 
+// The recording opens as Foxglove Studio opens one: its MCAP library (@mcap/core, indexed
+// reading through the summary, chunks decompressed by @mcap/support) and its OMG IDL decoder, in
+// Node.js (tests/bridge/read_mcap.mjs): every frame, in order, and on each output row's tick the
+// plant's own numbers, bit for bit.
+TEST_F(RecordedStack, FoxglovesOwnMcapReaderOpensIt) {
+  const fs::path script = fs::path(TECS_SOURCE_DIR) / "tests/bridge/read_mcap.mjs";
+  ASSERT_EQ(run_logged("node " + script.string() + " " + mcap.string() + " tecs/SensorFrame " + (dir / "foxglove.json").string(),
+                       dir / "foxglove.log", 120),
+            0)
+      << read_text(dir / "foxglove.log");
+  const auto got = read_json(dir / "foxglove.json");
+  EXPECT_EQ(got["schema"]["name"], "tecs::msg::SensorFrame");
+  EXPECT_EQ(got["schema"]["encoding"], "omgidl");
+  EXPECT_EQ(got["messageEncoding"], "cdr");
+  EXPECT_EQ(got["messageCount"], kTicks);
+  ASSERT_EQ(got["frames"].size(), static_cast<std::size_t>(kTicks));
+  std::map<long long, std::pair<double, double>> csv;  // tick -> (station sf_long, upper_inner tension)
+  {
+    std::istringstream in(read_text(dir / "stack/timeseries.csv"));
+    std::string header;
+    std::getline(in, header);
+    std::vector<std::string> names;
+    for (std::istringstream h(header); std::getline(h, header, ',');) names.push_back(header);
+    const auto col = [&](const std::string& n) { return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin()); };
+    const std::size_t tick = col("tick"), sf = col("station.sf_long[m/s^2]"), tension = col("upper_inner.tension[N]");
+    for (std::string line; std::getline(in, line);) {
+      std::vector<std::string> cells;
+      for (std::istringstream l(line); std::getline(l, header, ',');) cells.push_back(header);
+      csv[std::stoll(cells.at(tick))] = {std::stod(cells.at(sf)), std::stod(cells.at(tension))};
+    }
+  }
+  long long expected_tick = 0, compared = 0;
+  for (const auto& f : got["frames"]) {
+    ASSERT_EQ(f["tick"].get<long long>(), expected_tick++);
+    const auto row = csv.find(f["tick"].get<long long>());
+    if (row == csv.end()) continue;
+    EXPECT_EQ(f["station_sf_long"].get<double>(), row->second.first) << "tick " << f["tick"];
+    EXPECT_EQ(f["upper_inner_tension"].get<double>(), row->second.second) << "tick " << f["tick"];
+    ++compared;
+  }
+  EXPECT_EQ(compared, kTicks / 10) << "every output row but the final state's";
+}
+
 // --record-every N: of the per-tick topics only ticks that are multiples of N, none lost, said in
 // the channels and recording.json; export and analyze read it (rows every lcm(N, 10) ticks).
 TEST(RecordingLaunch, ADecimatedRecordingExportsAndAnalyses) {
