@@ -190,6 +190,9 @@ int run_plant_node(const PlantNodeOptions& opt) {
   const std::string status_text = realtime ? run_realtime(context, period_errors_ns) : run_lockstep(context);
   cycle.finish_progress();
   const bool completed = status_text == "completed";
+  // The final state, tick N, as a frame too (the output folder's last row): in every recording
+  // and live view; no node answers it.
+  if (completed) cycle.publish();
   // The end of the run: the nodes stop on it.
   run_control.write(plant.tick(), plant.time_ns(),
                     completed ? dds::RunState::finished : (exec::stop_requested() ? dds::RunState::stopped : dds::RunState::failed),

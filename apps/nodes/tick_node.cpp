@@ -66,6 +66,7 @@ class TickNode {
       : law_(law),
         opt_(opt),
         period_ns_(core::control_timing(sc.simulation).control_period_ns),
+        run_ticks_(core::control_timing(sc.simulation).ticks),
         run_control_(domain),
         status_(domain, law.node),
         sensors_slot_(frame_prototype(sc)),
@@ -103,6 +104,7 @@ class TickNode {
   const TickNodeLaw& law_;
   const NodeOptions& opt_;
   const std::int64_t period_ns_;
+  const std::int64_t run_ticks_;  // the run's ticks 0 .. N-1; the plant's frame of tick N (its final state) is not answered
   std::optional<dds::Reader<tecs_msg_SensorFrame>> frames_;  // made once the output has a reader
   std::optional<dds::Reader<tecs_msg_Guidance>> guidance_reader_;
   dds::Reader<tecs_msg_RunControl> run_control_;
@@ -201,7 +203,7 @@ void TickNode::run_ready_ticks() {
         continue;
       }
       const std::int64_t k = next_tick_;
-      if (k < 0 || !sensors_slot_.has(k)) return;
+      if (k < 0 || !sensors_slot_.has(k) || k >= run_ticks_) return;
       if (guidance_needed(k) && !guidance_slot_.has(k) && guidance_slot_.oldest_tick() > k) {
         ++next_tick_;  // a tick passed before this node joined: its guidance is gone from the history
         continue;
@@ -222,6 +224,7 @@ void TickNode::run_ready_ticks() {
 }
 
 void TickNode::cycle(std::int64_t k, bool realtime) {
+  if (k >= run_ticks_) return;  // the final state's frame: no command, no guidance follows it
   exec::RateGroupHealth& h = health_of(rate_group_, lockstep_health_);
   const std::int64_t start = exec::monotonic_ns();
   if (law_.idle) law_.idle();

@@ -6,7 +6,7 @@
 //       tick by tick: every sample of tick k, then wait for the unit under test's answer of tick
 //       k (--answer tecs/ActuatorCommand, stamp.tick == k; for --answer tecs/Guidance, planned a
 //       tick ahead, stamp.tick == k + 1) before tick k+1. Only ticks with a sensor frame are
-//       answered. Each answer is compared, byte for byte, with the recorded one: replaying a
+//       answered, and not the final state's (tick N of a run of N ticks). Each answer is compared, byte for byte, with the recorded one: replaying a
 //       recording of the same controller into a tecs-reel-controller node gives identical
 //       answers — the hardware-in-the-loop check of docs/dds.md. Replay stands in for the
 //       plant's run control: it publishes the recorded tecs/Scenario and a tecs/RunControl
@@ -206,6 +206,7 @@ class Replay {
       scenario_writer_->write(*run.scenario);
       scenario_writer_->flush();
     }
+    run_ticks_ = run.ticks;
     run_control_.emplace(domain_, run.ticks, run.control_period_ns, dds::TimeMode::lockstep);
     run_control_->write(0, 0, dds::RunState::running);
     const dds::TopicInfo* a = find_topic(opt_.answer);
@@ -267,6 +268,7 @@ class Replay {
   void finish_tick(std::int64_t k) {
     flush_all();
     if (pending_final_ || !pending_frame_) return;  // nobody answers a tick without sensors
+    if (run_ticks_ > 0 && k >= run_ticks_) return;  // nor the final state's frame (tick N)
     const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt_.answer_timeout_s));
     std::optional<recording::Bytes> got;
     while (!got) {
@@ -345,6 +347,7 @@ class Replay {
   RecordingDecoders decoders_;
   dds::Domain domain_;
   const std::int64_t answer_offset_;
+  std::int64_t run_ticks_ = 0;  // the recorded run's ticks (0: unknown)
   std::map<std::string, std::unique_ptr<dds::RawWriter>> writers_;
   std::unique_ptr<dds::RawReader> answers_;
   std::optional<dds::WaitSet> waitset_;

@@ -1,5 +1,7 @@
 #include "verify_recording.hpp"
 
+#include "tecs/core/timing.hpp"
+
 #include "recording_decoders.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/dds/topics.hpp"
@@ -125,6 +127,7 @@ RecordedRun read_recorded_run(const std::string& file, const std::string& scenar
     const cdr::StampValue stamp = cdr::read_stamp(m.data);
     const FieldReader r(file, fields, topic, stamp.tick);
     if (topic == "tecs/SensorFrame") {
+      if (stamp.tick >= core::control_timing(run.scenario.simulation).ticks) return;  // the final state: nobody answers it
       if (!run.frames.emplace(stamp.tick, frame_of(r, stamp, run.scenario, file)).second) {
         throw UnusableRecording(file + ": tecs/SensorFrame tick " + std::to_string(stamp.tick) + " is recorded twice");
       }

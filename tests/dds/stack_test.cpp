@@ -327,7 +327,7 @@ TEST(Stack, AStalledRecorderDoesNotStopTheLoopAndItsLossIsCounted) {
   const std::string log = read_text(dir / "launch.log");
   if (stopped_by == "the final tick") {
     // It saw the end: every tick is in the file or counted lost.
-    EXPECT_EQ(tick_topic["messages"].get<std::int64_t>() + tick_topic["lost"].get<std::int64_t>(), 40000) << stats.dump(2);
+    EXPECT_EQ(tick_topic["messages"].get<std::int64_t>() + tick_topic["lost"].get<std::int64_t>(), 40001) << stats.dump(2);  // and the final state
     if (stats["lost"].get<std::int64_t>() > 0) {
       EXPECT_NE(launcher.exit_code(), 0);
       EXPECT_NE(log.find("node recorder"), std::string::npos) << log;

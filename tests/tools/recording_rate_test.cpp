@@ -29,10 +29,11 @@ TEST(RecordingRate, AThousandHertzStackIsRecordedWithNoLoss) {
       << read_text(dir / "launch.log");
   const auto stats = nlohmann::json::parse(read_text(dir / "stack/recording.json"));
   EXPECT_EQ(stats["lost"], 0);
-  EXPECT_EQ(stats["topics"]["tecs/SensorFrame"]["messages"], 60000);
-  EXPECT_EQ(stats["topics"]["tecs/SegmentTelemetry"]["messages"], 3 * 60000);
-  EXPECT_EQ(stats["topics"]["tecs/AccelSample"]["messages"], 4 * 60000);
-  EXPECT_EQ(stats["topics"]["tecs/NavSample"]["messages"], 4 * 60000);
+  // Frames of ticks 0 .. 59999 and the final state's (tick 60000); commands and guidance 60000.
+  EXPECT_EQ(stats["topics"]["tecs/SensorFrame"]["messages"], 60001);
+  EXPECT_EQ(stats["topics"]["tecs/SegmentTelemetry"]["messages"], 3 * 60001);
+  EXPECT_EQ(stats["topics"]["tecs/AccelSample"]["messages"], 4 * 60001);
+  EXPECT_EQ(stats["topics"]["tecs/NavSample"]["messages"], 4 * 60001);
   EXPECT_EQ(stats["topics"]["tecs/ActuatorCommand"]["messages"], 60000);
   EXPECT_EQ(stats["topics"]["tecs/Guidance"]["messages"], 60000);
   const auto rg = nlohmann::json::parse(read_text(dir / "stack/rate_group.json"));

@@ -39,7 +39,8 @@ namespace {
 
 namespace rec = tecs::recording;
 const std::string kTecs = (bin_dir() / "tecs").string();
-constexpr std::int64_t kTicks = 11000;  // 1100 s at 10 Hz
+constexpr std::int64_t kTicks = 11000;       // 1100 s at 10 Hz: ticks 0 .. 10999 are answered
+constexpr std::int64_t kFrames = kTicks + 1;  // the plant's frames: every tick's, and the final state's (tick 11000)
 
 nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(read_text(p)); }
 
@@ -95,8 +96,8 @@ TEST_F(RecordedStack, RecordsEverySampleOfEveryTopic) {
     std::int64_t instances, first_tick, ticks;
   };
   const std::map<std::string, Expected> expected = {
-      {"tecs/SegmentTelemetry", {3, 0, kTicks}}, {"tecs/AccelSample", {4, 0, kTicks}}, {"tecs/NavSample", {4, 0, kTicks}},
-      {"tecs/SensorFrame", {1, 0, kTicks}},      {"tecs/ActuatorCommand", {1, 0, kTicks}}, {"tecs/Guidance", {1, 1, kTicks}}};
+      {"tecs/SegmentTelemetry", {3, 0, kFrames}}, {"tecs/AccelSample", {4, 0, kFrames}}, {"tecs/NavSample", {4, 0, kFrames}},
+      {"tecs/SensorFrame", {1, 0, kFrames}},      {"tecs/ActuatorCommand", {1, 0, kTicks}}, {"tecs/Guidance", {1, 1, kTicks}}};
   std::map<std::string, std::map<std::int64_t, int>> per_tick;
   std::map<std::string, std::uint32_t> last_sequence;
   std::uint64_t scenario_samples = 0;
@@ -137,7 +138,7 @@ TEST_F(RecordedStack, RecordsEverySampleOfEveryTopic) {
   // The recorder's own account agrees: nothing lost.
   const auto stats = read_json(dir / "stack/recording.json");
   EXPECT_EQ(stats["lost"], 0);
-  EXPECT_EQ(stats["topics"]["tecs/SegmentTelemetry"]["messages"], 3 * kTicks);
+  EXPECT_EQ(stats["topics"]["tecs/SegmentTelemetry"]["messages"], 3 * kFrames);
   EXPECT_EQ(stats["topics"]["tecs/ActuatorCommand"]["dds_samples_lost"], 0);
   EXPECT_EQ(stats["topics"]["tecs/Guidance"]["lost"], 0);
   EXPECT_EQ(stats["stopped_by"], "the final tick");
@@ -208,10 +209,10 @@ Reference reference_from(const fs::path& mcap, const core::Scenario& s) {
       for (int k = 0; k < 3; ++k) EXPECT_EQ(it->second.position_m[k], frame.bodies[i].position_m[k]) << "tick " << tick;
       ++checked;
     }
-    ref.frames.push_back(frame);
+    if (tick < kTicks) ref.frames.push_back(frame);  // the final state's frame is answered by nobody
   }
   // The per-instance topics are recorded for every tick (RecordsEverySampleOfEveryTopic).
-  EXPECT_EQ(checked, kTicks * static_cast<std::int64_t>(s.segments.size() + s.bodies.size()));
+  EXPECT_EQ(checked, kFrames * static_cast<std::int64_t>(s.segments.size() + s.bodies.size()));
   return ref;
 }
 
@@ -371,9 +372,8 @@ TEST_F(RecordedStack, ExportEqualsTheStacksTimeSeriesWhereTheyOverlap) {
   std::size_t compared = 0;
   for (std::size_t j = 0; j < segments.size(); ++j) {
     const auto ex = read_csv(csv / ("tecs_SegmentTelemetry.segment_" + std::to_string(j) + ".csv"), "stamp.tick");
-    ASSERT_EQ(static_cast<std::int64_t>(ex.size()), kTicks);
+    ASSERT_EQ(static_cast<std::int64_t>(ex.size()), kFrames);
     for (const auto& [tick, row] : ts) {
-      if (tick >= kTicks) continue;
       for (const auto& [ts_col, ex_col] : segment_columns) {
         const std::string a = row.at(segments[j] + "." + ts_col);
         const std::string b = ex.at(tick).at(ex_col);
@@ -388,7 +388,6 @@ TEST_F(RecordedStack, ExportEqualsTheStacksTimeSeriesWhereTheyOverlap) {
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const auto ex = read_csv(csv / ("tecs_AccelSample.body_" + std::to_string(i) + ".csv"), "stamp.tick");
     for (const auto& [tick, row] : ts) {
-      if (tick >= kTicks) continue;
       for (const auto& [ts_col, ex_col] : body_columns) {
         EXPECT_EQ(std::stod(row.at(bodies[i] + "." + ts_col)), std::stod(ex.at(tick).at(ex_col)))
             << bodies[i] << "." << ts_col << " at tick " << tick;
@@ -396,7 +395,7 @@ TEST_F(RecordedStack, ExportEqualsTheStacksTimeSeriesWhereTheyOverlap) {
       }
     }
   }
-  EXPECT_EQ(compared, 1100u * (3 * 5 + 4 * 3));
+  EXPECT_EQ(compared, 1101u * (3 * 5 + 4 * 3));  // every output row, the final state's too
   // Header names carry the units; sequences get one column per element.
   const std::string reel = read_text(csv / "tecs_ActuatorCommand.source_reel-controller.csv");
   EXPECT_EQ(reel.substr(0, reel.find('\n')),
@@ -616,7 +615,7 @@ TEST_F(RecordedStack, ReplayLoops) {
       << read_text(dir / "loop_replay.log");
   kill(recorder.pid(), SIGINT);
   ASSERT_TRUE(recorder.wait_for(20.0)) << read_text(dir / "loop_record.log");
-  EXPECT_EQ(read_json(dir / "loop.json")["topics"]["tecs/SensorFrame"]["messages"], 3 * kTicks) << read_text(dir / "loop_record.log");
+  EXPECT_EQ(read_json(dir / "loop.json")["topics"]["tecs/SensorFrame"]["messages"], 3 * kFrames) << read_text(dir / "loop_record.log");
   EXPECT_EQ(run_logged(kTecs + " replay " + mcap.string() + " --domain " + domain + " --partition " + partition + " --loop 2",
                        dir / "loop_lockstep.log", 30),
             2);
@@ -649,24 +648,14 @@ void expect_same_numbers(const nlohmann::json& a, const nlohmann::json& b, doubl
   }
 }
 
-// `tecs analyze FILE.mcap` gives the report the run's output folder gives over the same rows:
-// every number of the analysis summary within 1e-9 relative (the recording's CMRF positions are
-// recomputed from the Station-relative ones: they differ from the plant's by ~1e-9 m in 10 km),
-// every row of the report's tables the same text. The same rows: the plant publishes a frame for
-// ticks 0 .. N-1, and its output folder has one row more, the final state at tick N (written
-// after the last tick); the folder is analysed here without it.
+// `tecs analyze FILE.mcap` gives the report the run's output folder gives: every number of the
+// analysis summary within 1e-9 relative (the recording's CMRF positions are recomputed from the
+// Station-relative ones: they differ from the plant's by ~1e-9 m in 10 km), every row of the
+// report's tables the same text. The recording has every output row, the final state's too
+// (the plant publishes it as the frame of tick N).
 TEST_F(RecordedStack, AnalysedFromTheRecordingItGivesTheOutputFoldersReport) {
-  const fs::path folder = dir / "analysis_folder", recorded = dir / "analysis_recording", rows = dir / "stack_rows";
-  fs::create_directories(rows);
-  fs::copy_file(dir / "stack/summary.json", rows / "summary.json", fs::copy_options::overwrite_existing);
-  std::string csv = read_text(dir / "stack/timeseries.csv");
-  const auto last = csv.rfind('\n', csv.size() - 2);
-  ASSERT_NE(csv.substr(last + 1).find(std::to_string(kTicks) + ","), std::string::npos) << "the final row is tick " << kTicks;
-  csv.resize(last + 1);
-  std::ofstream(rows / "timeseries.csv") << csv;
-  ASSERT_EQ(run_logged(kTecs + " analyze " + rows.string() + " --scenario " + scenario.string() + " --figures none --out " + folder.string(),
-                       dir / "an1.log", 60),
-            0)
+  const fs::path folder = dir / "analysis_folder", recorded = dir / "analysis_recording";
+  ASSERT_EQ(run_logged(kTecs + " analyze " + (dir / "stack").string() + " --figures none --out " + folder.string(), dir / "an1.log", 60), 0)
       << read_text(dir / "an1.log");
   ASSERT_EQ(run_logged(kTecs + " analyze " + mcap.string() + " --figures none --out " + recorded.string(), dir / "an2.log", 60), 0)
       << read_text(dir / "an2.log");
@@ -700,8 +689,8 @@ TEST_F(RecordedStack, FoxglovesOwnMcapReaderOpensIt) {
   EXPECT_EQ(got["schema"]["name"], "tecs::msg::SensorFrame");
   EXPECT_EQ(got["schema"]["encoding"], "omgidl");
   EXPECT_EQ(got["messageEncoding"], "cdr");
-  EXPECT_EQ(got["messageCount"], kTicks);
-  ASSERT_EQ(got["frames"].size(), static_cast<std::size_t>(kTicks));
+  EXPECT_EQ(got["messageCount"], kFrames);
+  ASSERT_EQ(got["frames"].size(), static_cast<std::size_t>(kFrames));
   std::map<long long, std::pair<double, double>> csv;  // tick -> (station sf_long, upper_inner tension)
   {
     std::istringstream in(read_text(dir / "stack/timeseries.csv"));
@@ -726,7 +715,7 @@ TEST_F(RecordedStack, FoxglovesOwnMcapReaderOpensIt) {
     EXPECT_EQ(f["upper_inner_tension"].get<double>(), row->second.second) << "tick " << f["tick"];
     ++compared;
   }
-  EXPECT_EQ(compared, kTicks / 10) << "every output row but the final state's";
+  EXPECT_EQ(compared, kTicks / 10 + 1) << "every output row, the final state's too";
 }
 
 // --record-every N: of the per-tick topics only ticks that are multiples of N, none lost, said in
@@ -742,8 +731,8 @@ TEST(RecordingLaunch, ADecimatedRecordingExportsAndAnalyses) {
   EXPECT_EQ(stats["lost"], 0) << stats.dump(2);
   EXPECT_EQ(stats["record_every"], 20);
   const auto& frames = stats["topics"]["tecs/SensorFrame"];
-  EXPECT_EQ(frames["messages"], kTicks / 20);  // ticks 0, 20, ..., 10980
-  EXPECT_EQ(frames["decimated"], kTicks - kTicks / 20);
+  EXPECT_EQ(frames["messages"], kTicks / 20 + 1);  // ticks 0, 20, ..., 11000 (the final state)
+  EXPECT_EQ(frames["decimated"], kFrames - (kTicks / 20 + 1));
   EXPECT_EQ(stats["topics"]["tecs/ActuatorCommand"]["messages"], kTicks / 20);
   EXPECT_EQ(stats["topics"]["tecs/Guidance"]["messages"], kTicks / 20);  // ticks 20, ..., 11000
   EXPECT_EQ(stats["topics"]["tecs/Scenario"]["messages"], 1);
@@ -753,7 +742,7 @@ TEST(RecordingLaunch, ADecimatedRecordingExportsAndAnalyses) {
   }
   ASSERT_EQ(run_logged(kTecs + " export " + (dir / "stack/recording.mcap").string() + " --csv " + (dir / "csv").string(), dir / "export.log", 30), 0)
       << read_text(dir / "export.log");
-  EXPECT_EQ(line_count(dir / "csv/tecs_SensorFrame.csv"), static_cast<std::size_t>(kTicks / 20 + 1));
+  EXPECT_EQ(line_count(dir / "csv/tecs_SensorFrame.csv"), static_cast<std::size_t>(kTicks / 20 + 2));  // and the header
   ASSERT_EQ(run_logged(kTecs + " analyze " + (dir / "stack/recording.mcap").string() + " --figures none --out " + (dir / "an").string(),
                        dir / "analyze.log", 60),
             0)
@@ -769,7 +758,7 @@ TEST(RecordingLaunch, ARealTimeRunIsRecordedAndVerifies) {
       << read_text(dir / "launch.log");
   const auto stats = read_json(dir / "stack/recording.json");
   EXPECT_EQ(stats["lost"], 0);
-  EXPECT_EQ(stats["topics"]["tecs/SensorFrame"]["messages"], 500);
+  EXPECT_EQ(stats["topics"]["tecs/SensorFrame"]["messages"], 501);  // ticks 0 .. 499, and the final state
   // By default the per-instance topics are left out: SensorFrame carries their values.
   for (const char* t : {"tecs/SegmentTelemetry", "tecs/AccelSample", "tecs/NavSample"}) EXPECT_FALSE(stats["topics"].contains(t)) << t;
   for (const char* t : {"tecs/ActuatorCommand", "tecs/Guidance", "tecs/RunControl", "tecs/RateGroupHealth", "tecs/NodeStatus",
