@@ -49,7 +49,7 @@ int run(const tecs::nodes::NodeOptions& opt, const std::string& state_file) {
   if (!state_file.empty()) save_state(state_file, planner->plan_state());
   const std::int64_t period_ns = core::control_timing(scenario.simulation).control_period_ns;
   dds::Writer<tecs_msg_Guidance> guidance_writer(domain);
-  dds::Reader<tecs_msg_ManeuverRequest> requests(domain);
+  dds::Reader<tecs_msg_ManeuverRequest> requests(domain, /*keep_all=*/true);  // two requests in one tick: both kept
 
   core::Guidance guidance, last_safe;  // the tick's, and the last one sent
   guidance.reel_feedforward_m_per_s.assign(scenario.segments.size(), 0.0);
