@@ -60,6 +60,14 @@ std::map<long long, std::map<std::string, double>> rows_by_tick(const fs::path& 
   return rows;
 }
 
+// The Foxglove client (tests/bridge/live_client.mjs) on the bridge at `port`, subscribed to
+// tecs/SensorFrame: COUNT and MODE as the script takes them; what it got in dir/client.json.
+int run_client(const fs::path& dir, int port, const std::string& count, const std::string& mode = "") {
+  return run_logged("node " + kClient.string() + " ws://127.0.0.1:" + std::to_string(port) + " tecs/SensorFrame " + count + " " +
+                        (dir / "client.json").string() + (mode.empty() ? "" : " " + mode),
+                    dir / "client.log", 120);
+}
+
 // Waits for the bridge to listen (its log says so), at most 30 s.
 bool listening(const fs::path& log) {
   return eventually([&] { return read_text(log).find("on ws://127.0.0.1:") != std::string::npos; }, 30.0);
@@ -87,9 +95,7 @@ TEST(Bridge, AFoxgloveClientGetsTheRunsValuesLive) {
   const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 12000.0);
   LaunchWithBridge run(dir, scenario, "--max-rate 0");
   ASSERT_TRUE(run.bridge && listening(dir / "bridge.log")) << read_text(dir / "launch.log") << read_text(dir / "bridge.log");
-  const int client = run_logged("node " + kClient.string() + " ws://127.0.0.1:" + std::to_string(run.port) + " tecs/SensorFrame 3000 " +
-                                    (dir / "client.json").string(),
-                                dir / "client.log", 120);
+  const int client = run_client(dir, run.port, "3000");
   Background& launcher = run.launcher;
   ASSERT_TRUE(launcher.wait_for(120.0)) << read_text(dir / "launch.log");
   ASSERT_EQ(launcher.exit_code(), 0) << read_text(dir / "launch.log");
@@ -139,9 +145,7 @@ TEST(Bridge, AClientThatStopsReadingIsDroppedNotWaitedFor) {
   const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 12000.0);
   LaunchWithBridge run(dir, scenario, "--max-rate 0 --max-buffered 65536 --slow-client 1");
   ASSERT_TRUE(run.bridge && listening(dir / "bridge.log")) << read_text(dir / "launch.log") << read_text(dir / "bridge.log");
-  const int client = run_logged("node " + kClient.string() + " ws://127.0.0.1:" + std::to_string(run.port) + " tecs/SensorFrame 10 " +
-                                    (dir / "client.json").string() + " stall",
-                                dir / "client.log", 120);
+  const int client = run_client(dir, run.port, "10", "stall");
   ASSERT_TRUE(run.launcher.wait_for(120.0)) << read_text(dir / "launch.log");
   EXPECT_EQ(run.launcher.exit_code(), 0) << read_text(dir / "launch.log");
   EXPECT_EQ(read_json(dir / "stack/rate_group.json")["ticks"], 120000);
@@ -163,9 +167,7 @@ TEST(Bridge, LaunchLiveServesTheRunDecimated) {
   Background launcher(kTecs + " launch " + scenario.string() + " --no-record --live " + std::to_string(port) + " --out " + (dir / "stack").string(),
                       dir / "launch.log");
   ASSERT_TRUE(listening(dir / "stack/logs/bridge.log")) << read_text(dir / "launch.log");
-  const int client = run_logged("node " + kClient.string() + " ws://127.0.0.1:" + std::to_string(port) + " tecs/SensorFrame 0 " +
-                                    (dir / "client.json").string() + " tally",
-                                dir / "client.log", 120);
+  const int client = run_client(dir, port, "0", "tally");
   ASSERT_TRUE(launcher.wait_for(120.0)) << read_text(dir / "launch.log");
   ASSERT_EQ(launcher.exit_code(), 0) << read_text(dir / "launch.log");
   EXPECT_EQ(client, 0) << read_text(dir / "client.log");
