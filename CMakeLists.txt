@@ -36,6 +36,7 @@ add_subdirectory(controllers)
 add_subdirectory(loop)
 add_subdirectory(analysis)
 add_subdirectory(idl)
+add_subdirectory(security)  # DDS Security: keystores and each node's credentials
 add_subdirectory(apps)
 add_subdirectory(tests)
 add_subdirectory(bench)

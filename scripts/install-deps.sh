@@ -12,6 +12,8 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   gnuplot-nox
   libwebsocketpp-dev libasio-dev
+  libssl-dev openssl
+  tcpdump iproute2
 )
 
 missing=()

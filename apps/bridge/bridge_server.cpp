@@ -42,7 +42,7 @@ class Bridge {
  public:
   explicit Bridge(const BridgeOptions& opt)
       : opt_(opt),
-        domain_(opt.dds.domain, dds::load_config(opt.dds.config), opt.dds.partition),
+        domain_(nodes::join_run(opt.dds)),
         server_(kSubprotocol, {.opened = [this](ClientId id, const std::string& remote) { open(id, remote); },
                                .closed = [this](ClientId id) { close(id); },
                                .text = [this](ClientId id, const std::string& text) { message(id, text); },

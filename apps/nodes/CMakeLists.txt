@@ -3,7 +3,7 @@
 # controller nodes the control laws and no plant code (tests/dds/binary_contents_test.cpp).
 add_library(tecs_node_common STATIC node_options.cpp node_scenario.cpp health_report.cpp)
 target_include_directories(tecs_node_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../common)
-target_link_libraries(tecs_node_common PUBLIC tecs::dds tecs::exec tecs::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(tecs_node_common PUBLIC tecs::dds tecs::exec tecs::core tecs::credentials CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The executive of a node that answers the plant's ticks (reel controller, crawler planner).
 add_library(tecs_tick_node STATIC tick_node.cpp)

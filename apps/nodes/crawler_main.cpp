@@ -36,7 +36,7 @@ void save_state(const std::string& path, const std::string& state) {
 
 int run(const tecs::nodes::NodeOptions& opt, const std::string& state_file) {
   using namespace tecs;
-  dds::Domain domain(opt.dds.domain, dds::load_config(opt.dds.config), opt.dds.partition);
+  dds::Domain domain = nodes::join_run(opt.dds);
   const nodes::NodeScenario ns = nodes::node_scenario(opt, domain);
   const core::Scenario& scenario = ns.scenario;
   auto planner = controllers::make_crawler_planner("mht");
@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   CLI::App app{"TECS crawler planner node: the elevator's MHT law over DDS; plans each tick's tecs/Guidance from the\n"
                "sensors of the tick before; takes the scenario's maneuver or tecs/ManeuverRequest samples.\n"
                "Example: tecs-crawler scenarios/crawl_1km_to_5km.yaml --domain 7 --partition tecs-1"};
-  tecs::nodes::add_node_options(app, opt, false);
+  tecs::nodes::add_node_options(app, opt, "crawler", false);
   app.add_option("--state-file", state_file,
                  "Keep the planner's state (the maneuver it flies) in this file, and resume from it if it is there (a "
                  "planner restarted mid-run)");

@@ -2,6 +2,8 @@
 
 #include "tecs/exec/cpu_placement.hpp"
 #include "tecs/exec/real_time_priority.hpp"
+#include "tecs/security/credentials.hpp"
+#include "tecs/security/openssl.hpp"
 
 #include <functional>
 #include <utility>
@@ -31,13 +33,13 @@ void apply_when_parsed(CLI::App& app, std::function<void()> apply) {
 
 }  // namespace
 
-void add_node_options(CLI::App& app, NodeOptions& o, bool scenario_required) {
+void add_node_options(CLI::App& app, NodeOptions& o, const std::string& identity, bool scenario_required) {
   auto* scenario = app.add_option("scenario", o.scenario_path,
                                   scenario_required ? "Scenario YAML file"
                                                     : "Scenario YAML file (default: the run's tecs/Scenario, as the plant publishes it)");
   scenario->check(CLI::ExistingFile);
   if (scenario_required) scenario->required();
-  add_dds_options(app, o.dds);
+  add_dds_options(app, o.dds, identity);
   app.add_option("--peer-timeout", o.peer_timeout_s, "Seconds a silent peer is waited for before it is lost")
       ->check(CLI::PositiveNumber);
   app.add_option("--match-timeout", o.match_timeout_s, "Seconds to wait for peers at start-up")->check(CLI::PositiveNumber);
@@ -53,7 +55,8 @@ void add_node_options(CLI::App& app, NodeOptions& o, bool scenario_required) {
   });
 }
 
-void add_dds_options(CLI::App& app, DdsRun& run, const std::string& whose, bool required) {
+void add_dds_options(CLI::App& app, DdsRun& run, const std::string& identity, const std::string& whose, bool required) {
+  run.identity = identity;
   auto* domain = app.add_option("--domain", run.domain, "DDS domain id " + whose + " (1-230)")->check(CLI::Range(0, 232));
   auto* partition = app.add_option("--partition", run.partition, "DDS partition " + whose);
   if (required) {
@@ -62,6 +65,17 @@ void add_dds_options(CLI::App& app, DdsRun& run, const std::string& whose, bool 
   }
   app.add_option("--dds-config", run.config, "Cyclone DDS configuration file (default: built-in, loopback only)")
       ->check(CLI::ExistingFile);
+  app.add_option("--secure", run.keystore, "Run with DDS Security: this keystore's identity (tecs security init DIR)");
+  app.add_option("--identity", run.identity, "The keystore's node to be, with --secure")->capture_default_str();
+}
+
+dds::Domain join_run(const DdsRun& run) {
+  std::optional<dds::ParticipantSecurity> security;
+  if (run.keystore) {
+    if (run.identity.empty()) throw security::SecurityError("--secure " + *run.keystore + " needs --identity NAME");
+    security = security::node_credentials(*run.keystore, run.identity);
+  }
+  return dds::Domain(run.domain, dds::load_config(run.config), run.partition, std::move(security));
 }
 
 void add_log_options(CLI::App& app, exec::log::Options& o) {

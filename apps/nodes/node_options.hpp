@@ -12,16 +12,25 @@
 #include <CLI/CLI.hpp>
 
 #include "tecs/core/scenario.hpp"
+#include "tecs/dds/domain.hpp"
 #include "tecs/exec/log.hpp"
 
 namespace tecs::nodes {
 
-//! The DDS run a node or a tool joins: --domain, --partition, --dds-config.
+//! The DDS run a node or a tool joins: --domain, --partition, --dds-config, and with DDS
+//! Security --secure and --identity.
 struct DdsRun {
   std::uint32_t domain = 0;
   std::string partition;
-  std::optional<std::string> config;  //!< Cyclone DDS configuration file; none: the built-in one (loopback only)
+  std::optional<std::string> config;    //!< Cyclone DDS configuration file; none: the built-in one (loopback only)
+  std::optional<std::string> keystore;  //!< --secure DIR: run authenticated, with this keystore's identity (docs/dds.md, Security)
+  std::string identity;                 //!< --identity: the keystore's node to be (set the node's own name before add_dds_options)
 };
+
+//! The run's domain and this process's participant in it. With --secure, the identity's
+//! credentials are checked first (tecs::security): a missing, expired or wrongly signed file is
+//! an error naming the node and the file, before the process joins.
+dds::Domain join_run(const DdsRun& run);
 
 struct NodeOptions {
   std::string scenario_path;      //!< empty: configure from the run's tecs/Scenario topic
@@ -36,11 +45,14 @@ struct NodeOptions {
 
 //! Adds the common options to a node's CLI11 app; --cpus and --rt-priority are applied as they
 //! are parsed, before the node makes its DDS participant (and so its threads).
+//! identity: the keystore's name for the node (--identity's default, with --secure).
 //! scenario_required: the plant's scenario is a file; the others may take the topic's.
-void add_node_options(CLI::App& app, NodeOptions& options, bool scenario_required = true);
+void add_node_options(CLI::App& app, NodeOptions& options, const std::string& identity, bool scenario_required = true);
 //! --domain, --partition and --dds-config into `run`; `whose` says what they name ("of the run",
-//! "to publish on"); required: --domain and --partition must be given.
-void add_dds_options(CLI::App& app, DdsRun& run, const std::string& whose = "of the run", bool required = true);
+//! "to publish on"); required: --domain and --partition must be given. Also --secure and
+//! --identity, whose default is `identity` (the keystore's name for this node or tool).
+void add_dds_options(CLI::App& app, DdsRun& run, const std::string& identity, const std::string& whose = "of the run",
+                     bool required = true);
 //! --log-level and --log-file (tecs::exec::log), for a node or a command.
 void add_log_options(CLI::App& app, exec::log::Options& options);
 //! --cpus alone (the recorder's), applied as it is parsed.

@@ -124,7 +124,7 @@ int run_plant_node(const PlantNodeOptions& opt) {
   const auto& timing = plant.timing();
   const dds::TimeMode mode = realtime ? dds::TimeMode::realtime : dds::TimeMode::lockstep;
 
-  dds::Domain domain(opt.node.dds.domain, dds::load_config(opt.node.dds.config), opt.node.dds.partition);
+  dds::Domain domain = join_run(opt.node.dds);
   // Its readers before the plant's own: a controller that has matched the plant's command
   // reader has seen them too (one participant announces them in order).
   std::optional<PlantRecording> recording;

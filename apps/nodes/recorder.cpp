@@ -79,7 +79,7 @@ std::string record_until_done(RecordingSession& session, const RecorderOptions& 
 }  // namespace
 
 void add_recorder_options(CLI::App& app, RecorderOptions& o) {
-  add_dds_options(app, o.dds);
+  add_dds_options(app, o.dds, "recorder");
   app.add_option("--out", o.out_file, "MCAP file to write (its folder is created)")->required();
   app.add_option("--stats", o.stats_file, "Statistics JSON (default: beside the MCAP file, <name>.json)");
   app.add_option("--topics", o.choice.topics, "Topics to record (default: every TECS topic)");
@@ -109,7 +109,7 @@ int run_recorder(const RecorderOptions& opt) {
   std::vector<std::pair<std::string, std::uint32_t>> waits;
   for (const auto& w : opt.wait_for) waits.push_back(parse_wait_for(w));
 
-  dds::Domain domain(opt.dds.domain, dds::load_config(opt.dds.config), opt.dds.partition);
+  dds::Domain domain = join_run(opt.dds);
   RecordingSession session(domain, opt.out_file, opt.choice);
   session.unmatched(waits);  // refuses a --wait-for topic that is not recorded
   session.open_readers(false);  // 1. everything but telemetry

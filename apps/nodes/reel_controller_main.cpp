@@ -28,7 +28,7 @@ struct Options {
 
 int run(const Options& opt) {
   using namespace tecs;
-  dds::Domain domain(opt.node.dds.domain, dds::load_config(opt.node.dds.config), opt.node.dds.partition);
+  dds::Domain domain = nodes::join_run(opt.node.dds);
   const nodes::NodeScenario ns = nodes::node_scenario(opt.node, domain);
   const core::Scenario& scenario = ns.scenario;
   auto controller = controllers::make_reel_controller(opt.controller.empty() ? scenario.control.reel_controller : opt.controller);
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
   CLI::App app{"TECS reel controller node: every actuator's command, each tick, from the plant's sensors and the\n"
                "planner's guidance, over DDS.\n"
                "Example: tecs-reel-controller scenarios/station_keeping.yaml --domain 7 --partition tecs-1 --controller paper"};
-  tecs::nodes::add_node_options(app, opt.node, false);
+  tecs::nodes::add_node_options(app, opt.node, "reel-controller", false);
   app.add_option("--controller", opt.controller, "Implementation: " + names + " (default: the scenario's)");
   app.add_flag("--no-guidance", opt.no_guidance,
                "Run without a crawler planner: no tecs/Guidance is read, no feed-forward (default: read it when the "

@@ -8,9 +8,10 @@ add_executable(tecs
   node_placement.cpp
   idle_pollers.cpp
   analyze_command.cpp
+  security_command.cpp
 )
 target_include_directories(tecs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
-target_link_libraries(tecs PRIVATE tecs_node_common tecs::exec tecs::core tecs::plant tecs::loop tecs::controllers tecs::analysis tecs::dds nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(tecs PRIVATE tecs_node_common tecs::exec tecs::core tecs::plant tecs::loop tecs::controllers tecs::analysis tecs::dds tecs::keystore nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)
 
 # The recording tools: record, export, verify, replay.
 target_sources(tecs PRIVATE record_command.cpp recording_decoders.cpp export_command.cpp verify_command.cpp verify_compare.cpp verify_recording.cpp replay_command.cpp mcap_run_reader.cpp bridge_command.cpp)

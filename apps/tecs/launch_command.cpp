@@ -45,6 +45,7 @@
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/dds/domain.hpp"
 #include "tecs/dds/topic_registry.hpp"
+#include "tecs/security/credentials.hpp"
 
 extern char** environ;
 
@@ -63,6 +64,9 @@ struct LaunchOptions {
   std::vector<std::string> without;
   std::string mode = "lockstep";
   std::string dds_config;
+  std::string keystore;          // --secure DIR: every node runs with its identity in this keystore
+  std::uint32_t domain = 0;      // 0: one of the run's own (from the launcher's pid and time)
+  std::string partition;         // empty: one of the run's own
   std::string controller;
   double peer_timeout_s = 10.0;
   bool no_record = false;
@@ -286,6 +290,29 @@ std::vector<std::string> recorded_topics(const LaunchOptions& opt) {
   return topics;
 }
 
+// What every node is given of the DDS run besides domain and partition: --dds-config, and
+// --secure with the keystore's absolute path (each node's --identity defaults to its own name).
+std::vector<std::string> dds_arguments(const LaunchOptions& opt) {
+  std::vector<std::string> a;
+  if (!opt.dds_config.empty()) a.insert(a.end(), {"--dds-config", opt.dds_config});
+  if (!opt.keystore.empty()) a.insert(a.end(), {"--secure", fs::absolute(opt.keystore).string()});
+  return a;
+}
+
+// With --secure, every node's credentials are checked before any node starts: a missing,
+// expired or wrongly signed file is named with its node here, not in a node's log later.
+void check_credentials(const LaunchOptions& opt, const LaunchPlan& plan) {
+  if (opt.keystore.empty()) return;
+  std::set<std::string> identities;
+  const std::set<std::string> without(plan.without.begin(), plan.without.end());
+  for (const auto& [node, argv] : plan.nodes) {
+    if (without.count(node)) continue;  // yours: it may run with an identity of its own
+    const bool controller = node.rfind("reel-controller", 0) == 0;
+    identities.insert(controller ? "reel-controller" : node);
+  }
+  for (const std::string& identity : identities) security::node_credentials(opt.keystore, identity);
+}
+
 LaunchPlan plan_launch(const LaunchOptions& opt) {
   check_options(opt);
   LaunchPlan plan;
@@ -300,8 +327,8 @@ LaunchPlan plan_launch(const LaunchOptions& opt) {
   for (const auto& sw : swaps) swapped_in += sw.controller.empty() ? 0 : 1;
   const std::uint64_t run_id = static_cast<std::uint64_t>(getpid()) * 1000003ULL +
                                static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count() % 1000003);
-  plan.domain = dds::domain_for_run(run_id);
-  plan.partition = "tecs-" + std::to_string(getpid()) + "-" + std::to_string(run_id % 1000003);
+  plan.domain = opt.domain != 0 ? opt.domain : dds::domain_for_run(run_id);
+  plan.partition = !opt.partition.empty() ? opt.partition : "tecs-" + std::to_string(getpid()) + "-" + std::to_string(run_id % 1000003);
   plan.cpus = node_placement(opt.pin, opt.cpu, exec::available_cpus());
   plan.out = opt.out.empty() ? fs::path("out") / plan.scenario.name : fs::path(opt.out);
   plan.plant_records = !opt.no_record && opt.recorder == "plant" && !without.count("plant");
@@ -314,7 +341,8 @@ LaunchPlan plan_launch(const LaunchOptions& opt) {
   std::vector<std::string> common = {opt.scenario, "--domain", std::to_string(plan.domain), "--partition", plan.partition,
                                      "--peer-timeout", std::to_string(opt.peer_timeout_s), "--log-level",
                                      exec::log::console_level_name()};
-  if (!opt.dds_config.empty()) common.insert(common.end(), {"--dds-config", opt.dds_config});
+  const std::vector<std::string> dds = dds_arguments(opt);
+  common.insert(common.end(), dds.begin(), dds.end());
   // node: plant, reel-controller, reel-controller-standby, reel-controller-X (swapped in; the
   // binary of reel-controller), crawler.
   auto swap_of = [&](const std::string& node) -> const Swap* {
@@ -382,7 +410,7 @@ LaunchPlan plan_launch(const LaunchOptions& opt) {
     if (opt.mode == "lockstep") a.push_back("--commands-every-tick");
     a.push_back("--topics");
     a.insert(a.end(), topics.begin(), topics.end());
-    if (!opt.dds_config.empty()) a.insert(a.end(), {"--dds-config", opt.dds_config});
+    a.insert(a.end(), dds.begin(), dds.end());
     if (plan.cpus.count("recorder")) a.insert(a.end(), {"--cpus", plan.cpus.at("recorder")});
     plan.nodes.emplace_back("recorder", a);
   }
@@ -391,8 +419,9 @@ LaunchPlan plan_launch(const LaunchOptions& opt) {
                                                                "--partition", plan.partition, "--port", std::to_string(opt.live_port),
                                                                "--log-level", exec::log::console_level_name(), "--log-file",
                                                                (logs / "bridge.log").string()});
-    if (!opt.dds_config.empty()) plan.nodes.back().second.insert(plan.nodes.back().second.end(), {"--dds-config", opt.dds_config});
+    plan.nodes.back().second.insert(plan.nodes.back().second.end(), dds.begin(), dds.end());
   }
+  check_credentials(opt, plan);
   return plan;
 }
 
@@ -534,14 +563,15 @@ int launch(const LaunchOptions& opt) {
   nlohmann::json launch_record = {{"scenario", opt.scenario}, {"domain", plan.domain}, {"partition", plan.partition}, {"mode", opt.mode}};
   if (!plan.cpus.empty()) launch_record["cpus"] = plan.cpus;
   if (opt.rt_priority != 0) launch_record["rt_priority"] = opt.rt_priority;
+  if (!opt.keystore.empty()) launch_record["secure"] = fs::absolute(opt.keystore).string();
   std::optional<IdlePollers> pollers;
   if (opt.idle_poll) {
     const std::vector<int> poll_cpus = exec::available_cpus();
     pollers.emplace(poll_cpus);
     launch_record["idle_poll_cpus"] = poll_cpus;
   }
-  exec::log::info("{} on DDS domain {}, partition {} ({}); node logs in {}", plan.scenario.name, plan.domain, plan.partition, opt.mode,
-                  (plan.out / "logs").string());
+  exec::log::info("{} on DDS domain {}, partition {} ({}{}); node logs in {}", plan.scenario.name, plan.domain, plan.partition, opt.mode,
+                  opt.keystore.empty() ? "" : ", DDS Security with keystore " + opt.keystore, (plan.out / "logs").string());
   int exit_status = supervise(plan, launch_record);
   const bool record = plan.plant_records || plan.recorder_process;
   if (record && exit_status == 0 && recording_lost(plan.out)) exit_status = 1;
@@ -578,6 +608,12 @@ CommandRunner add_launch_command(CLI::App& app) {
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   cmd->add_option("--dds-config", opt->dds_config, "Cyclone DDS configuration file (default: built-in, loopback only)")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--secure", opt->keystore,
+                  "Run with DDS Security: every node authenticated by its identity in this keystore and allowed only its own "
+                  "topics, data encrypted (tecs security init DIR; docs/dds.md, Security)")
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--domain", opt->domain, "DDS domain id of the run, 1-230 (default: one of its own)")->check(CLI::Range(1, 230));
+  cmd->add_option("--partition", opt->partition, "DDS partition of the run (default: one of its own, tecs-PID-N)");
   cmd->add_option("--controller", opt->controller, "Reel controller implementation for the reel-controller node");
   cmd->add_option("--peer-timeout", opt->peer_timeout_s, "Seconds a silent peer is waited for")->check(CLI::PositiveNumber);
   cmd->add_flag("--no-record", opt->no_record, "Do not record the run (default: every topic to OUT/recording.mcap)");

@@ -50,7 +50,11 @@ int main(int argc, char** argv) {
   runners["verify"] = tecs::apps::add_verify_command(app);
   runners["replay"] = tecs::apps::add_replay_command(app);
   runners["bridge"] = tecs::apps::add_bridge_command(app);
-  for (auto* sub : app.get_subcommands({})) sub->fallthrough();
+  runners["security"] = tecs::apps::add_security_command(app);
+  for (auto* sub : app.get_subcommands({})) {
+    sub->fallthrough();
+    for (auto* nested : sub->get_subcommands({})) nested->fallthrough();  // tecs security init, add-node
+  }
   if (const std::string bad = unknown_command(argc, argv, runners); !bad.empty()) {
     const tecs::exec::log::Session session("tecs", {});
     std::string known;

@@ -142,7 +142,7 @@ class Replay {
  public:
   Replay(const ReplayOptions& opt, recording::McapReader& reader)
       : opt_(opt), lockstep_(opt.mode == "lockstep"), reader_(reader), decoders_(opt.file),
-        domain_(opt.dds.domain, dds::load_config(opt.dds.config), opt.dds.partition),
+        domain_(nodes::join_run(opt.dds)),
         answer_offset_(opt.answer == "tecs/Guidance" ? 1 : 0) {  // the answer of tick k is stamped k (guidance: k + 1)
     dds::enable_write_batching();
     for (const auto& t : replayed_topics(opt, reader)) writers_[t] = std::make_unique<dds::RawWriter>(domain_, *find_topic(t));
@@ -391,7 +391,7 @@ CommandRunner add_replay_command(CLI::App& app) {
       "Example: tecs-reel-controller SCENARIO --domain 9 --partition hil &\n"
       "         tecs replay out/crawl/recording.mcap --domain 9 --partition hil");
   cmd->add_option("file", opt->file, "MCAP recording")->required()->check(CLI::ExistingFile);
-  nodes::add_dds_options(*cmd, opt->dds, "to publish on");
+  nodes::add_dds_options(*cmd, opt->dds, "replay", "to publish on");
   cmd->add_option("--mode", opt->mode, "lockstep, scaled (recorded sim time / --rate) or fast")
       ->check(CLI::IsMember({"lockstep", "scaled", "fast"}));
   cmd->add_option("--topics", opt->topics,

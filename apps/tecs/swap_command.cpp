@@ -86,7 +86,7 @@ pid_t start_controller(const SwapOptions& opt, const std::string& source) {
 int run_swap(const SwapOptions& opt) {
   if (opt.to.empty() == opt.to_source.empty()) throw std::invalid_argument("give one of --to NAME and --to-source NAME");
   const std::string source = !opt.to_source.empty() ? opt.to_source : (!opt.source.empty() ? opt.source : "reel-controller-" + opt.to);
-  dds::Domain domain(opt.dds.domain, dds::load_config(opt.dds.config), opt.dds.partition);
+  dds::Domain domain = nodes::join_run(opt.dds);
   dds::Reader<tecs_msg_ControlAuthority> authority(domain);
   dds::Writer<tecs_msg_HandoverRequest> requests(domain);
   if (!opt.to.empty()) start_controller(opt, source);
@@ -139,7 +139,7 @@ CommandRunner add_swap_command(CLI::App& app) {
       "at the tick boundary; the handover is in launch.json and summary.json (handovers).\n"
       "Exit status: 0 applied; 1 not applied (the plant went back, or timed out).\n"
       "Example: tecs swap --domain 17 --partition tecs-123-456 --to passive --at-tick 20000");
-  nodes::add_dds_options(*cmd, opt->dds, "of the run (launch.json)");
+  nodes::add_dds_options(*cmd, opt->dds, "operator", "of the run (launch.json)");
   cmd->add_option("--to", opt->to, "Start our reel controller of this implementation (paper, passive, none) and apply it");
   cmd->add_option("--source", opt->source, "Its source name (default reel-controller-NAME)");
   cmd->add_option("--to-source", opt->to_source, "Apply a controller already answering, by its source name");

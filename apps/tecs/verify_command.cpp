@@ -237,7 +237,7 @@ Outcome verify_external(const VerifyOptions& opt, const RecordedRun& run, Compar
   const bool controller = opt.node == "reel-controller";
   const RecordedInputs in = recorded_inputs(opt.file);
   const core::Timing timing = core::control_timing(run.scenario.simulation);
-  dds::Domain domain(opt.dds.domain, dds::load_config(opt.dds.config), opt.dds.partition);
+  dds::Domain domain = nodes::join_run(opt.dds);
   dds::RawWriter frames(domain, topic_info("tecs/SensorFrame"));
   std::unique_ptr<dds::RawWriter> guidance;
   if (controller && !in.guidance.empty()) guidance = std::make_unique<dds::RawWriter>(domain, topic_info("tecs/Guidance"));
@@ -330,7 +330,7 @@ CommandRunner add_verify_command(CLI::App& app) {
   cmd->add_option("--controller", opt->controller, "A reel controller to verify in this process: " + names);
   cmd->add_option("--planner", opt->planner, "A crawler planner to verify in this process: mht");
   cmd->add_option("--node", opt->node, "A node process to verify (reel-controller or crawler), on --domain and --partition");
-  nodes::add_dds_options(*cmd, opt->dds, "of the --node", false);
+  nodes::add_dds_options(*cmd, opt->dds, "replay", "of the --node", false);
   cmd->add_option("--source", opt->source,
                   "The recorded controller to hold it against, by source name (default reel-controller; a run with a standby "
                   "or a swap has several); with --node, the source the node answers as");

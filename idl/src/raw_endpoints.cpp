@@ -18,8 +18,8 @@ namespace {
 
 dds_entity_t create_raw_topic(const Domain& domain, const TopicInfo& t) {
   Qos qos(t.profile);
-  return check(dds_create_topic(domain.participant(), t.descriptor, t.name.c_str(), qos.get(), nullptr),
-               "dds_create_topic " + t.name);
+  return domain.check_endpoint(dds_create_topic(domain.participant(), t.descriptor, t.name.c_str(), qos.get(), nullptr), "use the topic",
+                               t.name);
 }
 
 Entity create_in_partition(const Domain& domain, const std::string& partition, bool publisher) {
@@ -49,8 +49,8 @@ const ddsi_sertype* probe_sertype(const Domain& domain, const TopicInfo& t, dds_
   // drop this whole process and find it again only at its next participant announcement
   // (1.6 s later; docs/dds.md, "Network"). An infinite lease keeps the probe out of that.
   dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
-  Entity reader(check(dds_create_reader(sub.get(), topic, qos.get(), nullptr), "dds_create_reader (sertype probe) " + t.name));
-  Entity writer(check(dds_create_writer(pub.get(), topic, qos.get(), nullptr), "dds_create_writer (sertype probe) " + t.name));
+  Entity reader(domain.check_endpoint(dds_create_reader(sub.get(), topic, qos.get(), nullptr), "subscribe to (sertype probe)", t.name));
+  Entity writer(domain.check_endpoint(dds_create_writer(pub.get(), topic, qos.get(), nullptr), "publish (sertype probe)", t.name));
   // Zeroes are a valid sample of every TECS type: numbers 0, empty sequences, strings null
   // (Cyclone writes a null string as "").
   std::vector<unsigned char> zero(t.descriptor->m_size, 0);
@@ -82,7 +82,7 @@ RawReader::RawReader(const Domain& domain, const TopicInfo& topic, RawHistory hi
     dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
     dds_qset_resource_limits(qos.get(), DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   }
-  reader_ = Entity(check(dds_create_reader(subscriber_.get(), topic_entity_, qos.get(), nullptr), "dds_create_reader " + topic.name));
+  reader_ = Entity(domain.check_endpoint(dds_create_reader(subscriber_.get(), topic_entity_, qos.get(), nullptr), "subscribe to", topic.name));
 }
 
 int RawReader::take(const std::function<void(std::span<const std::byte>, const dds_sample_info_t&)>& each) {
@@ -140,7 +140,7 @@ RawWriter::RawWriter(const Domain& domain, const TopicInfo& topic)
   // case.) Only unacknowledged samples are held.
   Qos qos(topic.profile, Endpoint::writer);
   if (topic.profile != QosProfile::heartbeat) dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, kRawWriterHistoryDepth);
-  writer_ = Entity(check(dds_create_writer(publisher_.get(), topic_entity_, qos.get(), nullptr), "dds_create_writer " + topic.name));
+  writer_ = Entity(domain.check_endpoint(dds_create_writer(publisher_.get(), topic_entity_, qos.get(), nullptr), "publish", topic.name));
 }
 
 void RawWriter::write(std::span<const std::byte> sample) const {

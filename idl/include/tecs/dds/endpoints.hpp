@@ -18,8 +18,8 @@ namespace tecs::dds {
 template <typename T>
 dds_entity_t create_topic(const Domain& domain) {
   Qos qos(TopicTraits<T>::profile);
-  return check(dds_create_topic(domain.participant(), TopicTraits<T>::descriptor(), TopicTraits<T>::name, qos.get(), nullptr),
-               std::string("dds_create_topic ") + TopicTraits<T>::name);
+  return domain.check_endpoint(dds_create_topic(domain.participant(), TopicTraits<T>::descriptor(), TopicTraits<T>::name, qos.get(), nullptr),
+                               "use the topic", TopicTraits<T>::name);
 }
 
 //! Queue this process's writes until a writer is flushed (or a packet fills), so a tick's many
@@ -35,8 +35,7 @@ class Writer {
  public:
   explicit Writer(const Domain& domain) : publisher_(create_publisher(domain)), topic_(create_topic<T>(domain)) {
     Qos qos(TopicTraits<T>::profile, Endpoint::writer);
-    writer_ = Entity(check(dds_create_writer(publisher_.get(), topic_, qos.get(), nullptr),
-                           std::string("dds_create_writer ") + TopicTraits<T>::name));
+    writer_ = Entity(domain.check_endpoint(dds_create_writer(publisher_.get(), topic_, qos.get(), nullptr), "publish", TopicTraits<T>::name));
     // A keyless topic has one instance: register it for the writer's life (see
     // register_instance; docs/dds.md, Health).
     if (TopicTraits<T>::descriptor()->m_nkeys == 0) register_instance(T{});
@@ -86,8 +85,7 @@ class Reader {
   explicit Reader(const Domain& domain, bool keep_all = false) : subscriber_(create_subscriber(domain)), topic_(create_topic<T>(domain)) {
     Qos qos(TopicTraits<T>::profile);
     if (keep_all) dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
-    reader_ = Entity(check(dds_create_reader(subscriber_.get(), topic_, qos.get(), nullptr),
-                           std::string("dds_create_reader ") + TopicTraits<T>::name));
+    reader_ = Entity(domain.check_endpoint(dds_create_reader(subscriber_.get(), topic_, qos.get(), nullptr), "subscribe to", TopicTraits<T>::name));
   }
   //! Takes every available valid sample, calling each(sample) while the sample is on loan.
   //! Returns how many were taken. Allocates nothing of its own (each is not type-erased).
