@@ -18,7 +18,7 @@ namespace {
 
 dds_entity_t create_raw_topic(const Domain& domain, const TopicInfo& t) {
   Qos qos(t.profile);
-  return domain.check_endpoint(dds_create_topic(domain.participant(), t.descriptor, t.name.c_str(), qos.get(), nullptr), "use the topic",
+  return domain.check_endpoint(dds_create_topic(domain.participant(), t.descriptor, t.name.c_str(), qos.get(), nullptr), "publish or subscribe to",
                                t.name);
 }
 

@@ -17,9 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct StoreFree {
-  void operator()(X509_STORE* s) const { X509_STORE_free(s); }
-};
 struct StoreCtxFree {
   void operator()(X509_STORE_CTX* c) const { X509_STORE_CTX_free(c); }
 };
@@ -29,7 +26,7 @@ std::string whose(const std::string& node) { return "DDS Security identity " + n
 // The certificate is signed by the CA and valid now (X509_verify_cert, as Cyclone's
 // authentication plugin checks it).
 void check_signed_by(X509* cert, const fs::path& cert_file, X509* ca, const fs::path& ca_file, const std::string& node) {
-  std::unique_ptr<X509_STORE, StoreFree> store(X509_STORE_new());
+  StorePtr store(X509_STORE_new());
   X509_STORE_add_cert(store.get(), ca);
   std::unique_ptr<X509_STORE_CTX, StoreCtxFree> ctx(X509_STORE_CTX_new());
   X509_STORE_CTX_init(ctx.get(), store.get(), cert, nullptr);

@@ -121,8 +121,9 @@ const std::vector<NodeGrant>& tecs_node_grants() {
          with({"tecs/SensorFrame", "tecs/ManeuverRequest", "tecs/NodeStatus"}, run_state)},
         {"recorder", {}, all},
         {"bridge", {}, all},
-        // Replay plays a plant's part; it also reads what it replays (the writer's type probe).
-        {"replay", plant_writes, all},
+        // Replay plays a plant's part, and the planner's for a reel controller under test (tecs
+        // verify replays the recorded guidance into it); it reads what it replays (the type probe).
+        {"replay", with(plant_writes, {"tecs/Guidance"}), all},
         {"operator", {"tecs/HandoverRequest", "tecs/ManeuverRequest"}, {"tecs/ControlAuthority", "tecs/RunControl", "tecs/NodeStatus"}},
     };
   }();

@@ -15,13 +15,6 @@ namespace tecs::security {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-struct BioFree {
-  void operator()(BIO* b) const { BIO_free(b); }
-};
-using BioPtr = std::unique_ptr<BIO, BioFree>;
-
 std::string bio_text(BIO* b) {
   char* data = nullptr;
   const long n = BIO_get_mem_data(b, &data);
@@ -29,8 +22,6 @@ std::string bio_text(BIO* b) {
 }
 
 BioPtr text_bio(const std::string& text) { return BioPtr(BIO_new_mem_buf(text.data(), static_cast<int>(text.size()))); }
-
-}  // namespace
 
 std::string openssl_errors() {
   std::string all;

@@ -7,17 +7,7 @@ namespace tecs::security {
 
 namespace {
 
-struct BioFree {
-  void operator()(BIO* b) const { BIO_free(b); }
-};
-struct StoreFree {
-  void operator()(X509_STORE* s) const { X509_STORE_free(s); }
-};
-using BioPtr = std::unique_ptr<BIO, BioFree>;
-
 constexpr int kFlags = PKCS7_DETACHED | PKCS7_TEXT;
-
-BioPtr text_bio(const std::string& text) { return BioPtr(BIO_new_mem_buf(text.data(), static_cast<int>(text.size()))); }
 
 }  // namespace
 
@@ -28,9 +18,7 @@ std::string smime_sign(const std::string& text, X509* ca_cert, EVP_PKEY* ca_key)
   BioPtr again = text_bio(text);  // the clear text part of the message
   BioPtr out(BIO_new(BIO_s_mem()));
   if (SMIME_write_PKCS7(out.get(), p7.get(), again.get(), kFlags) != 1) throw SecurityError("cannot write S/MIME: " + openssl_errors());
-  char* data = nullptr;
-  const long n = BIO_get_mem_data(out.get(), &data);
-  return std::string(data, static_cast<std::size_t>(n));
+  return bio_text(out.get());
 }
 
 std::string smime_verified_text(const std::filesystem::path& file, const std::string& message, X509* ca_cert,
@@ -43,15 +31,13 @@ std::string smime_verified_text(const std::filesystem::path& file, const std::st
     throw SecurityError(file.string() + " is not a signed S/MIME document (" + openssl_errors() +
                         "); sign it with the permissions CA (tecs security init, add-node)");
   }
-  std::unique_ptr<X509_STORE, StoreFree> store(X509_STORE_new());
+  StorePtr store(X509_STORE_new());
   X509_STORE_add_cert(store.get(), ca_cert);
   BioPtr out(BIO_new(BIO_s_mem()));
   if (PKCS7_verify(p7.get(), nullptr, store.get(), content, out.get(), PKCS7_TEXT) != 1) {
     throw SecurityError(file.string() + " is not signed by the permissions CA " + ca_file.string() + " (" + openssl_errors() + ")");
   }
-  char* data = nullptr;
-  const long n = BIO_get_mem_data(out.get(), &data);
-  return std::string(data, static_cast<std::size_t>(n));
+  return bio_text(out.get());
 }
 
 }  // namespace tecs::security

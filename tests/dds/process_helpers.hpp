@@ -104,6 +104,15 @@ class Background {
     }
     return done_;
   }
+  //! Whether the process has ended, without waiting.
+  bool finished() {
+    int status = 0;
+    if (!done_ && waitpid(pid_, &status, WNOHANG) == pid_) {
+      done_ = true;
+      status_ = status;
+    }
+    return done_;
+  }
   int exit_code() const { return WIFEXITED(status_) ? WEXITSTATUS(status_) : 128 + WTERMSIG(status_); }
   pid_t pid() const { return pid_; }
 

@@ -73,7 +73,9 @@ TEST(Keystore, EachNodeIsAllowedExactlyItsOwnTopics) {
   EXPECT_TRUE(grant("recorder").publish.empty());
   EXPECT_TRUE(grant("bridge").publish.empty());
   EXPECT_EQ(grant("recorder").subscribe, security::tecs_topics());
-  EXPECT_EQ(grant("replay").publish, grant("plant").publish);
+  V replay_writes = grant("plant").publish;
+  replay_writes.push_back("tecs/Guidance");  // a reel controller under test (tecs verify) gets the recorded guidance
+  EXPECT_EQ(grant("replay").publish, replay_writes);
   const V plant = grant("plant").publish;
   for (const std::string& commanded : {"tecs/ActuatorCommand", "tecs/Guidance", "tecs/HandoverRequest", "tecs/ManeuverRequest"}) {
     EXPECT_EQ(std::count(plant.begin(), plant.end(), commanded), 0) << commanded;

@@ -19,7 +19,7 @@ template <typename T>
 dds_entity_t create_topic(const Domain& domain) {
   Qos qos(TopicTraits<T>::profile);
   return domain.check_endpoint(dds_create_topic(domain.participant(), TopicTraits<T>::descriptor(), TopicTraits<T>::name, qos.get(), nullptr),
-                               "use the topic", TopicTraits<T>::name);
+                               "publish or subscribe to", TopicTraits<T>::name);
 }
 
 //! Queue this process's writes until a writer is flushed (or a packet fills), so a tick's many

@@ -25,7 +25,8 @@ const std::vector<std::string>& tecs_topics();
 
 //! The grant of each node TECS ships: the plant, reel-controller and crawler nodes; the
 //! recorder and the live view's bridge (read everything, publish nothing); replay (publishes
-//! what a plant publishes and reads the nodes' answers, as tecs replay and tecs verify do); and
+//! what a plant publishes, and the planner's guidance, and reads the nodes' answers, as tecs
+//! replay and tecs verify do); and
 //! operator (tecs swap's handover and maneuver requests). docs/dds.md, Security.
 const std::vector<NodeGrant>& tecs_node_grants();
 

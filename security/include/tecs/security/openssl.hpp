@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include <openssl/bio.h>
 #include <openssl/evp.h>
 #include <openssl/pkcs7.h>
 #include <openssl/x509.h>
@@ -28,9 +29,21 @@ struct KeyFree {
 struct Pkcs7Free {
   void operator()(PKCS7* p) const { PKCS7_free(p); }
 };
+struct BioFree {
+  void operator()(BIO* b) const { BIO_free(b); }
+};
+struct StoreFree {
+  void operator()(X509_STORE* s) const { X509_STORE_free(s); }
+};
 using CertPtr = std::unique_ptr<X509, X509Free>;
 using KeyPtr = std::unique_ptr<EVP_PKEY, KeyFree>;
 using Pkcs7Ptr = std::unique_ptr<PKCS7, Pkcs7Free>;
+using BioPtr = std::unique_ptr<BIO, BioFree>;
+using StorePtr = std::unique_ptr<X509_STORE, StoreFree>;
+
+//! A read-only memory BIO over text (which must outlive it), and a memory BIO's contents.
+BioPtr text_bio(const std::string& text);
+std::string bio_text(BIO* b);
 
 //! OpenSSL's queued errors as one line (and the queue cleared); "no detail" if there are none.
 std::string openssl_errors();

@@ -1,0 +1,270 @@
+// The stack under DDS Security, as real processes on private domains (docs/dds.md, Security):
+// a secure lockstep run gives the insecure run's telemetry bit for bit; a participant without
+// credentials sees and commands nothing; an authenticated one gets only what its permissions
+// allow; a node whose permissions do not allow what it does, an expired certificate, and
+// permissions signed by another CA, stop the run before its first tick, naming node and file;
+// and the command printed for a node left out (--without) carries the keystore.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstring>
+#include <regex>
+#include <thread>
+
+#include "keystore_fixture.hpp"
+#include "process_helpers.hpp"
+#include "tecs/dds/endpoints.hpp"
+#include "tecs/security/credentials.hpp"
+
+namespace tecs::testing {
+namespace {
+
+const std::string kTecs = (bin_dir() / "tecs").string();
+
+// The paper's crawl, shortened to 1500 s (15,000 ticks) and written out every tick, so that
+// timeseries.csv holds every applied reel and crawler command.
+fs::path crawl_every_tick(const fs::path& dir) {
+  return scenario_copy(dir, "crawl_1km_to_5km.yaml", 1500.0, "output_interval_s: 1 ", "output_interval_s: 0.1 ");
+}
+
+// A domain and partition of this test's own (each test its own domain: Cyclone loads DDS
+// Security once per domain and process).
+struct PrivateRun {
+  std::uint32_t domain;
+  std::string partition;
+};
+PrivateRun private_run(int salt) {
+  const auto pid = static_cast<std::uint64_t>(getpid());
+  return {dds::domain_for_run(pid * 31ULL + static_cast<std::uint64_t>(salt)), "tecs-secure-test-" + std::to_string(pid) + "-" + std::to_string(salt)};
+}
+
+std::string launch_line(const fs::path& scenario, const fs::path& out, const std::string& extra) {
+  return kTecs + " launch " + scenario.string() + " --out " + out.string() + " --no-record " + extra;
+}
+
+// The insecure run of the scenario, once per test process.
+const std::string& reference_timeseries(const fs::path& dir, const fs::path& scenario) {
+  static const std::string text = [&] {
+    const fs::path out = dir / "insecure";
+    const int status = run_logged(launch_line(scenario, out, ""), dir / "insecure.log", 300);
+    if (status != 0) throw std::runtime_error("the insecure run failed: " + read_text(dir / "insecure.log"));
+    return read_text(out / "timeseries.csv");
+  }();
+  return text;
+}
+
+class SecureStack : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fresh_dir("secure_stack_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    keys = fresh_keystore("secure_stack_keys_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    scenario = crawl_every_tick(dir);
+  }
+  std::string secure(const PrivateRun& r) const {
+    return "--secure " + keys.dir.string() + " --domain " + std::to_string(r.domain) + " --partition " + r.partition;
+  }
+  fs::path dir;
+  security::KeystoreLayout keys;
+  fs::path scenario;
+};
+
+TEST_F(SecureStack, LockstepTelemetryIsBitIdenticalToTheInsecureRun) {
+  const PrivateRun r = private_run(1);
+  ASSERT_EQ(run_logged(launch_line(scenario, dir / "secure", secure(r)), dir / "secure.log", 300), 0) << read_text(dir / "secure.log");
+  const std::string secure_rows = read_text(dir / "secure" / "timeseries.csv");
+  EXPECT_EQ(line_count(dir / "secure" / "timeseries.csv"), 15002u);  // the header, ticks 0..15000
+  EXPECT_TRUE(secure_rows == reference_timeseries(dir, scenario)) << "the secure run's timeseries.csv differs from the insecure run's";
+  EXPECT_NE(read_text(dir / "secure" / "launch.json").find("\"secure\": \"" + keys.dir.string()), std::string::npos);
+  EXPECT_NE(read_text(dir / "secure.log").find("DDS Security with keystore"), std::string::npos);
+}
+
+// A participant of its own on the run's domain and partition, without credentials, from
+// before the run starts to its end: it discovers no endpoint (no reader, no writer, no topic:
+// discovery is encrypted), receives no sample, and its commands (one for every tick, again
+// and again) change nothing the plant applies. The secure participants' announcements (SPDP)
+// it does see: DDS Security sends them in the clear, for the authentication handshake.
+TEST_F(SecureStack, AParticipantWithoutCredentialsSeesNothingAndCommandsNothing) {
+  const PrivateRun r = private_run(2);
+  const std::string& reference = reference_timeseries(dir, scenario);
+  dds::Domain intruder(r.domain, dds::default_config_xml(), r.partition);
+  dds::Entity publications(dds_create_reader(intruder.participant(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr));
+  dds::Entity subscriptions(dds_create_reader(intruder.participant(), DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr));
+  ASSERT_GT(publications.get(), 0);
+  ASSERT_GT(subscriptions.get(), 0);
+  dds::Reader<tecs_msg_SensorFrame> frames(intruder);
+  dds::Reader<tecs_msg_RunControl> run_control(intruder);
+  dds::Writer<tecs_msg_ActuatorCommand> commands(intruder);
+  Background run(launch_line(scenario, dir / "secure", secure(r)), dir / "secure.log");
+  int frames_seen = 0;
+  int others_seen = 0;
+  std::int64_t written = 0;
+  std::uint32_t most_matched = 0;  // writers of the frames, readers of the commands, at any time
+  double reel_rates[3] = {5.0, -5.0, 5.0};
+  while (!run.finished()) {
+    for (std::int64_t k = 0; k < 15000 && !run.finished(); k += 50) {
+      for (std::int64_t t = k; t < k + 50; ++t) {  // a burst of commands for the ticks to come
+        tecs_msg_ActuatorCommand c{};
+        c.stamp.tick = t;
+        c.reel_rate_m_per_s._buffer = reel_rates;
+        c.reel_rate_m_per_s._length = c.reel_rate_m_per_s._maximum = 3;
+        c.crawler_rate_m_per_s = 1.0;
+        c.source = const_cast<char*>("reel-controller");
+        commands.write(c);
+        ++written;
+      }
+      frames_seen += frames.take([](const tecs_msg_SensorFrame&) {});
+      most_matched = std::max({most_matched, frames.matched_writers(), commands.matched_readers()});
+      run_control.take([](const tecs_msg_RunControl&) {});
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+    }
+  }
+  // Every endpoint the intruder learnt of, but its own (by their participant's key).
+  dds_builtintopic_guid_t mine{};
+  dds_get_guid(intruder.participant(), reinterpret_cast<dds_guid_t*>(&mine));
+  for (const dds_entity_t builtin : {publications.get(), subscriptions.get()}) {
+    void* samples[16] = {nullptr};
+    dds_sample_info_t infos[16];
+    for (dds_return_t n; (n = dds_take(builtin, samples, infos, 16, 16)) > 0;) {
+      for (int i = 0; i < n; ++i) {
+        const auto* e = static_cast<const dds_builtintopic_endpoint_t*>(samples[i]);
+        if (infos[i].valid_data && std::memcmp(e->participant_key.v, mine.v, 12) != 0) ++others_seen;
+      }
+      dds_return_loan(builtin, samples, n);
+    }
+  }
+  ASSERT_EQ(run.exit_code(), 0) << read_text(dir / "secure.log");
+  EXPECT_GT(written, 1000);
+  EXPECT_EQ(frames_seen, 0);
+  EXPECT_EQ(most_matched, 0u);
+  EXPECT_EQ(others_seen, 0) << "the participant without credentials discovered a secure node's endpoint";
+  EXPECT_TRUE(read_text(dir / "secure" / "timeseries.csv") == reference) << "the applied commands changed";
+}
+
+// A participant the identity CA vouches for, allowed only to read tecs/RunControl and
+// tecs/ActuatorCommand and to publish tecs/NodeStatus: Cyclone refuses it a command writer and
+// a telemetry reader, naming the node, the topic and its permissions; what it is allowed, it
+// gets (the run's end).
+TEST_F(SecureStack, AnAuthenticatedParticipantGetsOnlyWhatItsPermissionsAllow) {
+  const PrivateRun r = private_run(3);
+  const std::string& reference = reference_timeseries(dir, scenario);
+  security::add_node(keys.dir, {"rogue", {"tecs/NodeStatus"}, {"tecs/RunControl", "tecs/ActuatorCommand"}}, security::Validity{});
+  dds::Domain rogue(r.domain, dds::default_config_xml(), r.partition, security::node_credentials(keys.dir, "rogue"));
+  auto refused = [](auto make) -> std::string {
+    try {
+      make();
+    } catch (const dds::DdsError& e) {
+      return e.what();
+    }
+    return "(allowed)";
+  };
+  const std::string permissions = keys.permissions("rogue").string();
+  const std::string command = refused([&] { dds::Writer<tecs_msg_ActuatorCommand> w(rogue); });
+  EXPECT_NE(command.find("rogue may not publish tecs/ActuatorCommand: its DDS Security permissions " + permissions), std::string::npos)
+      << command;
+  const std::string telemetry = refused([&] { dds::Reader<tecs_msg_SensorFrame> reader(rogue); });
+  EXPECT_NE(telemetry.find("rogue may not publish or subscribe to tecs/SensorFrame: its DDS Security permissions " + permissions),
+            std::string::npos)
+      << telemetry;
+  const std::string guidance = refused([&] { dds::Writer<tecs_msg_Guidance> w(rogue); });
+  EXPECT_NE(guidance.find("rogue may not publish or subscribe to tecs/Guidance"), std::string::npos) << guidance;
+  dds::Reader<tecs_msg_RunControl> run_control(rogue);
+  Background run(launch_line(scenario, dir / "secure", secure(r)), dir / "secure.log");
+  bool final_seen = false;
+  while (!run.wait_for(0.01)) run_control.take([&](const tecs_msg_RunControl& c) { final_seen = final_seen || c.final_tick; });
+  ASSERT_EQ(run.exit_code(), 0) << read_text(dir / "secure.log");
+  eventually([&] {
+    run_control.take([&](const tecs_msg_RunControl& c) { final_seen = final_seen || c.final_tick; });
+    return final_seen;
+  }, 5.0);
+  EXPECT_TRUE(final_seen) << "the authenticated participant did not get the run control it is allowed";
+  EXPECT_TRUE(read_text(dir / "secure" / "timeseries.csv") == reference);
+}
+
+// A node run with an identity whose permissions do not allow its job: the crawler's identity
+// on the reel controller, which publishes tecs/ActuatorCommand. It stops before any tick.
+TEST_F(SecureStack, ANodeWhosePermissionsDoNotAllowItsJobStopsNamingNodeTopicAndFile) {
+  const PrivateRun r = private_run(4);
+  const int status = run_logged((bin_dir() / "tecs-reel-controller").string() + " " + scenario.string() + " --domain " + std::to_string(r.domain) +
+                                    " --partition " + r.partition + " --secure " + keys.dir.string() + " --identity crawler",
+                                dir / "node.log", 60);
+  const std::string log = read_text(dir / "node.log");
+  EXPECT_NE(status, 0) << log;
+  EXPECT_NE(log.find("crawler may not publish or subscribe to tecs/ActuatorCommand: its DDS Security permissions " +
+                     keys.permissions("crawler").string()),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(log.find("[tick 0"), std::string::npos) << log;
+}
+
+// The launcher checks every node's credentials before it starts one: an expired certificate,
+// or permissions signed by another CA, end it at once, naming the node and the file.
+TEST_F(SecureStack, LaunchRefusesAnExpiredCertificateAndPermissionsOfAnotherCaBeforeAnyNodeStarts) {
+  const PrivateRun r = private_run(5);
+  security::add_node(keys.dir, {"crawler", {"tecs/Guidance"}, {"tecs/SensorFrame"}}, security::Validity{utc_midnight(2020, 1, 1), 30});
+  EXPECT_EQ(run_logged(launch_line(scenario, dir / "expired", secure(r)), dir / "expired.log", 60), 1);
+  std::string log = read_text(dir / "expired.log");
+  EXPECT_NE(log.find("DDS Security identity crawler: certificate " + keys.certificate("crawler").string() + " expired on 2020-01-31"),
+            std::string::npos)
+      << log;
+  EXPECT_FALSE(fs::exists(dir / "expired" / "launch.json")) << "a node was started";
+
+  const security::KeystoreLayout other = fresh_keystore("secure_stack_other_ca");
+  fs::remove_all(keys.dir);
+  fs::copy(fresh_keystore("secure_stack_keys_again").dir, keys.dir, fs::copy_options::recursive);
+  fs::copy_file(other.permissions("plant"), keys.permissions("plant"), fs::copy_options::overwrite_existing);
+  EXPECT_EQ(run_logged(launch_line(scenario, dir / "other_ca", secure(r)), dir / "other_ca.log", 60), 1);
+  log = read_text(dir / "other_ca.log");
+  EXPECT_NE(log.find("DDS Security identity plant: " + keys.permissions("plant").string() + " is not signed by the permissions CA " +
+                     keys.permissions_ca().string()),
+            std::string::npos)
+      << log;
+  EXPECT_FALSE(fs::exists(dir / "other_ca" / "launch.json"));
+}
+
+// --without crawler: the launcher prints the crawler's command line, which carries --secure;
+// run as printed, it joins the secure run, and the result is the insecure run's.
+TEST_F(SecureStack, TheCommandPrintedForANodeLeftOutCarriesTheKeystore) {
+  const PrivateRun r = private_run(6);
+  const std::string& reference = reference_timeseries(dir, scenario);
+  Background run(launch_line(scenario, dir / "secure", secure(r) + " --without crawler"), dir / "secure.log");
+  std::string command;
+  ASSERT_TRUE(eventually([&] {
+    std::smatch m;
+    const std::string log = read_text(dir / "secure.log");
+    if (!std::regex_search(log, m, std::regex("without crawler: start your own on the same topics, e\\.g\\.\\n  ([^\\n]+)"))) return false;
+    command = m[1];
+    return true;
+  }, 30.0)) << read_text(dir / "secure.log");
+  EXPECT_NE(command.find("--secure " + keys.dir.string()), std::string::npos) << command;
+  Background crawler(command, dir / "crawler.log");
+  ASSERT_TRUE(run.wait_for(240.0));
+  ASSERT_EQ(run.exit_code(), 0) << read_text(dir / "secure.log") << read_text(dir / "crawler.log");
+  EXPECT_TRUE(read_text(dir / "secure" / "timeseries.csv") == reference);
+}
+
+// The tools join a secure run with their own identities: the recorder process (identity
+// recorder) records the run whole; tecs verify (identity replay) replays that recording into
+// a reel controller someone started with --secure, and every command agrees with the recorded.
+TEST_F(SecureStack, RecorderAndVerifyJoinWithTheirOwnIdentities) {
+  const PrivateRun r = private_run(7);
+  const std::string line = kTecs + " launch " + scenario.string() + " --out " + (dir / "secure").string() + " --recorder process " + secure(r);
+  ASSERT_EQ(run_logged(line, dir / "secure.log", 300), 0) << read_text(dir / "secure.log");
+  const std::string account = read_text(dir / "secure" / "recording.json");
+  EXPECT_NE(account.find("\"lost\": 0"), std::string::npos) << account;
+  const PrivateRun v = private_run(8);
+  const std::string where = " --domain " + std::to_string(v.domain) + " --partition " + v.partition + " --secure " + keys.dir.string();
+  Background node((bin_dir() / "tecs-reel-controller").string() + " " + scenario.string() + where, dir / "node.log");
+  const fs::path report = dir / "verify.json";
+  EXPECT_EQ(run_logged(kTecs + " verify " + (dir / "secure" / "recording.mcap").string() + " --node reel-controller" + where + " --report " +
+                           report.string(),
+                       dir / "verify.log", 240),
+            0)
+      << read_text(dir / "verify.log") << "\nthe node's log:\n" << read_text(dir / "node.log");
+  const std::string verdict = read_text(report);
+  EXPECT_NE(verdict.find("\"ticks_compared\": 15000"), std::string::npos) << verdict;
+  ASSERT_TRUE(node.wait_for(15.0)) << read_text(dir / "node.log");
+  EXPECT_EQ(node.exit_code(), 0) << read_text(dir / "node.log");
+}
+
+}  // namespace
+}  // namespace tecs::testing
