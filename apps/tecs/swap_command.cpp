@@ -60,6 +60,7 @@ pid_t start_controller(const SwapOptions& opt, const std::string& source) {
   }
   if (opt.at_tick >= 0) argv.insert(argv.end(), {"--from-tick", std::to_string(opt.at_tick)});
   if (opt.dds.config) argv.insert(argv.end(), {"--dds-config", *opt.dds.config});
+  if (opt.dds.keystore) argv.insert(argv.end(), {"--secure", fs::absolute(*opt.dds.keystore).string()});  // its identity: reel-controller
   std::vector<char*> args;
   for (auto& a : argv) args.push_back(a.data());
   args.push_back(nullptr);

@@ -9,7 +9,7 @@ tecs_add_test(node_contract_test node_contract_test.cpp LIBS tecs::dds)
 tecs_add_test(tick_path_allocation_test tick_path_allocation_test.cpp LIBS tecs::controllers tecs::dds tecs::exec)
 # The node binaries hold only their own job's libraries (from their symbols).
 tecs_add_test(binary_contents_test binary_contents_test.cpp LIBS tecs::core)
-add_dependencies(binary_contents_test tecs-plant tecs-reel-controller tecs-crawler)
+add_dependencies(binary_contents_test tecs-plant tecs-reel-controller tecs-crawler tecs-recorder tecs)
 # Controllers swapped while the loop runs: full-speed stacks, one at a time with the others.
 tecs_add_test(handover_test handover_test.cpp LIBS tecs::core RESOURCE_LOCK recorded_stack)
 # The command line's refusals (an unknown command, an unknown log level).

@@ -45,5 +45,17 @@ TEST(BinaryContents, ThePlantNodeHoldsNoControlLaw) {
   EXPECT_EQ(count_of(s, "tecs::loop::"), 0u) << "tecs-plant holds the in-process loop";
 }
 
+// Every node checks its DDS Security credentials (tecs::credentials); making keystores
+// (tecs::keystore, the CA keys' work) is the tecs tool's alone.
+TEST(BinaryContents, NodesCheckCredentialsAndOnlyTecsMakesKeystores) {
+  for (const std::string node : {"tecs-plant", "tecs-reel-controller", "tecs-crawler", "tecs-recorder"}) {
+    const std::string s = symbols_of(node);
+    EXPECT_GT(count_of(s, "tecs::security::node_credentials"), 0u) << node << " does not check its credentials";
+    EXPECT_EQ(count_of(s, "tecs::security::init_keystore"), 0u) << node << " holds the keystore maker";
+    EXPECT_EQ(count_of(s, "tecs::security::add_node"), 0u) << node << " holds the keystore maker";
+  }
+  EXPECT_GT(count_of(symbols_of("tecs"), "tecs::security::init_keystore"), 0u);
+}
+
 }  // namespace
 }  // namespace tecs::testing
