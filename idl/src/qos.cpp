@@ -14,6 +14,17 @@ Qos::Qos(QosProfile profile, Endpoint end) : qos_(dds_create_qos()) {
       // Sensors and guidance: a node that joins a run (a controller swapped in, a standby, a
       // respawned node) gets the writer's recent history, and with it the tick the plant waits on.
       dds_qset_durability(qos_, profile == QosProfile::command ? DDS_DURABILITY_VOLATILE : DDS_DURABILITY_TRANSIENT_LOCAL);
+      // How much of that history: Cyclone keeps the durability service's depth per instance for
+      // a reader that matches late (default 1: the last sample only). A planner plans a tick
+      // ahead, so one that matches after the plant's first tick needs the frame before the last
+      // (frame 0 to plan the guidance of tick 1, which the plant waits on at tick 1): keep as
+      // many as a tick reader holds. (A peer joining as the run starts, e.g. tecs swap's
+      // controller, can fill the plant's count of frame readers before the planner has matched:
+      // with depth 1 the planner then never saw frame 0, and the loop stopped at tick 1.)
+      if (profile != QosProfile::command) {
+        dds_qset_durability_service(qos_, 0, DDS_HISTORY_KEEP_LAST, kTickReaderDepth, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
+                                    DDS_LENGTH_UNLIMITED);
+      }
       dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, kLivelinessLease);
       break;
     case QosProfile::heartbeat:
