@@ -22,6 +22,7 @@ add_library(tecs_dds
   src/codec.cpp
   src/topic_registry.cpp
   src/raw_endpoints.cpp
+  src/network_config.cpp
 )
 add_library(tecs::dds ALIAS tecs_dds)
 target_include_directories(tecs_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -9,6 +9,8 @@ add_executable(tecs
   idle_pollers.cpp
   analyze_command.cpp
   security_command.cpp
+  network_hosts.cpp
+  config_command.cpp
 )
 target_include_directories(tecs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
 target_link_libraries(tecs PRIVATE tecs_node_common tecs::exec tecs::core tecs::plant tecs::loop tecs::controllers tecs::analysis tecs::dds tecs::keystore nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)

@@ -37,6 +37,7 @@
 
 #include "commands.hpp"
 #include "idle_pollers.hpp"
+#include "network_hosts.hpp"
 #include "node_placement.hpp"
 #include "tecs/exec/cpu_placement.hpp"
 #include "tecs/exec/log.hpp"
@@ -44,6 +45,7 @@
 #include "tecs/exec/stop_signal.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/dds/domain.hpp"
+#include "tecs/dds/network_config.hpp"
 #include "tecs/dds/topic_registry.hpp"
 #include "tecs/security/credentials.hpp"
 
@@ -65,6 +67,7 @@ struct LaunchOptions {
   std::string mode = "lockstep";
   std::string dds_config;
   std::string keystore;          // --secure DIR: every node runs with its identity in this keystore
+  std::string hosts;             // --hosts FILE: each node on a host of its own (network namespaces made for the run)
   std::uint32_t domain = 0;      // 0: one of the run's own (from the launcher's pid and time)
   std::string partition;         // empty: one of the run's own
   std::string controller;
@@ -255,6 +258,8 @@ struct LaunchPlan {
   bool standby = false;
   bool plant_records = false;     // the plant records in process (ours)
   bool recorder_process = false;  // a tecs-recorder node records (the plant is not ours)
+  std::optional<HostsFile> hosts;  // --hosts: the hosts, made as network namespaces tecs-TAG-HOST
+  std::string host_tag;            // TAG
 };
 
 void check_options(const LaunchOptions& opt) {
@@ -311,6 +316,30 @@ void check_credentials(const LaunchOptions& opt, const LaunchPlan& plan) {
     identities.insert(controller ? "reel-controller" : node);
   }
   for (const std::string& identity : identities) security::node_credentials(opt.keystore, identity);
+}
+
+// --hosts: every node runs in its host's namespace (ip netns exec), with that host's Cyclone
+// configuration (OUT/dds/HOST.xml, written by write_host_configs).
+void place_on_hosts(const LaunchOptions& opt, LaunchPlan& plan) {
+  if (!opt.dds_config.empty()) throw std::runtime_error("--hosts and --dds-config: each host gets a configuration of its own; give one of them");
+  if (opt.live_port > 0) throw std::runtime_error("--hosts and --live: the live view's port would be inside the plant's host; run tecs bridge yourself");
+  plan.hosts = load_hosts(opt.hosts);
+  plan.host_tag = std::to_string(getpid());
+  const std::string ip = ip_tool();
+  for (auto& [node, argv] : plan.nodes) {
+    const Host& host = host_of(*plan.hosts, node);
+    std::vector<std::string> placed = {ip, "netns", "exec", NetworkHosts::netns(plan.host_tag, host.name)};
+    placed.insert(placed.end(), argv.begin(), argv.end());
+    placed.insert(placed.end(), {"--dds-config", (plan.out / "dds" / (host.name + ".xml")).string()});
+    argv = std::move(placed);
+  }
+}
+
+void write_host_configs(const LaunchPlan& plan) {
+  dds::HostNetwork network{kHostInterface, {}};
+  for (const auto& h : plan.hosts->hosts) network.peers.push_back(h.address);
+  fs::create_directories(plan.out / "dds");
+  for (const auto& h : plan.hosts->hosts) std::ofstream(plan.out / "dds" / (h.name + ".xml")) << dds::host_config_xml(network);
 }
 
 LaunchPlan plan_launch(const LaunchOptions& opt) {
@@ -422,6 +451,7 @@ LaunchPlan plan_launch(const LaunchOptions& opt) {
     plan.nodes.back().second.insert(plan.nodes.back().second.end(), dds.begin(), dds.end());
   }
   check_credentials(opt, plan);
+  if (!opt.hosts.empty()) place_on_hosts(opt, plan);
   return plan;
 }
 
@@ -564,6 +594,14 @@ int launch(const LaunchOptions& opt) {
   if (!plan.cpus.empty()) launch_record["cpus"] = plan.cpus;
   if (opt.rt_priority != 0) launch_record["rt_priority"] = opt.rt_priority;
   if (!opt.keystore.empty()) launch_record["secure"] = fs::absolute(opt.keystore).string();
+  std::optional<NetworkHosts> hosts;  // deleted after the run, whatever its end
+  if (plan.hosts) {
+    write_host_configs(plan);
+    hosts.emplace(*plan.hosts, plan.host_tag);
+    for (const auto& h : plan.hosts->hosts) {
+      launch_record["hosts"][h.name] = {{"address", h.address}, {"nodes", h.nodes}, {"netns", NetworkHosts::netns(plan.host_tag, h.name)}};
+    }
+  }
   std::optional<IdlePollers> pollers;
   if (opt.idle_poll) {
     const std::vector<int> poll_cpus = exec::available_cpus();
@@ -612,6 +650,10 @@ CommandRunner add_launch_command(CLI::App& app) {
                   "Run with DDS Security: every node authenticated by its identity in this keystore and allowed only its own "
                   "topics, data encrypted (tecs security init DIR; docs/dds.md, Security)")
       ->check(CLI::ExistingDirectory);
+  cmd->add_option("--hosts", opt->hosts,
+                  "Run each node on its own host: the file names hosts, their addresses and nodes; here they are network "
+                  "namespaces made for the run and deleted after it (needs root; docs/dds.md, Network)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--domain", opt->domain, "DDS domain id of the run, 1-230 (default: one of its own)")->check(CLI::Range(1, 230));
   cmd->add_option("--partition", opt->partition, "DDS partition of the run (default: one of its own, tecs-PID-N)");
   cmd->add_option("--controller", opt->controller, "Reel controller implementation for the reel-controller node");

@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   runners["replay"] = tecs::apps::add_replay_command(app);
   runners["bridge"] = tecs::apps::add_bridge_command(app);
   runners["security"] = tecs::apps::add_security_command(app);
+  runners["config"] = tecs::apps::add_config_command(app);
   for (auto* sub : app.get_subcommands({})) {
     sub->fallthrough();
     for (auto* nested : sub->get_subcommands({})) nested->fallthrough();  // tecs security init, add-node

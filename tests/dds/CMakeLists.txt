@@ -14,3 +14,5 @@ add_dependencies(binary_contents_test tecs-plant tecs-reel-controller tecs-crawl
 tecs_add_test(handover_test handover_test.cpp LIBS tecs::core RESOURCE_LOCK recorded_stack)
 # The command line's refusals (an unknown command, an unknown log level).
 tecs_add_test(command_line_test command_line_test.cpp LIBS tecs::core)
+# Nodes on separate hosts (network namespaces the launcher makes; root): label multihost.
+tecs_add_test(multihost_test multihost_test.cpp LIBS tecs::core nlohmann_json::nlohmann_json LABELS multihost RESOURCE_LOCK recorded_stack)

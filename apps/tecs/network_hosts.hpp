@@ -1,0 +1,53 @@
+#pragma once
+// Hosts for a run spread over several (`tecs launch --hosts FILE`, docs/dds.md Network): the
+// hosts file, which node runs on which host, and the hosts themselves as network namespaces
+// this machine makes for the run: one per host, each with one interface (tecs0) and its own
+// address in a private subnet, joined by veth pairs on a bridge that lives in a namespace of its
+// own. Nothing is added to the machine's own namespace; everything is deleted with the run.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace tecs::apps {
+
+struct Host {
+  std::string name;                //!< also the namespace's suffix
+  std::string address;             //!< IPv4, in the run's private subnet
+  std::vector<std::string> nodes;  //!< plant, reel-controller, crawler (the others follow: host_of)
+};
+
+struct HostsFile {
+  std::filesystem::path file;
+  int prefix_length = 24;  //!< the subnet's, on every host's interface
+  std::vector<Host> hosts;
+};
+
+//! Reads a hosts file; a bad one is refused naming file:line:column and the key.
+HostsFile load_hosts(const std::filesystem::path& file);
+
+//! The host a node of the run runs on: as the file says; a standby or swapped-in reel controller
+//! where the reel controller is; the recorder and the live bridge with the plant.
+const Host& host_of(const HostsFile& hosts, const std::string& node);
+
+//! The interface every host has.
+inline constexpr const char* kHostInterface = "tecs0";
+
+//! `ip`, from PATH or /usr/sbin, /sbin (a root's tool).
+std::string ip_tool();
+
+//! The namespaces of one run, made in the constructor (needs CAP_NET_ADMIN: root) and deleted
+//! in the destructor. tag names them: tecs-TAG-HOST, and tecs-TAG-switch for the bridge.
+class NetworkHosts {
+ public:
+  NetworkHosts(const HostsFile& hosts, const std::string& tag);
+  ~NetworkHosts();
+  NetworkHosts(const NetworkHosts&) = delete;
+  NetworkHosts& operator=(const NetworkHosts&) = delete;
+  static std::string netns(const std::string& tag, const std::string& host) { return "tecs-" + tag + "-" + host; }
+
+ private:
+  std::vector<std::string> made_;  // namespaces, in the order made
+};
+
+}  // namespace tecs::apps
