@@ -13,7 +13,7 @@ packages=(
   gnuplot-nox
   libwebsocketpp-dev libasio-dev
   libssl-dev openssl
-  tcpdump iproute2
+  tcpdump iproute2 iptables
 )
 
 missing=()

@@ -89,6 +89,7 @@ int run(const tecs::nodes::NodeOptions& opt, const std::string& state_file) {
     });
   };
   law.output_readers = [&] { return guidance_writer.matched_readers(); };
+  law.output_retransmitted_bytes = [&] { return guidance_writer.retransmitted_bytes(); };
   return nodes::run_tick_node(law, opt, scenario, domain);
 }
 

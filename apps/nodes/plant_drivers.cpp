@@ -1,5 +1,7 @@
 #include "plant_drivers.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
@@ -160,7 +162,7 @@ std::string run_lockstep(const DriverContext& c) {
         }
         if (waited_s > c.peer_timeout_s) {
           result = "failed: lost peer " + active + ": no tecs/ActuatorCommand for tick " + std::to_string(watched_tick) +
-                   " within " + std::to_string(c.peer_timeout_s) + " s";
+                   fmt::format(" within {:g} s", c.peer_timeout_s);
           break;
         }
       }

@@ -202,6 +202,7 @@ int run_plant_node(const PlantNodeOptions& opt) {
   output.finish(plant.measure(), plant.integrator().stats(), plant.initial_equilibrium(), wall_s, status_text);
   nlohmann::json rg = rate_group_json(opt, plant, cycle, wall_s, period_errors_ns);
   rg["handovers"] = authority.handovers_json();
+  rg["retransmitted_bytes"] = telemetry.frame.retransmitted_bytes();  // tecs/SensorFrame sent again: lost datagrams
   add_to_summary(opt.out_dir, "handovers", rg["handovers"]);
   write_health_report((std::filesystem::path(opt.out_dir) / "rate_group.json").string(), rg);
   write_health_report(opt.node.health_report, rg);

@@ -65,6 +65,7 @@ int run(const Options& opt) {
     dds::write_actuator_command(commands, last_safe, time_ns, source, dds::CommandOrigin::held);
   };
   law.output_readers = [&] { return commands.matched_readers(); };
+  law.output_retransmitted_bytes = [&] { return commands.retransmitted_bytes(); };
   return nodes::run_tick_node(law, opt.node, scenario, domain);
 }
 

@@ -388,6 +388,7 @@ int TickNode::realtime() {
   }
   rate_group_ = nullptr;
   nlohmann::json report = health_json(law_.node, "realtime", period_ns_, rg.health(), &rg.period_errors());
+  if (law_.output_retransmitted_bytes) report["retransmitted_bytes"] = law_.output_retransmitted_bytes();
   held.unlock();
   publish_health(last_tick_);
   write_health_report(opt_.health_report, report);
@@ -448,6 +449,7 @@ int TickNode::run(const dds::Domain& domain) {
       finished_ = true;  // a listener still running returns at once
       report = health_json(law_.node, "lockstep", period_ns_, lockstep_health_, nullptr);
     }
+    if (law_.output_retransmitted_bytes) report["retransmitted_bytes"] = law_.output_retransmitted_bytes();
     publish_health(last_tick_);
     write_health_report(opt_.health_report, report);
   }

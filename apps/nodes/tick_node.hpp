@@ -51,6 +51,8 @@ struct TickNodeLaw {
   //! least 1: the plant starts when its frame readers are there, and the first output must not
   //! be written before anyone can receive it (a volatile sample reaches only matched readers).
   std::function<std::uint32_t()> output_readers;
+  //! Bytes its output's writer has sent again (lost datagrams), for its health report.
+  std::function<std::uint64_t()> output_retransmitted_bytes;
   //! The first tick it answers: frames of earlier ticks are not used (a controller swapped in at
   //! a tick: it is activated on that tick's frame). 0: from its first frame on.
   std::int64_t from_tick = 0;

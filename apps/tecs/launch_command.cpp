@@ -611,6 +611,13 @@ int launch(const LaunchOptions& opt) {
   exec::log::info("{} on DDS domain {}, partition {} ({}{}); node logs in {}", plan.scenario.name, plan.domain, plan.partition, opt.mode,
                   opt.keystore.empty() ? "" : ", DDS Security with keystore " + opt.keystore, (plan.out / "logs").string());
   int exit_status = supervise(plan, launch_record);
+  if (hosts) {
+    for (const auto& h : plan.hosts->hosts) {
+      const std::uint64_t dropped = hosts->dropped(h.name);
+      launch_record["hosts"][h.name]["dropped_datagrams"] = dropped;
+      if (dropped > 0) exec::log::info("host {}: {} datagrams dropped on its link", h.name, dropped);
+    }
+  }
   const bool record = plan.plant_records || plan.recorder_process;
   if (record && exit_status == 0 && recording_lost(plan.out)) exit_status = 1;
   gather_rate_groups(plan.out);

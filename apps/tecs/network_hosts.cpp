@@ -1,6 +1,8 @@
 #include "network_hosts.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <set>
 #include <stdexcept>
@@ -62,6 +64,22 @@ void ip(const std::vector<std::string>& args) {
   }
 }
 
+// `ip netns exec NS iptables ARGS...`.
+void iptables(const std::string& ns, const std::vector<std::string>& args) {
+  std::vector<std::string> a = {"netns", "exec", ns, "iptables"};
+  a.insert(a.end(), args.begin(), args.end());
+  ip(a);
+}
+
+const std::vector<std::string> kCutIn = {"INPUT", "1", "-i", kHostInterface, "-j", "DROP", "-m", "comment", "--comment", "tecs-cut"};
+const std::vector<std::string> kCutOut = {"OUTPUT", "1", "-o", kHostInterface, "-j", "DROP", "-m", "comment", "--comment", "tecs-cut"};
+
+std::vector<std::string> with(const char* op, std::vector<std::string> rule) {
+  if (std::string(op) == "-D") rule.erase(rule.begin() + 1);  // no position when deleting
+  rule.insert(rule.begin(), op);
+  return rule;
+}
+
 }  // namespace
 
 std::string ip_tool() {
@@ -111,7 +129,25 @@ HostsFile load_hosts(const fs::path& file) {
     if (!n["address"] || !ipv4(host.address = n["address"].as<std::string>())) {
       throw std::runtime_error(where(file, n, at + ".address") + ": an IPv4 address, e.g. 10.77.0.1");
     }
+    for (const auto& kv : n) {
+      const std::string key = kv.first.as<std::string>();
+      if (key != "name" && key != "address" && key != "nodes" && key != "drop_percent" && key != "cut") {
+        throw std::runtime_error(where(file, kv.first, at + "." + key) + ": unknown key (name, address, nodes, drop_percent, cut)");
+      }
+    }
     if (n["nodes"]) host.nodes = n["nodes"].as<std::vector<std::string>>();
+    if (n["drop_percent"]) {
+      host.drop_percent = n["drop_percent"].as<double>();
+      if (!(host.drop_percent >= 0.0 && host.drop_percent < 100.0)) {
+        throw std::runtime_error(where(file, n["drop_percent"], at + ".drop_percent") + ": 0 to below 100 %");
+      }
+    }
+    if (const YAML::Node cut = n["cut"]) {
+      if (!cut["after_s"] || !cut["for_s"]) throw std::runtime_error(where(file, cut, at + ".cut") + ": needs after_s and for_s");
+      host.cut_after_s = cut["after_s"].as<double>();
+      host.cut_for_s = cut["for_s"].as<double>();
+      if (!(host.cut_after_s >= 0.0) || !(host.cut_for_s > 0.0)) throw std::runtime_error(where(file, cut, at + ".cut") + ": after_s >= 0, for_s > 0");
+    }
     for (const auto& node : host.nodes) {
       if (node != "plant" && node != "reel-controller" && node != "crawler") {
         throw std::runtime_error(where(file, n["nodes"], at + ".nodes") + ": no node " + node + " (plant, reel-controller, crawler)");
@@ -133,7 +169,7 @@ const Host& host_of(const HostsFile& hosts, const std::string& node) {
   throw std::runtime_error(hosts.file.string() + ": no host runs " + placed + " (each host's nodes: plant, reel-controller, crawler)");
 }
 
-NetworkHosts::NetworkHosts(const HostsFile& hosts, const std::string& tag) {
+NetworkHosts::NetworkHosts(const HostsFile& hosts, const std::string& tag) : hosts_(hosts), tag_(tag) {
   try {
     const std::string sw = netns(tag, "switch");
     ip({"netns", "add", sw});
@@ -151,7 +187,12 @@ NetworkHosts::NetworkHosts(const HostsFile& hosts, const std::string& tag) {
       ip({"-n", ns, "addr", "add", h.address + "/" + std::to_string(hosts.prefix_length), "dev", kHostInterface});
       ip({"-n", ns, "link", "set", kHostInterface, "up"});
       ip({"-n", ns, "link", "set", "lo", "up"});
+      if (h.drop_percent > 0.0) {
+        iptables(ns, {"-A", "INPUT", "-i", kHostInterface, "-m", "statistic", "--mode", "random", "--probability",
+                      std::to_string(h.drop_percent / 100.0), "-j", "DROP"});
+      }
     }
+    cuts_ = std::thread([this] { cut_links(); });
   } catch (...) {
     for (auto it = made_.rbegin(); it != made_.rend(); ++it) {
       try {
@@ -163,7 +204,69 @@ NetworkHosts::NetworkHosts(const HostsFile& hosts, const std::string& tag) {
   }
 }
 
+// Each host's cut, in time order: its link dropped in and out from after_s for for_s.
+void NetworkHosts::cut_links() {
+  const auto start = std::chrono::steady_clock::now();
+  auto at = [&](double s) { return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s)); };
+  std::vector<std::pair<double, std::pair<std::string, bool>>> events;  // time, host, cut (or mend)
+  for (const auto& h : hosts_.hosts) {
+    if (h.cut_after_s < 0) continue;
+    events.push_back({h.cut_after_s, {h.name, true}});
+    events.push_back({h.cut_after_s + h.cut_for_s, {h.name, false}});
+  }
+  std::sort(events.begin(), events.end());
+  for (const auto& [t, what] : events) {
+    std::unique_lock<std::mutex> held(lock_);
+    if (stop_changed_.wait_until(held, at(t), [this] { return stopping_; })) return;
+    const std::string ns = netns(tag_, what.first);
+    try {
+      held.unlock();
+      const std::uint64_t before = what.second ? 0 : rule_drops(what.first);
+      iptables(ns, with(what.second ? "-I" : "-D", kCutIn));
+      iptables(ns, with(what.second ? "-I" : "-D", kCutOut));
+      if (!what.second) {
+        const std::uint64_t after = rule_drops(what.first);
+        std::lock_guard<std::mutex> hold(lock_);
+        cut_dropped_[what.first] += before - std::min(before, after);
+      }
+      exec::log::warn("host {}: link {} at {:.1f} s", what.first, what.second ? "cut" : "back", t);
+    } catch (const std::exception& e) {
+      exec::log::error("host {}: {}", what.first, e.what());
+    }
+  }
+}
+
+std::uint64_t NetworkHosts::dropped(const std::string& host) const {
+  std::uint64_t cut = 0;
+  {
+    std::lock_guard<std::mutex> hold(lock_);
+    if (auto it = cut_dropped_.find(host); it != cut_dropped_.end()) cut = it->second;
+  }
+  return rule_drops(host) + cut;
+}
+
+std::uint64_t NetworkHosts::rule_drops(const std::string& host) const {
+  const std::string command = ip_tool() + " netns exec " + netns(tag_, host) + " iptables -L -v -n -x 2>/dev/null";
+  std::uint64_t total = 0;
+  if (FILE* p = popen(command.c_str(), "r")) {
+    char line[512];
+    while (fgets(line, sizeof line, p)) {
+      unsigned long long packets = 0;
+      char target[32] = {0};
+      if (std::sscanf(line, " %llu %*llu %31s", &packets, target) == 2 && std::string(target) == "DROP") total += packets;
+    }
+    pclose(p);
+  }
+  return total;
+}
+
 NetworkHosts::~NetworkHosts() {
+  {
+    std::lock_guard<std::mutex> hold(lock_);
+    stopping_ = true;
+  }
+  stop_changed_.notify_all();
+  if (cuts_.joinable()) cuts_.join();
   for (auto it = made_.rbegin(); it != made_.rend(); ++it) {
     try {
       ip({"netns", "del", *it});

@@ -5,8 +5,13 @@
 // address in a private subnet, joined by veth pairs on a bridge that lives in a namespace of its
 // own. Nothing is added to the machine's own namespace; everything is deleted with the run.
 
+#include <condition_variable>
+#include <cstdint>
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace tecs::apps {
@@ -15,6 +20,9 @@ struct Host {
   std::string name;                //!< also the namespace's suffix
   std::string address;             //!< IPv4, in the run's private subnet
   std::vector<std::string> nodes;  //!< plant, reel-controller, crawler (the others follow: host_of)
+  double drop_percent = 0.0;       //!< a lossy link: this share of the datagrams coming in is dropped at random [%]
+  double cut_after_s = -1.0;       //!< a cut link: from this long after the hosts are made [s] (< 0: none)
+  double cut_for_s = 0.0;          //!< for this long [s], every datagram in and out dropped
 };
 
 struct HostsFile {
@@ -37,17 +45,30 @@ inline constexpr const char* kHostInterface = "tecs0";
 std::string ip_tool();
 
 //! The namespaces of one run, made in the constructor (needs CAP_NET_ADMIN: root) and deleted
-//! in the destructor. tag names them: tecs-TAG-HOST, and tecs-TAG-switch for the bridge.
+//! in the destructor. tag names them: tecs-TAG-HOST, and tecs-TAG-switch for the bridge. A
+//! host's lossy link and cut are iptables rules in its namespace (the `statistic` match; netem
+//! is not available here); the cuts run on a thread of their own from construction.
 class NetworkHosts {
  public:
   NetworkHosts(const HostsFile& hosts, const std::string& tag);
   ~NetworkHosts();
+  //! Datagrams dropped so far on the host's link (its lossy link's and its cut's rules).
+  std::uint64_t dropped(const std::string& host) const;
   NetworkHosts(const NetworkHosts&) = delete;
   NetworkHosts& operator=(const NetworkHosts&) = delete;
   static std::string netns(const std::string& tag, const std::string& host) { return "tecs-" + tag + "-" + host; }
 
  private:
+  void cut_links();
+  std::uint64_t rule_drops(const std::string& host) const;  // the DROP rules' counters now
+  HostsFile hosts_;
+  std::string tag_;
   std::vector<std::string> made_;  // namespaces, in the order made
+  mutable std::mutex lock_;
+  std::map<std::string, std::uint64_t> cut_dropped_;  // by a cut's rules, counted before they went
+  std::condition_variable stop_changed_;
+  bool stopping_ = false;
+  std::thread cuts_;
 };
 
 }  // namespace tecs::apps

@@ -1,6 +1,19 @@
 #include "tecs/dds/endpoints.hpp"
 
+#include <dds/ddsc/dds_statistics.h>
+
 namespace tecs::dds {
+
+std::uint64_t writer_statistic(dds_entity_t writer, const char* name) {
+  dds_statistics* stats = dds_create_statistics(writer);
+  if (!stats) return 0;
+  std::uint64_t value = 0;
+  if (const dds_stat_keyvalue* kv = dds_lookup_statistic(stats, name)) {
+    value = kv->kind == DDS_STAT_KIND_UINT64 ? kv->u.u64 : (kv->kind == DDS_STAT_KIND_UINT32 ? kv->u.u32 : 0);
+  }
+  dds_delete_statistics(stats);
+  return value;
+}
 
 Entity create_publisher(const Domain& domain) {
   Qos qos(QosProfile::telemetry);

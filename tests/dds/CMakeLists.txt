@@ -16,3 +16,5 @@ tecs_add_test(handover_test handover_test.cpp LIBS tecs::core RESOURCE_LOCK reco
 tecs_add_test(command_line_test command_line_test.cpp LIBS tecs::core)
 # Nodes on separate hosts (network namespaces the launcher makes; root): label multihost.
 tecs_add_test(multihost_test multihost_test.cpp LIBS tecs::core nlohmann_json::nlohmann_json LABELS multihost RESOURCE_LOCK recorded_stack)
+# Lossy and cut links between those hosts: label loss.
+tecs_add_test(lossy_links_test lossy_links_test.cpp LIBS tecs::core nlohmann_json::nlohmann_json LABELS loss RESOURCE_LOCK recorded_stack)

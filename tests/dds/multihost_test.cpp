@@ -5,31 +5,11 @@
 // gone after the run, and a bad hosts file is refused naming file, line and key.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 
-#include <nlohmann/json.hpp>
-
-#include "process_helpers.hpp"
+#include "multihost_helpers.hpp"
 
 namespace tecs::testing {
 namespace {
-
-const std::string kTecs = (bin_dir() / "tecs").string();
-const std::string kHosts = (fs::path(TECS_SOURCE_DIR) / "scenarios" / "hosts" / "three_hosts.yaml").string();
-
-nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(read_text(p)); }
-
-std::string command_output(const std::string& command) {
-  std::string out;
-  if (FILE* p = popen(command.c_str(), "r")) {
-    char buf[512];
-    while (fgets(buf, sizeof buf, p)) out += buf;
-    pclose(p);
-  }
-  return out;
-}
-
-bool can_make_namespaces() { return std::system("unshare --net true 2> /dev/null") == 0; }
 
 TEST(MultiHost, ThreeHostsInLockstepAreBitIdenticalToOneHost) {
   if (!can_make_namespaces()) GTEST_SKIP() << "network namespaces need root here";

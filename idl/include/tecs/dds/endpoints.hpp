@@ -22,6 +22,10 @@ dds_entity_t create_topic(const Domain& domain) {
                                "publish or subscribe to", TopicTraits<T>::name);
 }
 
+//! A writer's counter from Cyclone's statistics (dds_create_statistics): "rexmit_bytes",
+//! "throttle_count"; 0 if it has none of that name.
+std::uint64_t writer_statistic(dds_entity_t writer, const char* name);
+
 //! Queue this process's writes until a writer is flushed (or a packet fills), so a tick's many
 //! small samples leave in a few packets. Process-wide.
 inline void enable_write_batching() { dds_write_set_batch(true); }
@@ -63,6 +67,9 @@ class Writer {
   bool wait_for_acks(double timeout_s) const {
     return dds_wait_for_acks(writer_.get(), static_cast<dds_duration_t>(timeout_s * 1e9)) == DDS_RETCODE_OK;
   }
+  //! Bytes this writer has sent again (its readers' NACKs: datagrams lost on the way), from
+  //! Cyclone's writer statistics.
+  std::uint64_t retransmitted_bytes() const { return writer_statistic(writer_.get(), "rexmit_bytes"); }
   //! Readers currently matched.
   std::uint32_t matched_readers() const {
     dds_publication_matched_status_t s;
