@@ -4,7 +4,7 @@
 # interface, tecs0, at its address in a private subnet that exists only inside them, joined by a
 # bridge in a namespace of its own; each node gets a Cyclone configuration naming tecs0 and the
 # three addresses (unicast discovery, multicast off), written to OUT/dds/HOST.xml. The
-# recorder and a live bridge run with the plant; a standby or swapped-in controller with the
+# recorder (--recorder process) runs with the plant; a standby or swapped-in controller with the
 # reel controller. For a real lab, `tecs config --host ADDRESS --peers ...` writes one host's.
 prefix_length: 24
 hosts:
