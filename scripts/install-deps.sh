@@ -25,12 +25,14 @@ done
 
 # Node.js runs the live view's test client (tests/bridge): Debian's nodejs and npm, unless a
 # node is there already (another packaging of it brings its own npm).
-if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+# TECS_NO_TEST_CLIENT=1 (the container images, docker/Dockerfile): neither, nor the packages below.
+if [ -z "${TECS_NO_TEST_CLIENT:-}" ] && { ! command -v node >/dev/null || ! command -v npm >/dev/null; }; then
   missing+=(nodejs npm)
 fi
 
 # The test client's packages, from the npm registry, into tests/bridge/node_modules.
 install_test_client() {
+  [ -z "${TECS_NO_TEST_CLIENT:-}" ] || return 0
   local dir="$top/tests/bridge"
   if [ ! -d "$dir/node_modules/@foxglove/ws-protocol" ]; then
     echo "install-deps: npm packages of the live view's test client (tests/bridge/package.json)" >&2
