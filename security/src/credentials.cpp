@@ -45,15 +45,6 @@ void check_signed_by(X509* cert, const fs::path& cert_file, X509* ca, const fs::
                       X509_verify_cert_error_string(e) + ")");
 }
 
-std::string utc_now_text() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &tm);
-  return text;
-}
-
 // A subject name as its attributes ("CN=plant,O=TECS" -> {CN: plant, O: TECS}): DDS Security
 // compares subjects attribute by attribute, in any order (Cyclone splits them at , / and |).
 std::map<std::string, std::string> subject_attributes(const std::string& subject) {
@@ -78,7 +69,7 @@ void check_grant(const std::string& permissions_text, const fs::path& file, cons
   if (mine == grants.end()) {
     throw SecurityError(whose(node) + "permissions " + file.string() + " hold no grant for the certificate's subject " + subject);
   }
-  const std::string now = utc_now_text();
+  const std::string now = grant_time(static_cast<std::int64_t>(std::time(nullptr)));
   if (now < mine->not_before) throw SecurityError(whose(node) + "permissions " + file.string() + " are not valid before " + mine->not_before);
   if (now > mine->not_after) throw SecurityError(whose(node) + "permissions " + file.string() + " expired on " + mine->not_after);
 }

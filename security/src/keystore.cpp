@@ -31,17 +31,13 @@ KeyPtr new_key() {
   return key;
 }
 
-std::int64_t start_of(const Validity& v) { return v.not_before_s != 0 ? v.not_before_s : static_cast<std::int64_t>(std::time(nullptr)) - 3600; }
-std::int64_t end_of(const Validity& v) { return start_of(v) + static_cast<std::int64_t>(v.days) * 86400; }
-
-std::string xml_time(std::int64_t t) {
-  const std::time_t tt = static_cast<std::time_t>(t);
-  std::tm tm{};
-  gmtime_r(&tt, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &tm);
-  return text;
+// The validity with its start fixed (0: an hour before now), read once, so that a node's
+// certificate and permissions state the same times.
+Validity fixed(const Validity& v) {
+  return Validity{v.not_before_s != 0 ? v.not_before_s : static_cast<std::int64_t>(std::time(nullptr)) - 3600, v.days};
 }
+std::int64_t start_of(const Validity& v) { return v.not_before_s; }
+std::int64_t end_of(const Validity& v) { return v.not_before_s + static_cast<std::int64_t>(v.days) * 86400; }
 
 void add_extension(X509* cert, X509* issuer, int nid, const char* value) {
   X509V3_CTX ctx;
@@ -130,7 +126,8 @@ const std::vector<NodeGrant>& tecs_node_grants() {
   return grants;
 }
 
-void init_keystore(const fs::path& dir, const Validity& v) {
+void init_keystore(const fs::path& dir, const Validity& asked) {
+  const Validity v = fixed(asked);
   const KeystoreLayout k{dir};
   if (fs::exists(k.identity_ca()) || fs::exists(k.permissions_ca())) {
     throw SecurityError(dir.string() + " already holds a keystore (" + k.identity_ca().string() + "); add nodes with tecs security add-node");
@@ -145,7 +142,8 @@ void init_keystore(const fs::path& dir, const Validity& v) {
   for (const NodeGrant& g : tecs_node_grants()) add_node(dir, g, v);
 }
 
-void add_node(const fs::path& dir, const NodeGrant& grant, const Validity& v) {
+void add_node(const fs::path& dir, const NodeGrant& grant, const Validity& asked) {
+  const Validity v = fixed(asked);
   check_node_name(grant.node);
   check_topics(grant.publish, grant.node);
   check_topics(grant.subscribe, grant.node);
@@ -158,7 +156,7 @@ void add_node(const fs::path& dir, const NodeGrant& grant, const Validity& v) {
   CertPtr cert = issue(key.get(), grant.node, ica.get(), ica_key.get(), false, v);
   write_file(k.private_key(grant.node), private_key_pem(key.get()), true);
   write_file(k.certificate(grant.node), certificate_pem(cert.get()), false);
-  const std::string permissions = permissions_xml(grant, xml_time(start_of(v)), xml_time(end_of(v)));
+  const std::string permissions = permissions_xml(grant, grant_time(start_of(v)), grant_time(end_of(v)));
   write_file(k.permissions_xml(grant.node), permissions, false);
   write_file(k.permissions(grant.node), smime_sign(permissions, pca.get(), pca_key.get()), false);
 }

@@ -1,5 +1,6 @@
 #include "tecs/security/permission_grants.hpp"
 
+#include <ctime>
 #include <sstream>
 
 namespace tecs::security {
@@ -26,6 +27,15 @@ void topics_block(std::ostringstream& x, const char* what, const std::vector<std
 }
 
 }  // namespace
+
+std::string grant_time(std::int64_t seconds) {
+  const std::time_t t = static_cast<std::time_t>(seconds);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &tm);
+  return text;
+}
 
 std::string node_subject(const std::string& node) { return "CN=" + node + ",O=TECS"; }
 

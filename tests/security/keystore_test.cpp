@@ -77,7 +77,7 @@ TEST(Keystore, EachNodeIsAllowedExactlyItsOwnTopics) {
   replay_writes.push_back("tecs/Guidance");  // a reel controller under test (tecs verify) gets the recorded guidance
   EXPECT_EQ(grant("replay").publish, replay_writes);
   const V plant = grant("plant").publish;
-  for (const std::string& commanded : {"tecs/ActuatorCommand", "tecs/Guidance", "tecs/HandoverRequest", "tecs/ManeuverRequest"}) {
+  for (const std::string commanded : {"tecs/ActuatorCommand", "tecs/Guidance", "tecs/HandoverRequest", "tecs/ManeuverRequest"}) {
     EXPECT_EQ(std::count(plant.begin(), plant.end(), commanded), 0) << commanded;
   }
   const V reel_reads = grant("reel-controller").subscribe;
@@ -95,7 +95,7 @@ TEST(Keystore, EachNodeIsAllowedExactlyItsOwnTopics) {
 
 TEST(Keystore, GovernanceProtectsDiscoveryLivelinessAndData) {
   const std::string g = security::governance_xml();
-  for (const std::string& rule : {"<allow_unauthenticated_participants>false</allow_unauthenticated_participants>",
+  for (const std::string rule : {"<allow_unauthenticated_participants>false</allow_unauthenticated_participants>",
                                   "<enable_join_access_control>true</enable_join_access_control>",
                                   "<discovery_protection_kind>ENCRYPT</discovery_protection_kind>",
                                   "<liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>",

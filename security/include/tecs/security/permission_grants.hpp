@@ -12,6 +12,7 @@
 // the listed topics to be published and subscribed to, in the domains DDS Security allows (0-230) and any
 // partition (each run makes its own), and denying everything else.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,10 @@ struct GrantValidity {
   std::string not_before;
   std::string not_after;
 };
+
+//! A time as a permissions document's validity states it: "2026-12-21T14:30:00" (UTC), from
+//! seconds since the epoch.
+std::string grant_time(std::int64_t seconds);
 
 //! The subject every TECS certificate has for a node: "CN=NAME,O=TECS" (RFC 2253).
 std::string node_subject(const std::string& node);
