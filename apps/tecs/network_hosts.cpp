@@ -83,6 +83,11 @@ std::vector<std::string> with(const char* op, std::vector<std::string> rule) {
 }  // namespace
 
 std::string ip_tool() {
+  static const std::string tool = find_ip_tool();  // looked for once: every host takes a dozen calls
+  return tool;
+}
+
+std::string find_ip_tool() {
   std::vector<std::string> dirs;
   if (const char* path = std::getenv("PATH")) {
     std::string p = path;

@@ -41,8 +41,9 @@ const Host& host_of(const HostsFile& hosts, const std::string& node);
 //! The interface every host has.
 inline constexpr const char* kHostInterface = "tecs0";
 
-//! `ip`, from PATH or /usr/sbin, /sbin (a root's tool).
+//! `ip`, from PATH or /usr/sbin, /sbin (a root's tool); throws when there is none.
 std::string ip_tool();
+std::string find_ip_tool();  //!< the search itself (ip_tool keeps its answer)
 
 //! The namespaces of one run, made in the constructor (needs CAP_NET_ADMIN: root) and deleted
 //! in the destructor. tag names them: tecs-TAG-HOST, and tecs-TAG-switch for the bridge. A
