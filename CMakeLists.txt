@@ -35,6 +35,7 @@ add_subdirectory(plant)
 add_subdirectory(controllers)
 add_subdirectory(loop)
 add_subdirectory(analysis)
+add_subdirectory(sweep)     # tecs sweep: parametric studies, locally and on Slurm
 add_subdirectory(idl)
 add_subdirectory(security)  # DDS Security: keystores and each node's credentials
 add_subdirectory(apps)

@@ -12,6 +12,8 @@ add_library(tecs_analysis
   src/run_kind.cpp
   src/metrics.cpp
   src/gnuplot.cpp
+  src/gnuplot_script.cpp
+  src/report_document.cpp
   src/figures.cpp
   src/report.cpp
   src/analyze.cpp

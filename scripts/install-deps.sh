@@ -26,6 +26,13 @@ done
 # Node.js runs the live view's test client (tests/bridge): Debian's nodejs and npm, unless a
 # node is there already (another packaging of it brings its own npm).
 # TECS_NO_TEST_CLIENT=1 (the container images, docker/Dockerfile): neither, nor the packages below.
+# A one-node Slurm cluster for the sweep's job-array test (tests/sweep, scripts/slurm_cluster.sh
+# starts and stops it); not in the container images either.
+if [ -z "${TECS_NO_TEST_CLIENT:-}" ]; then
+  for p in slurm-wlm munge; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+  done
+fi
 if [ -z "${TECS_NO_TEST_CLIENT:-}" ] && { ! command -v node >/dev/null || ! command -v npm >/dev/null; }; then
   missing+=(nodejs npm)
 fi

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "tecs/analysis/gnuplot_script.hpp"
 #include "tecs/analysis/paper_values.hpp"
 
 namespace tecs::analysis {
@@ -24,57 +25,10 @@ std::string fmt(const char* format, double v) {
   return b;
 }
 
-//! A gnuplot string literal.
-std::string quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
-  }
-  return q + "\"";
-}
-
 double max_abs(const std::vector<double>& x) {
   double m = 0.0;
   for (double v : x) m = std::max(m, std::abs(v));
   return m;
-}
-
-//! Columns of equal length into a data file with a '#' header (one line per column).
-void write_data(const fs::path& path, const std::string& what, const std::vector<std::string>& names,
-                const std::vector<const std::vector<double>*>& columns) {
-  std::ofstream out(path);
-  if (!out) throw RunDataError("cannot write " + path.string());
-  out << "# " << what << "\n";
-  for (std::size_t c = 0; c < names.size(); ++c) out << "# column " << c + 1 << ": " << names[c] << "\n";
-  const std::size_t n = columns.front()->size();
-  char b[32];
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-      std::snprintf(b, sizeof b, "%.9g", (*columns[c])[i]);
-      out << (c ? " " : "") << b;
-    }
-    out << '\n';
-  }
-  if (!out) throw RunDataError("write to " + path.string() + " failed");
-}
-
-//! The start of every script: terminal (pngcairo if there, else png), output, common style.
-std::string preamble(const std::string& png, int width, int height) {
-  std::ostringstream s;
-  s << "# Made by `tecs analyze`: run `gnuplot " << fs::path(png).replace_extension(".gp").string()
-    << "` in this folder to remake " << png << ".\n"
-    << "set encoding utf8\n"
-    << "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
-    << "  set terminal pngcairo size " << width << "," << height << " enhanced font \"Sans,10\"\n"
-    << "} else {\n"
-    << "  set terminal png size " << width << "," << height << "\n"
-    << "}\n"
-    << "set output " << quoted(png) << "\n"
-    << "set grid lc rgb \"#d0d0d0\"\n"
-    << "set style textbox opaque noborder\n"
-    << "set key bottom right opaque font \",9\"\n";
-  return s.str();
 }
 
 //! The y format of a time-history panel: enough digits to tell its tics apart ("%.Ne",
@@ -113,8 +67,8 @@ TimePanel requirement_on_time_panel(const std::vector<double>& g) {
 
 std::string time_panel(const std::string& title, const std::string& ylabel, const std::vector<double>& g,
                        const std::string& plot) {
-  return "set title " + quoted(title) + "\nset xlabel \"time [s]\"\nset ylabel " + quoted(ylabel) + "\nset format y " +
-         quoted(y_format(g)) + "\nplot " + plot + "\nset yrange [*:*]\n";
+  return "set title " + gnuplot_quoted(title) + "\nset xlabel \"time [s]\"\nset ylabel " + gnuplot_quoted(ylabel) + "\nset format y " +
+         gnuplot_quoted(y_format(g)) + "\nplot " + plot + "\nset yrange [*:*]\n";
 }
 }  // namespace
 
@@ -134,11 +88,11 @@ Figure write_sbrf_figure(const fs::path& out_dir, int number, const std::string&
   const std::string time_file = stem + "_time.dat";
   const std::string spectrum_file = stem + "_spectrum.dat";
   f.data_files = {time_file, spectrum_file};
-  write_data(out_dir / time_file, who + " SBRF accelerations, run " + scenario_name,
+  write_data_file(out_dir / time_file, who + " SBRF accelerations, run " + scenario_name,
              {"time [s]", "front [g]", "side [g]", "longitudinal [g]"},
              {&time_s, &body.axes[0].g, &body.axes[1].g, &body.axes[2].g});
   const auto& s0 = body.axes[0].spectrum;
-  write_data(out_dir / spectrum_file,
+  write_data_file(out_dir / spectrum_file,
              who + " amplitude spectra, DC removed, Hann window, scaling 2/sum(w); bin width " +
                  fmt("%.6g", s0.bin_width_Hz) + " Hz, " + std::to_string(s0.samples) + " samples, FFT length " +
                  std::to_string(s0.fft_length),
@@ -147,13 +101,13 @@ Figure write_sbrf_figure(const fs::path& out_dir, int number, const std::string&
               &body.axes[2].spectrum.amplitude});
 
   std::ostringstream gp;
-  gp << preamble(f.png, 1400, 1200)
+  gp << gnuplot_preamble("tecs analyze", f.png, 1400, 1200)
      << "set multiplot layout 3,2 columnsfirst title "
-     << quoted(f.id + "  " + who + " acceleration components (SBRF), run " + scenario_name) << " noenhanced\n";
+     << gnuplot_quoted(f.id + "  " + who + " acceleration components (SBRF), run " + scenario_name) << " noenhanced\n";
   const char* letters_time[3] = {"a", "b", "c"};
   const char* letters_spectrum[3] = {"d", "e", "f"};
   for (std::size_t a = 0; a < 3; ++a) {
-    std::string plot = quoted(time_file) + " using 1:" + std::to_string(a + 2) + " with lines lc rgb \"" + kMeasured +
+    std::string plot = gnuplot_quoted(time_file) + " using 1:" + std::to_string(a + 2) + " with lines lc rgb \"" + kMeasured +
                        "\" notitle";
     TimePanel panel;
     if (station) panel = requirement_on_time_panel(body.axes[a].g);
@@ -176,14 +130,14 @@ Figure write_sbrf_figure(const fs::path& out_dir, int number, const std::string&
     const auto& amp = body.axes[a].spectrum.amplitude;
     const double top = std::max(station ? paper::kStationRequirement_g : 0.0, *std::max_element(amp.begin(), amp.end()));
     gp << "set yrange [*:" << fmt("%.3g", 10.0 * top) << "]\n";
-    std::string plot = quoted(spectrum_file) + " using 1:" + std::to_string(a + 2) + " with lines lc rgb \"" + kMeasured +
+    std::string plot = gnuplot_quoted(spectrum_file) + " using 1:" + std::to_string(a + 2) + " with lines lc rgb \"" + kMeasured +
                        "\" title \"" + kSbrfAxisNames[a] + "\"";
     if (station) {
       plot += ", " + fmt("%g", paper::kStationRequirement_g) + " with lines dt 2 lw 1.5 lc rgb \"" + kRequirement +
               "\" title \"Station requirement 10^{-5} g\"";
     }
-    gp << "set title " << quoted(std::string(letters_spectrum[a]) + ") " + kSbrfAxisNames[a] + " spectrum (DC removed)")
-       << "\nset ylabel " << quoted(std::string(kSbrfAxisNames[a]) + " amplitude [g]") << "\nplot " << plot << "\n";
+    gp << "set title " << gnuplot_quoted(std::string(letters_spectrum[a]) + ") " + kSbrfAxisNames[a] + " spectrum (DC removed)")
+       << "\nset ylabel " << gnuplot_quoted(std::string(kSbrfAxisNames[a]) + " amplitude [g]") << "\nplot " << plot << "\n";
   }
   gp << "unset multiplot\n";
   std::ofstream(f.script) << gp.str();
@@ -211,19 +165,19 @@ Figure write_crawl_figure(const fs::path& out_dir, const RunData& run, const Bod
     travel_km[i] = travel[i] / 1e3;
   }
   const std::vector<double> actual_speed = derivative(ideal.distance_from_station_m, run.sample_interval_s());
-  write_data(out_dir / data, "the elevator during the crawl, run " + run.scenario_name,
+  write_data_file(out_dir / data, "the elevator during the crawl, run " + run.scenario_name,
              {"time [s]", "distance from the Station [km]", "controlled travel crawler.travel [km]",
               "controlled speed crawler.rate [m/s]", "actual speed d(distance)/dt [m/s]", "front, measured [g]",
               "front, ideal 2*Omega*d' [g]", "longitudinal, measured [g]", "longitudinal, ideal 3*Omega^2*d [g]",
               "longitudinal, ideal 3*Omega^2*d - d'' [g]"},
              {&run.time_s(), &distance_km, &travel_km, &rate, &actual_speed, &elevator.axes[0].g, &ideal.front_g,
               &elevator.axes[2].g, &ideal.long_g, &ideal.long_with_crawl_g});
-  const std::string q = quoted(data);
+  const std::string q = gnuplot_quoted(data);
   const std::string measured = std::string(" with lines lw 1.5 lc rgb \"") + kMeasured + "\"";
   const std::string ideal_style = std::string(" with lines lw 1.5 dt 2 lc rgb \"") + kIdeal + "\"";
   std::ostringstream gp;
-  gp << preamble(f.png, 1400, 1000) << "set multiplot layout 2,2 title "
-     << quoted(f.id + "  elevator during the crawl, run " + run.scenario_name) << " noenhanced\n"
+  gp << gnuplot_preamble("tecs analyze", f.png, 1400, 1000) << "set multiplot layout 2,2 title "
+     << gnuplot_quoted(f.id + "  elevator during the crawl, run " + run.scenario_name) << " noenhanced\n"
      << "set xlabel \"time [s]\"\nset key top left\n"
      << "set title \"a) distance\"\nset ylabel \"distance [km]\"\nset format y \"%g\"\n"
      << "plot " << q << " using 1:2" << measured << " title \"actual distance from the Station\", " << q << " using 1:3"
@@ -253,12 +207,12 @@ Figure write_station_crawl_figure(const fs::path& out_dir, const std::string& sc
               "with the 10^-5 g requirement.";
   const std::string data = "fig7_station.dat";
   f.data_files = {data};
-  write_data(out_dir / data, "Space Station SBRF accelerations during the crawl, run " + scenario_name,
+  write_data_file(out_dir / data, "Space Station SBRF accelerations during the crawl, run " + scenario_name,
              {"time [s]", "front [g]", "side [g]", "longitudinal [g]"},
              {&time_s, &station.axes[0].g, &station.axes[1].g, &station.axes[2].g});
   std::ostringstream gp;
-  gp << preamble(f.png, 1100, 1100) << "set multiplot layout 3,1 title "
-     << quoted(f.id + "  Space Station acceleration components (SBRF) during the crawl, run " + scenario_name)
+  gp << gnuplot_preamble("tecs analyze", f.png, 1100, 1100) << "set multiplot layout 3,1 title "
+     << gnuplot_quoted(f.id + "  Space Station acceleration components (SBRF) during the crawl, run " + scenario_name)
      << " noenhanced\n";
   const char* letters[3] = {"a", "b", "c"};
   for (std::size_t a = 0; a < 3; ++a) {
@@ -267,7 +221,7 @@ Figure write_station_crawl_figure(const fs::path& out_dir, const std::string& sc
        << time_panel(std::string(letters[a]) + ") " + kSbrfAxisNames[a] + panel.title_note,
                      std::string(kSbrfAxisNames[a]) + " [g]",
                      station.axes[a].g,
-                     quoted(data) + " using 1:" + std::to_string(a + 2) + " with lines lc rgb \"" + kMeasured +
+                     gnuplot_quoted(data) + " using 1:" + std::to_string(a + 2) + " with lines lc rgb \"" + kMeasured +
                          "\" notitle" + panel.items);
   }
   gp << "unset multiplot\n";

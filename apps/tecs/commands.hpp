@@ -24,6 +24,9 @@ CommandRunner add_swap_command(CLI::App& app);
 //! `tecs analyze RUN [--out DIR]`: the paper's acceleration analysis of a run: figures and report.
 CommandRunner add_analyze_command(CLI::App& app);
 
+//! `tecs sweep SWEEP --out DIR` / `--slurm DIR` / `collect DIR` / `report DIR`: parametric sweeps.
+CommandRunner add_sweep_command(CLI::App& app);
+
 //! `tecs record --domain D --partition P --out FILE`: every topic to one MCAP file.
 CommandRunner add_record_command(CLI::App& app);
 //! `tecs export FILE --csv DIR`: every topic of a recording to CSV, decoded by its schemas.

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
       "Examples:\n  tecs sim scenarios/station_keeping.yaml --out out/station_keeping\n"
       "  tecs run scenarios/crawl_1km_to_5km.yaml --out out/crawl\n"
       "  tecs analyze out/crawl\n"
+      "  tecs sweep scenarios/sweeps/mht_alpha_gamma.yaml --out out/sweep\n"
       "  tecs verify out/crawl/recording.mcap --controller paper"};
   app.require_subcommand(1);
   app.fallthrough();  // --log-level and --log-file after the command name too
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   runners["launch"] = tecs::apps::add_launch_command(app);
   runners["swap"] = tecs::apps::add_swap_command(app);
   runners["analyze"] = tecs::apps::add_analyze_command(app);
+  runners["sweep"] = tecs::apps::add_sweep_command(app);
   runners["record"] = tecs::apps::add_record_command(app);
   runners["export"] = tecs::apps::add_export_command(app);
   runners["verify"] = tecs::apps::add_verify_command(app);
@@ -54,7 +56,7 @@ int main(int argc, char** argv) {
   runners["config"] = tecs::apps::add_config_command(app);
   for (auto* sub : app.get_subcommands({})) {
     sub->fallthrough();
-    for (auto* nested : sub->get_subcommands({})) nested->fallthrough();  // tecs security init, add-node
+    for (auto* nested : sub->get_subcommands({})) nested->fallthrough();  // tecs security init, add-node; tecs sweep report, collect
   }
   if (const std::string bad = unknown_command(argc, argv, runners); !bad.empty()) {
     const tecs::exec::log::Session session("tecs", {});
