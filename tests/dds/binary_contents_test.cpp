@@ -57,5 +57,13 @@ TEST(BinaryContents, NodesCheckCredentialsAndOnlyTecsMakesKeystores) {
   EXPECT_GT(count_of(symbols_of("tecs"), "tecs::security::init_keystore"), 0u);
 }
 
+// Sweeps (tecs::sweep) are the tecs tool's: no node holds them.
+TEST(BinaryContents, OnlyTecsRunsSweeps) {
+  for (const std::string node : {"tecs-plant", "tecs-reel-controller", "tecs-crawler", "tecs-recorder"}) {
+    EXPECT_EQ(count_of(symbols_of(node), "tecs::sweep::"), 0u) << node << " holds the sweep library";
+  }
+  EXPECT_GT(count_of(symbols_of("tecs"), "tecs::sweep::run_sweep"), 0u);
+}
+
 }  // namespace
 }  // namespace tecs::testing
