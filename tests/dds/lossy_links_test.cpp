@@ -84,5 +84,34 @@ TEST_F(LossyLinks, ACutPastThePeerTimeoutEndsTheRunNamingPeerAndTick) {
   EXPECT_TRUE(fs::exists(dir / "cut_long" / "recording.mcap"));
 }
 
+// Real time at 100 Hz across hosts (5 s, 500 ticks): with 5 % of the reel controller's datagrams
+// dropped the run keeps its period and reports what it resent and how many commands came late;
+// with its link cut for 2 s, no command can arrive for 200 ticks: the plant counts each such
+// tick a late command and holds the last command through it, and the run goes on to its end.
+TEST_F(LossyLinks, RealTimeCountsTheLateAndHeldCommandsOfALossyOrCutLink) {
+  const fs::path rt = station_keeping_at_100_hz(dir, 5.0);
+  const auto realtime = [&](const std::string& name, const std::string& extra) {
+    return run_logged(kTecs + " launch " + rt.string() + " --mode realtime --no-record --out " + (dir / name).string() + " --hosts " +
+                          hosts_with(dir, name + ".yaml", extra).string(),
+                      dir / (name + ".log"), 120);
+  };
+  ASSERT_EQ(realtime("rt_loss5", "    drop_percent: 5\n"), 0) << read_text(dir / "rt_loss5.log");
+  const auto lossy = read_json(dir / "rt_loss5" / "rate_group.json");
+  EXPECT_EQ(lossy["ticks"], 500);
+  EXPECT_GE(lossy["late_commands"].get<std::int64_t>(), 0);
+  EXPECT_LE(lossy["late_commands"].get<std::int64_t>(), lossy["held_commands"].get<std::int64_t>()) << lossy.dump(2);
+  EXPECT_TRUE(lossy["period_error_ns"].contains("p99"));
+  EXPECT_GT(read_json(dir / "rt_loss5" / "launch.json")["hosts"]["reels"]["dropped_datagrams"].get<std::uint64_t>(), 0u);
+
+  ASSERT_EQ(realtime("rt_cut", "    cut: {after_s: 1, for_s: 2}\n"), 0) << read_text(dir / "rt_cut.log");
+  const auto cut = read_json(dir / "rt_cut" / "rate_group.json");
+  EXPECT_EQ(cut["ticks"], 500);
+  // 2 s at 100 Hz is 200 ticks with no way for a command through; allow the cut's edges (the
+  // rules go in and out between ticks, and a command resent after the cut may be on time).
+  EXPECT_GE(cut["late_commands"].get<std::int64_t>(), 150) << cut.dump(2);
+  EXPECT_GE(cut["held_commands"].get<std::int64_t>(), cut["late_commands"].get<std::int64_t>()) << cut.dump(2);
+  EXPECT_LE(cut["late_commands"].get<std::int64_t>(), 500);
+}
+
 }  // namespace
 }  // namespace tecs::testing
