@@ -16,6 +16,24 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Warnings on and clean in our own code.
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
+# Sanitizers over every target (docs/quality.md): TECS_SANITIZE=address,undefined or thread.
+# Any finding stops the program (no recovery), so a test that meets one fails.
+set(TECS_SANITIZE "" CACHE STRING "Sanitizers for every target: address,undefined or thread (empty: none)")
+if(TECS_SANITIZE)
+  add_compile_options(-fsanitize=${TECS_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${TECS_SANITIZE})
+endif()
+option(TECS_BENCHMARKS "Build the benchmarks" ON)
+# libFuzzer targets (fuzz/, clang only): every library instrumented for coverage, with ASan and UBSan.
+option(TECS_FUZZ "Build the fuzz targets (clang)" OFF)
+if(TECS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TECS_FUZZ needs clang (libFuzzer): CXX=clang++ CC=clang cmake ... -DTECS_FUZZ=ON")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
@@ -40,4 +58,9 @@ add_subdirectory(idl)
 add_subdirectory(security)  # DDS Security: keystores and each node's credentials
 add_subdirectory(apps)
 add_subdirectory(tests)
-add_subdirectory(bench)
+if(TECS_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(TECS_FUZZ)
+  add_subdirectory(fuzz)
+endif()

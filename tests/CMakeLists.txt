@@ -2,6 +2,8 @@
 include(GoogleTest)
 
 # tecs_add_test(NAME SOURCE LIBS... [LABELS label...] [RESOURCE_LOCK name])
+# LABELS threads: a test of a multi-threaded part, also run under ThreadSanitizer
+# (scripts/quality.sh tsan builds them alone: the target tecs_threads_tests).
 # RESOURCE_LOCK: ctest runs no two tests holding the same lock at once (under -j2).
 function(tecs_add_test name source)
   cmake_parse_arguments(ARG "" "RESOURCE_LOCK" "LIBS;LABELS" ${ARGN})
@@ -20,6 +22,9 @@ function(tecs_add_test name source)
     list(APPEND properties RESOURCE_LOCK "${ARG_RESOURCE_LOCK}")
   endif()
   gtest_discover_tests(${name} PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
+  if("threads" IN_LIST ARG_LABELS)
+    set_property(GLOBAL APPEND PROPERTY TECS_THREADS_TESTS ${name})
+  endif()
 endfunction()
 
 add_subdirectory(core)
@@ -33,3 +38,7 @@ add_subdirectory(dds)
 add_subdirectory(analysis)
 add_subdirectory(security)
 add_subdirectory(sweep)
+
+# The tests ThreadSanitizer runs (label threads), to build them alone.
+get_property(threads_tests GLOBAL PROPERTY TECS_THREADS_TESTS)
+add_custom_target(tecs_threads_tests DEPENDS ${threads_tests})

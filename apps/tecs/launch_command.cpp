@@ -151,6 +151,13 @@ std::map<std::string, int> respawn_limits(const std::vector<std::string>& asked)
 
 // The per-instance telemetry topics (keyed: one instance per segment or body): the same values
 // as tecs/SensorFrame; recorded only with --record-instances.
+//! Whether a CSV file holds a row after its header (a run's first tick is written).
+bool csv_has_a_row(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  return std::getline(in, line) && std::getline(in, line) && !line.empty();
+}
+
 bool per_instance_topic(const dds::TopicInfo& t) {
   return t.profile == dds::QosProfile::telemetry && t.descriptor->m_nkeys > 0;
 }
@@ -462,6 +469,7 @@ void prepare_output(const fs::path& out) {
   fs::remove(out / "rate_group.json", no_matter);
   fs::remove(out / "recording.mcap", no_matter);
   fs::remove(out / "recording.json", no_matter);
+  fs::remove(out / "timeseries.csv", no_matter);  // a cut counts from this run's first row, not an old one
   for (const char* dir : {"rate_groups", "state", "logs"}) {  // the planner's state: never resumed by a new run
     fs::remove_all(out / dir, no_matter);
     fs::create_directories(out / dir);
@@ -597,7 +605,14 @@ int launch(const LaunchOptions& opt) {
   std::optional<NetworkHosts> hosts;  // deleted after the run, whatever its end
   if (plan.hosts) {
     write_host_configs(plan);
-    hosts.emplace(*plan.hosts, plan.host_tag);
+    // The cuts count from the run's first tick: the plant's first row of timeseries.csv (each
+    // row is flushed as written), when the plant is ours.
+    const fs::path first_rows = plan.out / "timeseries.csv";
+    std::function<bool()> started;
+    if (std::find(plan.without.begin(), plan.without.end(), "plant") == plan.without.end()) {
+      started = [first_rows] { return csv_has_a_row(first_rows); };
+    }
+    hosts.emplace(*plan.hosts, plan.host_tag, started);
     for (const auto& h : plan.hosts->hosts) {
       launch_record["hosts"][h.name] = {{"address", h.address}, {"nodes", h.nodes}, {"netns", NetworkHosts::netns(plan.host_tag, h.name)}};
     }

@@ -174,7 +174,8 @@ const Host& host_of(const HostsFile& hosts, const std::string& node) {
   throw std::runtime_error(hosts.file.string() + ": no host runs " + placed + " (each host's nodes: plant, reel-controller, crawler)");
 }
 
-NetworkHosts::NetworkHosts(const HostsFile& hosts, const std::string& tag) : hosts_(hosts), tag_(tag) {
+NetworkHosts::NetworkHosts(const HostsFile& hosts, const std::string& tag, std::function<bool()> run_started)
+    : run_started_(std::move(run_started)), hosts_(hosts), tag_(tag) {
   try {
     const std::string sw = netns(tag, "switch");
     ip({"netns", "add", sw});
@@ -209,8 +210,20 @@ NetworkHosts::NetworkHosts(const HostsFile& hosts, const std::string& tag) : hos
   }
 }
 
-// Each host's cut, in time order: its link dropped in and out from after_s for for_s.
+// Each host's cut, in time order: its link dropped in and out from after_s for for_s, counted
+// from the run's first tick (a node's start-up, discovery included, takes its own time).
 void NetworkHosts::cut_links() {
+  if (run_started_) {
+    std::unique_lock<std::mutex> held(lock_);
+    while (!stopping_) {
+      held.unlock();
+      const bool started = run_started_();
+      held.lock();
+      if (started) break;
+      stop_changed_.wait_for(held, std::chrono::milliseconds(10), [this] { return stopping_; });
+    }
+    if (stopping_) return;
+  }
   const auto start = std::chrono::steady_clock::now();
   auto at = [&](double s) { return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s)); };
   std::vector<std::pair<double, std::pair<std::string, bool>>> events;  // time, host, cut (or mend)
@@ -234,7 +247,7 @@ void NetworkHosts::cut_links() {
         std::lock_guard<std::mutex> hold(lock_);
         cut_dropped_[what.first] += before - std::min(before, after);
       }
-      exec::log::warn("host {}: link {} at {:.1f} s", what.first, what.second ? "cut" : "back", t);
+      exec::log::warn("host {}: link {} at {:.1f} s of the run", what.first, what.second ? "cut" : "back", t);
     } catch (const std::exception& e) {
       exec::log::error("host {}: {}", what.first, e.what());
     }
@@ -258,7 +271,7 @@ std::uint64_t NetworkHosts::rule_drops(const std::string& host) const {
     while (fgets(line, sizeof line, p)) {
       unsigned long long packets = 0;
       char target[32] = {0};
-      if (std::sscanf(line, " %llu %*llu %31s", &packets, target) == 2 && std::string(target) == "DROP") total += packets;
+      if (std::sscanf(line, " %llu %*s %31s", &packets, target) == 2 && std::string(target) == "DROP") total += packets;
     }
     pclose(p);
   }

@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <string>
@@ -21,7 +22,7 @@ struct Host {
   std::string address;             //!< IPv4, in the run's private subnet
   std::vector<std::string> nodes;  //!< plant, reel-controller, crawler (the others follow: host_of)
   double drop_percent = 0.0;       //!< a lossy link: this share of the datagrams coming in is dropped at random [%]
-  double cut_after_s = -1.0;       //!< a cut link: from this long after the hosts are made [s] (< 0: none)
+  double cut_after_s = -1.0;       //!< a cut link: from this long after the run's first tick [s] (< 0: none)
   double cut_for_s = 0.0;          //!< for this long [s], every datagram in and out dropped
 };
 
@@ -51,7 +52,9 @@ std::string find_ip_tool();  //!< the search itself (ip_tool keeps its answer)
 //! is not available here); the cuts run on a thread of their own from construction.
 class NetworkHosts {
  public:
-  NetworkHosts(const HostsFile& hosts, const std::string& tag);
+  //! `run_started` says when the run's first tick has been taken (polled every 10 ms by the cuts'
+  //! thread; the cuts' times count from then); none: from construction.
+  NetworkHosts(const HostsFile& hosts, const std::string& tag, std::function<bool()> run_started = {});
   ~NetworkHosts();
   //! Datagrams dropped so far on the host's link (its lossy link's and its cut's rules).
   std::uint64_t dropped(const std::string& host) const;
@@ -61,6 +64,7 @@ class NetworkHosts {
 
  private:
   void cut_links();
+  std::function<bool()> run_started_;
   std::uint64_t rule_drops(const std::string& host) const;  // the DROP rules' counters now
   HostsFile hosts_;
   std::string tag_;

@@ -64,7 +64,7 @@ TEST_F(LossyLinks, FiveAndTwentyPercentLossAreBitIdentical) {
 // writers resend what was not acknowledged, and the run is the one-host run bit for bit.
 TEST_F(LossyLinks, ATwoSecondCutIsBitIdentical) {
   ASSERT_EQ(across("cut2", "    cut: {after_s: 0.5, for_s: 2}\n"), 0) << read_text(dir / "cut2.log");
-  EXPECT_NE(read_text(dir / "cut2.log").find("host reels: link cut at 0.5 s"), std::string::npos) << read_text(dir / "cut2.log");
+  EXPECT_NE(read_text(dir / "cut2.log").find("host reels: link cut at 0.5 s of the run"), std::string::npos) << read_text(dir / "cut2.log");
   EXPECT_TRUE(read_text(dir / "one" / "timeseries.csv") == read_text(dir / "cut2" / "timeseries.csv"));
   EXPECT_GT(read_json(dir / "cut2" / "launch.json")["hosts"]["reels"]["dropped_datagrams"].get<std::uint64_t>(), 0u);
 }

@@ -3,7 +3,7 @@ tecs_add_test(sweep_file_test sweep_file_test.cpp LIBS ${SWEEP_TEST_LIBS})
 tecs_add_test(case_scenario_test case_scenario_test.cpp LIBS ${SWEEP_TEST_LIBS})
 tecs_add_test(pareto_test pareto_test.cpp LIBS ${SWEEP_TEST_LIBS})
 # In process: short sweeps of the paper's crawl on worker threads (~20 s).
-tecs_add_test(sweep_runner_test sweep_runner_test.cpp LIBS ${SWEEP_TEST_LIBS} tecs::loop)
+tecs_add_test(sweep_runner_test sweep_runner_test.cpp LIBS ${SWEEP_TEST_LIBS} tecs::loop LABELS threads)
 
 # These run the `tecs` executable: build it with them.
 foreach(t sweep_command_test)

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# CI's quality gates beyond the plain suite (docs/quality.md), each in a build folder of its
+# own, each timed:
+#   asan   build-asan: every target with AddressSanitizer and UndefinedBehaviorSanitizer, the
+#          whole default suite (ctest -LE long), DDS stack tests included
+#   tsan   build-tsan: ThreadSanitizer over the tests of the multi-threaded parts (ctest label
+#          `threads`: the command inbox, rate groups, the log, DDS listeners, the sweep's workers)
+#   fuzz   build-fuzz (clang): every libFuzzer target for TECS_FUZZ_SECONDS (default 60) from its
+#          seed corpus in fuzz/corpus; a crash, leak, timeout or allocation past the limits fails
+#   format clang-format --dry-run --Werror over every C++ file of the repository
+#   bash scripts/quality.sh [STEP...]   (default: every step, in that order)
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+jobs=${TECS_JOBS:-$(nproc)}
+steps=("$@")
+[ ${#steps[@]} -gt 0 ] || steps=(asan tsan fuzz format)
+
+# Any finding ends the program with an error: the test that met it fails.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$top/scripts/tsan.supp}
+
+# Sanitizer builds at -O1 with line tables only: half the compile time of -O2 -g (measured on
+# the heaviest file, 9 s against 18 s), stack traces with file and line all the same.
+configure() {  # DIR ARGS...
+  local dir=$1; shift
+  cmake -S "$top" -B "$top/$dir" -DTECS_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=None -DCMAKE_C_FLAGS="-O1 -g1" -DCMAKE_CXX_FLAGS="-O1 -g1" \
+    "$@" > /dev/null
+}
+
+step_asan() {
+  configure build-asan -DTECS_SANITIZE=address,undefined
+  cmake --build "$top/build-asan" -j "$jobs"
+  ctest --test-dir "$top/build-asan" --output-on-failure -j "$jobs" -LE long --timeout 900
+}
+
+step_tsan() {
+  configure build-tsan -DTECS_SANITIZE=thread
+  cmake --build "$top/build-tsan" -j "$jobs" --target tecs_threads_tests
+  ctest --test-dir "$top/build-tsan" --output-on-failure -j "$jobs" -L threads --timeout 900
+}
+
+step_fuzz() {
+  CC=clang CXX=clang++ configure build-fuzz -DTECS_FUZZ=ON
+  cmake --build "$top/build-fuzz" -j "$jobs" --target fuzzers
+  bash "$top/fuzz/run_fuzzers.sh" "$top/build-fuzz" "${TECS_FUZZ_SECONDS:-60}"
+}
+
+step_format() {
+  local files
+  mapfile -t files < <(cd "$top" && git ls-files '*.cpp' '*.hpp' '*.h' '*.c' | grep -v '^tests/bridge/node_modules/')
+  (cd "$top" && clang-format --dry-run --Werror "${files[@]}")
+  echo "clang-format: ${#files[@]} files formatted as .clang-format says"
+}
+
+for step in "${steps[@]}"; do
+  start=$(date +%s)
+  echo "== quality: $step"
+  "step_$step"
+  echo "== quality: $step passed in $(( $(date +%s) - start )) s"
+done
