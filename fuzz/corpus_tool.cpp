@@ -73,7 +73,7 @@ int mcap_seeds(const std::filesystem::path& file, const std::filesystem::path& o
   const std::string idl_excerpt = "module tecs { module msg { struct Stamp { long long tick; long long time_ns; }; }; };";
   int files = 0;
   for (const auto compression : {rec::Compression::none, rec::Compression::zstd, rec::Compression::lz4}) {
-    const std::string stem = std::string(rec::compression_name(compression));
+    const std::string stem = compression == rec::Compression::none ? "none" : std::string(rec::compression_name(compression));
     const std::filesystem::path whole = out / (stem + "_whole.mcap");
     {
       rec::WriterOptions o;

@@ -1,0 +1,149 @@
+# TECS station keeping: the paper's first simulation run.
+#
+# Lorenzini, Cosmo, Vetrella, Moccia, "Dynamics and Control of the Tether Elevator/Crawler
+# System" (JGCD 1989), section "Numerical Results / Station-Keeping": the system starts at rest
+# along the local vertical, the elevator 1 km above the Space Station, the lower tether 10.5 km
+# long; Sun at the summer solstice; tethers at 290 K; every environmental perturbation on;
+# longitudinal and in-plane dampers on for the whole run; 20 orbits.
+#
+# Every key carries its unit in its name (_kg, _m, _km, _deg, _s, _Hz ...); the loader converts
+# to SI and refuses anything unknown, missing or out of range, naming file, line and key.
+# The full reference of the keys is docs/scenarios.md.
+
+name: station_keeping
+description: >
+	Paper run 1: 20 orbits of station keeping at 450 km / 28.5 deg, elevator 1 km above the
+	Station, thermal shocks at the terminator damped by the reel controllers.
+
+# --- Tether material -------------------------------------------------------------------------
+# "kevlar" always exists with these values; they are written out here so the file shows them.
+materials:
+	kevlar:
+	  youngs_modulus_Pa: 1.96e10        # Table 1, Young's modulus 1.96e10 N/m^2
+	  diameter_m: 2.0e-3                # "2-mm-diam Kevlar tethers" (Description of the System)
+	  linear_density_kg_m: 4.85e-3      # Table 1, linear density 4.85e-3 kg/m
+	  thermal_expansion_per_K: -2.0e-6  # Table 1: Kevlar shortens when it warms up
+	  solar_absorptivity: 0.75          # Table 1, absorptivity alpha
+	  emissivity: 0.5                   # Table 1, emissivity epsilon
+	  infrared_absorptivity: 0.5        # alpha-bar of Eq. (2); not in Table 1, taken = epsilon (Kirchhoff)
+	  specific_heat_J_kgK: 2500         # Table 1, specific heat 2500 J/(kg K)
+	  reference_temperature_K: 290      # temperature at which natural lengths are given = initial 290 K
+
+# --- Bodies: the lumped masses m_i of Eq. (1), LOWEST (nearest the Earth) FIRST ---------------
+# Masses and frontal areas from "Description of the System". The paper gives no drag
+# coefficient; 2.2 is the usual free-molecular value for a satellite (our choice).
+bodies:
+	- name: lower_platform              # m1: end platform below the Station (Earth observation)
+	  mass_kg: 10000                    # 10 metric tons
+	  frontal_area_m2: 10
+	  drag_coefficient: 2.2
+	- name: station                     # m2: the Space Station, with the microgravity lab (SML)
+	  mass_kg: 306000                   # 306 metric tons
+	  frontal_area_m2: 2700             # 2.7e3 m^2: the main source of drag of the system
+	  drag_coefficient: 2.2             # not in the paper: the free-molecular value for a satellite at
+	                                    #   450 km; 2.0-2.6 moves the Station's front peak -5 %/+11 %
+	- name: elevator                    # m3: the variable-g laboratory crawling on the upper tether
+	  mass_kg: 5000                     # 5 metric tons
+	  frontal_area_m2: 10
+	  drag_coefficient: 2.2
+	  crawler:                          # it moves natural length between upper_inner and upper_outer
+	    max_speed_m_s: 2.0              # not in the paper: a limit above the ~0.6 m/s peak of the
+	                                    #   paper's crawl (Eq. 3, alpha 1e-3, gamma 4, chi 0.2, 4 km)
+	    max_acceleration_m_s2: 0.01     # not in the paper: well above the crawl's ~1e-3 m/s^2
+	- name: upper_platform              # m4: end platform above (sky observation)
+	  mass_kg: 10000                    # 10 metric tons
+	  frontal_area_m2: 10
+	  drag_coefficient: 2.2
+
+# --- Segments: segments[j] joins bodies[j] and bodies[j+1] ------------------------------------
+# Lengths are NATURAL (unstretched at reference_temperature_K). At equilibrium the gravity
+# gradient stretches them by metres to tens of metres (a few hundred N on EA ~ 6e4 N), so the
+# paper's distances "elevator 1 km from the Station" and "Station to upper platform 10 km"
+# are met to within that stretch.
+segments:
+	- name: lower_tether                # Station -> lower platform; "the lower tether is 10.5 km long"
+	  between: [lower_platform, station]
+	  material: kevlar
+	  natural_length_m: 10500
+	  kelvin_voigt_time_s: 0            # no internal damping: the dampers are the reels (paper)
+	  reel:                             # the lower reel, on the Station: keeps the system CM at the
+	    at: station                     #   SML and damps this segment's longitudinal oscillations
+	    max_rate_m_s: 1.0               # not in the paper: our actuator limit
+	    max_acceleration_m_s2: 0.1      # not in the paper: our actuator limit
+	- name: upper_inner                 # Station -> elevator; "the elevator is at 1 km from the Space Station"
+	  between: [station, elevator]
+	  material: kevlar
+	  natural_length_m: 1000
+	- name: upper_outer                 # elevator -> upper platform; 10 km - 1 km
+	  between: [elevator, upper_platform]
+	  material: kevlar
+	  natural_length_m: 9000
+	  reel:                             # the upper reel, on the upper platform: damps the upper tether
+	    at: upper_platform
+	    max_rate_m_s: 1.0               # not in the paper: our actuator limit
+	    max_acceleration_m_s2: 0.1      # not in the paper: our actuator limit
+
+# --- Orbit of the system centre of mass -------------------------------------------------------
+orbit:
+	altitude_km: 450                    # "initial altitude of 450 km" (period 5615 s)
+	inclination_deg: 28.5               # "inclination of 28.5 deg"
+	raan_deg: 0                         # not in the paper
+	argument_of_latitude_deg: 0         # not in the paper: start at the ascending node
+	sun_ecliptic_longitude_deg: 90      # "the sun is at the summer solstice": ecliptic longitude 90 deg
+
+# --- Environment models (Environmental Models) ------------------------------------------------
+# With only a Sun longitude (orbit above) the Sun stays at the solstice, and the atmosphere's
+# date is the 2000 June solstice (docs/scenarios.md, orbit).
+environment:
+	j2: true                            # "takes into account the second zonal harmonic (J2 term)"
+	drag: true                          # drag on the bodies: Jacchia-Roberts density, geodetic heights
+	tether_drag: false                  # the paper's drag acts on the lumped masses only
+	thermal: true                       # Eq. (2): sun, albedo, Earth IR; the terminator shocks
+	shadow_model: conical               # umbra and penumbra (the paper does not say which it used)
+	density_update: tick                # drag density held over each 0.1 s tick: < 1e-3 of any level the paper shows
+	# Space weather: the paper's density varies "as a function of local solar time, latitude, and
+	# solar activity" but it gives no level and no date. The mean of a solar cycle (F10.7 ~70 at
+	# minimum, ~250 at maximum) assumes nothing about the date: Jacchia's T_inf 865 K at night,
+	# 1124 K by day. With the paper's Station (306 t, 2.7e3 m^2, C_d 2.2: 51.5 kg/m^2) it gives a
+	# front DC of -9.3e-8 g. The paper's "order of 1e-8 g" front would need F10.7 <= 100, where
+	# J2's 2-Omega line overtakes the drag's Omega line that the paper calls the main one, and
+	# even then J2 alone gives a 5.5e-8 g peak: docs/physics.md ("The paper's environment").
+	f107_sfu: 150                       # daily F10.7 [sfu]: mid-cycle
+	f107_81day_mean_sfu: 150            # its 81-day mean [sfu]: the same, a steady mid-cycle Sun
+	kp: 3                               # geomagnetic Kp: quiet-to-moderate, the median of Kp; it moves
+	                                    #   the front peak by -10 %/+11 % over Kp 0-6
+	solar_flux_W_m2: 1361               # I_sun of Eq. (2) at 1 au; not in the paper
+	earth_albedo: 0.3                   # a of Eq. (2), "annual average"; not in the paper
+	earth_ir_temperature_K: 255         # T_Earth of Eq. (2): 240 W/m^2 of outgoing IR; not in the paper
+
+# --- Initial conditions ------------------------------------------------------------------------
+initial:
+	tethers: equilibrium                # "initially at rest and aligned with LV"
+	libration_in_plane_deg: 0
+	libration_out_of_plane_deg: 0
+	tether_temperature_K: 290           # "initial tether temperature is 290 K for all tether segments"
+	centre_of_mass_at_station: true     # the lower tether's length is solved to put the system CM at the
+	                                    #   Station ("the length of the lower tether is controlled in order
+	                                    #   to maintain the system CM at the SML"); without it the tethers'
+	                                    #   stretch leaves the Station ~0.1 m above the CM
+
+# --- Simulation --------------------------------------------------------------------------------
+simulation:
+	duration_s: 112300                  # "20 orbits" x 5615 s
+	output_interval_s: 10               # one output row every 10 s (100 ticks)
+	control_rate_Hz: 10                 # control tick 0.1 s
+	integrator:
+	  method: rk4                       # "fourth-order Runge-Kutta" (System Dynamics)
+	  step_s: 0.1                       # one step per control tick
+
+# --- Control (Damping of Oscillations) ----------------------------------------------------------
+control:
+	reel_controller: paper              # the paper's reel control laws
+	longitudinal_damping: true          # PD tension control on every reel, "activated throughout"
+	in_plane_damping: true              # Coriolis damping of theta and in-plane lateral deflections,
+	                                    #   "conservatively activated during station-keeping"
+	damping_ratio: 0.9                  # "90% of the critical value"
+	centre_of_mass_hold: true           # the lower reel holds the CM at the Station: a slow loop from
+	                                    #   navigation, against the drift of stretch and heat
+	centre_of_mass_time_constant_s: 10000  # our choice: 1.8 orbits, costs the lower tether's damping
+	                                    #   ratio 0.002 (controllers/centre_of_mass_hold.hpp)
