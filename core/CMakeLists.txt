@@ -4,6 +4,7 @@ add_library(tecs_core
   src/scenario.cpp
   src/scenario_loader.cpp
   src/yaml_reader.cpp
+  src/yaml_precheck.cpp
   src/orbit_geometry.cpp
   src/chain_geometry.cpp
   src/bead_chain.cpp

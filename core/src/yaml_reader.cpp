@@ -1,4 +1,5 @@
 #include "tecs/core/yaml_reader.hpp"
+#include "tecs/core/yaml_precheck.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -154,6 +155,7 @@ std::shared_ptr<const YamlNode::Impl> make_impl(const YAML::Node& node,
 YamlNode::YamlNode(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
 
 YamlNode YamlNode::parse(const std::string& text, const std::string& file) {
+  refuse_yaml_that_hangs_the_parser(text, file);  // yaml-cpp 0.7 loops forever on it (yaml_precheck.hpp)
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);

@@ -1,0 +1,18 @@
+#pragma once
+// What the project's YAML files are refused for before yaml-cpp reads them: input on which
+// Debian's yaml-cpp 0.7 never returns. The fuzzer found it (docs/quality.md): a ',' (YAML's
+// flow-entry indicator) where a block node starts, e.g. the three bytes ", b", loops forever in
+// YAML::LoadAll. Outside [ ] and { } no YAML node may begin with ','; the only valid YAML a
+// line starting with one could be is the continuation of a multi-line plain scalar, which no
+// TECS file uses (long texts are block scalars, `>` or `|`). So a line whose first character
+// after its indentation, and after any "- ", "? " or ": " indicators, is ',' outside a flow
+// collection, a quoted scalar and a block scalar's content is refused with its line and column.
+
+#include <string>
+
+namespace tecs::core {
+
+//! Throws YamlError(file, line, column, "", ...) at the first such ','. Linear in the text.
+void refuse_yaml_that_hangs_the_parser(const std::string& text, const std::string& file);
+
+}  // namespace tecs::core

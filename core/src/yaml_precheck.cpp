@@ -1,0 +1,98 @@
+#include "tecs/core/yaml_precheck.hpp"
+
+#include <algorithm>
+#include <string_view>
+
+#include "tecs/core/yaml_reader.hpp"
+
+namespace tecs::core {
+
+namespace {
+struct ScanState {
+  int flow_depth = 0;       //!< open [ and { outside quotes
+  char quote = 0;           //!< ' or " while inside a quoted scalar (across lines)
+  int block_indent = -1;    //!< >= 0: inside a block scalar's content, its header line's indentation
+};
+
+std::size_t indentation(std::string_view line) {
+  std::size_t i = 0;
+  while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+  return i;
+}
+
+//! Whether the line, read up to a comment, ends with a block scalar header (| or >, with
+//! chomping and indentation indicators).
+bool opens_block_scalar(std::string_view line) {
+  std::size_t end = line.size();
+  while (end > 0 && (line[end - 1] == ' ' || line[end - 1] == '\t')) --end;
+  std::size_t i = end;
+  while (i > 0 && (line[i - 1] == '+' || line[i - 1] == '-' || (line[i - 1] >= '1' && line[i - 1] <= '9'))) --i;
+  if (i == 0 || (line[i - 1] != '|' && line[i - 1] != '>')) return false;
+  return i == 1 || line[i - 2] == ' ' || line[i - 2] == '\t';
+}
+
+//! Moves the state across one line's characters (quotes, flow brackets); returns the line up to
+//! its comment, for the block scalar test.
+std::string_view scan(std::string_view line, ScanState& s) {
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (s.quote) {
+      if (c == s.quote) {
+        if (s.quote == '\'' && i + 1 < line.size() && line[i + 1] == '\'') ++i;  // '' inside '...'
+        else s.quote = 0;
+      } else if (c == '\\' && s.quote == '"') {
+        ++i;
+      }
+    } else if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) {
+      return line.substr(0, i);
+    } else if (c == '\'' || c == '"') {
+      if (i == 0 || std::string_view(" \t[{,:-?").find(line[i - 1]) != std::string_view::npos) s.quote = c;
+    } else if (c == '[' || c == '{') {
+      ++s.flow_depth;
+    } else if ((c == ']' || c == '}') && s.flow_depth > 0) {
+      --s.flow_depth;
+    }
+  }
+  return line;
+}
+
+//! Where a node starts on the line: after indentation and any "- ", "? ", ": " indicators.
+std::size_t node_start(std::string_view line) {
+  std::size_t i = indentation(line);
+  while (i + 1 < line.size() && (line[i] == '-' || line[i] == '?' || line[i] == ':') && (line[i + 1] == ' ' || line[i + 1] == '\t')) {
+    i = i + 1 + indentation(line.substr(i + 1));
+  }
+  return i;
+}
+}  // namespace
+
+void refuse_yaml_that_hangs_the_parser(const std::string& text, const std::string& file) {
+  ScanState s;
+  std::size_t start = 0;
+  for (int line_number = 1; start <= text.size(); ++line_number) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    std::string_view line(text.data() + start, end - start);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    const std::size_t indent = indentation(line);
+    const bool blank = indent == line.size();
+    if (s.block_indent >= 0 && (blank || static_cast<int>(indent) > s.block_indent)) {
+      // a block scalar's content: any text
+    } else {
+      s.block_indent = -1;
+      if (!s.quote && s.flow_depth == 0) {
+        const std::size_t at = node_start(line);
+        if (at < line.size() && line[at] == ',') {
+          throw YamlError(file, line_number, static_cast<int>(at) + 1, "",
+                          "',' cannot begin a value outside [ ] or { } (a stray comma? the list or map it belongs to is not open)");
+        }
+      }
+      const bool in_quote_before = s.quote != 0;
+      const std::string_view code = scan(line, s);
+      if (!in_quote_before && !s.quote && s.flow_depth == 0 && opens_block_scalar(code)) s.block_indent = static_cast<int>(indent);
+    }
+    if (end == text.size()) break;
+    start = end + 1;
+  }
+}
+
+}  // namespace tecs::core

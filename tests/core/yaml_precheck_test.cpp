@@ -1,0 +1,80 @@
+// The YAML text yaml-cpp 0.7 never returns on (found by scenario_fuzz, docs/quality.md) is
+// refused before it reaches yaml-cpp, with its line and column; everything the project ships,
+// and the places a ',' may begin a line in valid YAML (flow collections, quoted and block
+// scalars, comments), still reads.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "tecs/core/scenario_loader.hpp"
+#include "tecs/core/yaml_reader.hpp"
+
+namespace tecs::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string text_of(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+//! "(parsed)" or the refusal's what().
+std::string outcome(const std::string& yaml) {
+  try {
+    YamlNode::parse(yaml, "t.yaml");
+  } catch (const YamlError& e) {
+    return e.what();
+  }
+  return "(parsed)";
+}
+
+// Each of these made YAML::LoadAll loop forever (checked by hand with a 3 s timeout on
+// yaml-cpp 0.7.0): now a refusal at the comma.
+TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
+  const std::string why = ": ',' cannot begin a value outside [ ] or { }";
+  EXPECT_EQ(outcome(", b").rfind("t.yaml:1:1" + why, 0), 0u) << outcome(", b");
+  EXPECT_EQ(outcome("  , b").rfind("t.yaml:1:3" + why, 0), 0u);
+  EXPECT_EQ(outcome("\t, b").rfind("t.yaml:1:2" + why, 0), 0u);
+  EXPECT_EQ(outcome("- a\n, b").rfind("t.yaml:2:1" + why, 0), 0u);
+  EXPECT_EQ(outcome("---\n, b").rfind("t.yaml:2:1" + why, 0), 0u);
+  EXPECT_EQ(outcome("key: value\n---\n, b").rfind("t.yaml:3:1" + why, 0), 0u);
+  EXPECT_EQ(outcome("- , b").rfind("t.yaml:1:3" + why, 0), 0u);
+  // The fuzzer's own input (377 bytes) and its reduction, kept in fuzz/regressions.
+  const fs::path regressions = fs::path(TECS_SOURCE_DIR) / "fuzz" / "regressions";
+  EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang.yaml")).rfind("t.yaml:4:1" + why, 0), 0u)
+      << outcome(text_of(regressions / "scenario_yaml_cpp_hang.yaml"));
+  EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_minimal.yaml")).rfind("t.yaml:1:1" + why, 0), 0u);
+  // Through the scenario loader, as `tecs run` meets it.
+  try {
+    load_scenario((regressions / "scenario_yaml_cpp_hang.yaml").string());
+    FAIL() << "accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.line(), 4);
+    EXPECT_EQ(e.column(), 1);
+  }
+}
+
+TEST(YamlPrecheck, ValidCommasStillRead) {
+  for (const char* yaml : {"a: [1\n, 2]", "a: {x: 1\n  , y: 2}", "a: |\n  , b\n", "a: >-\n  , b\n  more\nc: 1", "a: \"x\n  , y\"",
+                           "a: 'it''s\n  , y'", "a: x, y", "# , a comment\na: 1", "a: 1  # , b", "- [a\n, b]", "a: \"#\"\nb: [1\n, 2]"}) {
+    EXPECT_EQ(outcome(yaml), "(parsed)") << yaml;
+  }
+}
+
+TEST(YamlPrecheck, EveryShippedYamlFileStillReads) {
+  std::size_t files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(TECS_SOURCE_DIR) / "scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_EQ(outcome(text_of(e.path())), "(parsed)") << e.path();
+    ++files;
+  }
+  EXPECT_GE(files, 4u);
+}
+
+}  // namespace
+}  // namespace tecs::core
