@@ -25,17 +25,6 @@ fs::path default_output_folder(const fs::path& run) {
 }
 
 namespace {
-//! Plots a figure and checks the PNG is there and not empty.
-void plot(const AnalyzeOptions& opt, const Figure& f, const fs::path& out_dir) {
-  run_gnuplot(opt.gnuplot, f.script);
-  const fs::path png = out_dir / f.png;
-  std::error_code ec;
-  const auto size = fs::file_size(png, ec);
-  if (ec || size == 0) {
-    throw GnuplotError("gnuplot exited 0 on " + f.script.string() + " but made no " + png.string() + " (see " +
-                       fs::path(f.script).replace_extension(".log").string() + ")");
-  }
-}
 
 std::string elevator_name(const AnalyzeOptions& opt, const RunData& run) {
   if (opt.elevator) return *opt.elevator;
@@ -86,7 +75,7 @@ Analysis analyze(const AnalyzeOptions& opt) {
     a.figures.push_back(write_crawl_figure(a.out_dir, a.run, a.elevator_accelerations, a.ideal));
     a.figures.push_back(write_station_crawl_figure(a.out_dir, a.run.scenario_name, t, a.station_accelerations));
   }
-  for (const auto& f : a.figures) plot(opt, f, a.out_dir);
+  for (const auto& f : a.figures) plot_figure(opt.gnuplot, f.script, a.out_dir / f.png);
   build_comparison_rows(a);
   write_report(a);
   return a;

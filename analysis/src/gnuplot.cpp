@@ -83,4 +83,11 @@ fs::path run_gnuplot(const std::string& program, const fs::path& script) {
   return log;
 }
 
+void plot_figure(const std::string& program, const fs::path& script, const fs::path& png) {
+  const fs::path log = run_gnuplot(program, script);
+  std::error_code ec;
+  const auto size = fs::file_size(png, ec);
+  if (ec || size == 0) throw GnuplotError("gnuplot exited 0 on " + script.string() + " but made no " + png.string() + " (see " + log.string() + ")");
+}
+
 }  // namespace tecs::analysis

@@ -13,6 +13,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "tecs/core/text_file.hpp"
+#include "tecs/core/yaml_precheck.hpp"
+#include "tecs/core/yaml_reader.hpp"
 #include "tecs/exec/log.hpp"
 
 extern char** environ;
@@ -106,8 +109,10 @@ std::string find_ip_tool() {
 
 HostsFile load_hosts(const fs::path& file) {
   YAML::Node root;
+  const std::string text = core::read_text_file(file);  // FileError names the path
+  core::refuse_yaml_that_hangs_the_parser(text, file.string());  // as every YAML file of the project (yaml_precheck.hpp)
   try {
-    root = YAML::LoadFile(file.string());
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(file.string() + ": " + e.what());
   }
@@ -215,14 +220,9 @@ NetworkHosts::NetworkHosts(const HostsFile& hosts, const std::string& tag, std::
 void NetworkHosts::cut_links() {
   if (run_started_) {
     std::unique_lock<std::mutex> held(lock_);
-    while (!stopping_) {
-      held.unlock();
-      const bool started = run_started_();
-      held.lock();
-      if (started) break;
-      stop_changed_.wait_for(held, std::chrono::milliseconds(10), [this] { return stopping_; });
+    while (!run_started_()) {
+      if (stop_changed_.wait_for(held, std::chrono::milliseconds(10), [this] { return stopping_; })) return;
     }
-    if (stopping_) return;
   }
   const auto start = std::chrono::steady_clock::now();
   auto at = [&](double s) { return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s)); };

@@ -45,13 +45,6 @@ const Field& field(const std::string& name) {
   }
   throw std::invalid_argument("no result column " + name);
 }
-
-//! Round-trip text of a double (17 significant digits).
-std::string exact(double x) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
 }  // namespace
 
 const std::vector<std::string>& result_columns() {
@@ -65,10 +58,10 @@ const std::vector<std::string>& result_columns() {
 
 std::string result_cell(const CaseResult& r, const std::string& name) {
   const Field& f = field(name);
-  if (const auto* o = std::get_if<OptionalField>(&f.member)) return (r.**o) ? exact(*(r.**o)) : "";
+  if (const auto* o = std::get_if<OptionalField>(&f.member)) return (r.**o) ? number_text(*(r.**o)) : "";
   if (const auto* c = std::get_if<CountField>(&f.member)) return std::to_string(r.**c);
   if (const auto* b = std::get_if<FlagField>(&f.member)) return r.**b ? "true" : "false";
-  return exact(r.*std::get<PlainField>(f.member));
+  return number_text(r.*std::get<PlainField>(f.member));
 }
 
 nlohmann::json to_json(const CaseResult& r) {

@@ -94,7 +94,10 @@ std::string BaseScenario::case_yaml(const std::vector<Setting>& settings, const 
 }
 
 core::Scenario BaseScenario::case_scenario(const std::vector<Setting>& settings, const std::string& source_name) const {
-  const std::string text = case_yaml(settings, "");
+  return read_case(case_yaml(settings, ""), source_name);
+}
+
+core::Scenario BaseScenario::read_case(const std::string& text, const std::string& source_name) {
   try {
     return core::parse_scenario(text, source_name);
   } catch (const core::ScenarioError& e) {

@@ -78,21 +78,6 @@ AxisScale axis_scale(const Collected& c, std::size_t axis) {
   return s;
 }
 
-//! Runs gnuplot on a figure's script and checks it made the PNG.
-void plot(const SweepReportOptions& opt, const fs::path& script, const fs::path& png) {
-  analysis::run_gnuplot(opt.gnuplot, script);
-  std::error_code ec;
-  if (fs::file_size(png, ec) == 0 || ec) {
-    throw analysis::GnuplotError("gnuplot exited 0 on " + script.string() + " but made no " + png.string());
-  }
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
 //! The completed cases of one series (the same values of every other axis), in increasing x.
 struct Series {
   std::string label;  //!< "maneuver.gamma = 4", "" when the cases are not split
@@ -177,8 +162,8 @@ analysis::Figure axis_figure(const SweepReportOptions& opt, const fs::path& out,
   }
   s << "unset multiplot\n";
   const fs::path script = out / (stem + ".gp");
-  write_text(script, s.str());
-  plot(opt, script, out / (stem + ".png"));
+  write_file_atomically(script, s.str());
+  analysis::plot_figure(opt.gnuplot, script, out / (stem + ".png"));
   return {"Sweep figure " + std::to_string(axis + 1), stem + ".png",
           "crawl time, the Station's peak |a|, final distance error and peak crawl speed against " + key +
               (series.size() > 1 ? ", one line per value of the other keys" : "") + " (every completed case; data " +
@@ -207,8 +192,8 @@ analysis::Figure pareto_figure(const SweepReportOptions& opt, const fs::path& ou
     << "plot \"pareto_cases.dat\" using 1:2 with points pt 7 ps 1.1 lc rgb \"#9aa9c8\" title \"cases\", "
     << "\"pareto_front.dat\" using 1:2 with linespoints pt 7 ps 1.4 lw 2 lc rgb \"#d95f02\" title \"Pareto front\", "
     << "\"pareto_front.dat\" using 1:2:(sprintf(\"%d\", $3)) with labels offset 1.2,0.8 font \",9\" notitle\n";
-  write_text(out / "pareto.gp", s.str());
-  plot(opt, out / "pareto.gp", out / "pareto.png");
+  write_file_atomically(out / "pareto.gp", s.str());
+  analysis::plot_figure(opt.gnuplot, out / "pareto.gp", out / "pareto.png");
   return {"Sweep figure 0", "pareto.png",
           "the Station's peak |a| against the crawl time for every completed case (grey), the Pareto front joined (orange) "
           "and labelled with its case numbers",
@@ -312,8 +297,8 @@ SweepReport write_sweep_report(const SweepReportOptions& opt) {
   report.report_md = report.out_dir / "report.md";
   report.report_html = report.out_dir / "report.html";
   report.report_json = report.out_dir / "report.json";
-  write_text(report.report_md, analysis::markdown(title, doc));
-  write_text(report.report_html, analysis::html(title, doc));
+  write_file_atomically(report.report_md, analysis::markdown(title, doc));
+  write_file_atomically(report.report_html, analysis::html(title, doc));
   nlohmann::json j;
   j["sweep"] = sweep;
   j["completed"] = c.completed;
@@ -321,7 +306,7 @@ SweepReport write_sweep_report(const SweepReportOptions& opt) {
   j["missing"] = c.missing;
   j["pareto_front"] = report.pareto_cases;
   j["figures"] = report.figures;
-  write_text(report.report_json, j.dump(2) + "\n");
+  write_file_atomically(report.report_json, j.dump(2) + "\n");
   return report;
 }
 

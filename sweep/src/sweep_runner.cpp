@@ -21,8 +21,9 @@ namespace {
 CaseResult run_one(const SweepFile& sweep, const SweepCase& c, const BaseScenario& base, const SweepFolder& folder) {
   const std::string source = folder.case_scenario_path(c.index).string();
   try {
-    folder.write_case_scenario(c.index, base.case_yaml(c.settings, case_header(sweep, c)));
-    return run_case(base.case_scenario(c.settings, source), c.index, c.settings);
+    const std::string yaml = base.case_yaml(c.settings, case_header(sweep, c));
+    folder.write_case_scenario(c.index, yaml);
+    return run_case(BaseScenario::read_case(yaml, source), c.index, c.settings);
   } catch (const SettingError& e) {
     CaseResult r;
     r.index = c.index;

@@ -61,6 +61,10 @@ TEST(MultiHost, ABadHostsFileIsRefusedNamingFileLineAndKey) {
   std::ofstream(bad) << "hosts:\n  - name: station\n    address: 10.77.0.1\n    nodes: [plant, reel-controller]\n";
   EXPECT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --out " + (dir / "x").string() + " --hosts " + bad.string(), dir / "bad2.log"), 1);
   EXPECT_NE(read_text(dir / "bad2.log").find("no host runs crawler"), std::string::npos) << read_text(dir / "bad2.log");
+  // The text yaml-cpp 0.7 never returns on (docs/quality.md) is refused before it reads it, as in every YAML file.
+  std::ofstream(bad) << ", b\n";
+  EXPECT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --out " + (dir / "x").string() + " --hosts " + bad.string(), dir / "bad3.log", 60), 1);
+  EXPECT_NE(read_text(dir / "bad3.log").find(bad.string() + ":1:1: ',' cannot begin a value"), std::string::npos) << read_text(dir / "bad3.log");
 }
 
 TEST(MultiHost, TecsConfigWritesOneHostsConfiguration) {

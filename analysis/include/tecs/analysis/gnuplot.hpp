@@ -18,4 +18,8 @@ class GnuplotError : public std::runtime_error {
 //! Runs `program script` (program looked up in PATH unless it holds a '/'). Returns the log's path.
 std::filesystem::path run_gnuplot(const std::string& program, const std::filesystem::path& script);
 
+//! run_gnuplot, then checks that the script made `png` and that it is not empty (a GnuplotError
+//! naming the script and its log otherwise).
+void plot_figure(const std::string& program, const std::filesystem::path& script, const std::filesystem::path& png);
+
 }  // namespace tecs::analysis

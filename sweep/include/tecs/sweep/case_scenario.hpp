@@ -40,6 +40,8 @@ class BaseScenario {
   //! The case's scenario, read from case_yaml(); `source_name` stands for the file. Throws
   //! SettingError with the loader's message (the key and what it accepts).
   core::Scenario case_scenario(const std::vector<Setting>& settings, const std::string& source_name) const;
+  //! The same from case_yaml()'s text, already made (the sweep writes it to the case's file).
+  static core::Scenario read_case(const std::string& case_yaml, const std::string& source_name);
 
  private:
   struct Document;
