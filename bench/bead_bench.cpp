@@ -39,8 +39,10 @@ int main(int argc, char** argv) {
   const double orbits = argc > 3 ? std::atof(argv[3]) : 2.0;
   base.environment.j2 = base.environment.drag = base.environment.tether_drag = base.environment.thermal = true;
   base.simulation.duration_s = std::round(orbits * 5615.0 / base.simulation.output_interval_s) * base.simulation.output_interval_s;
-  std::printf("| beads per segment | nodes | integrator, step [s] | x real time (median of %d) | per CPU second | cost per "
-              "simulated s vs no beads (RK4) |\n|---|---|---|---|---|---|\n", runs);
+  std::printf(
+      "| beads per segment | nodes | integrator, step [s] | x real time (median of %d) | per CPU second | cost per "
+      "simulated s vs no beads (RK4) |\n|---|---|---|---|---|---|\n",
+      runs);
   double base_cost = 0.0;
   using Method = tecs::core::IntegratorSettings::Method;
   for (std::size_t n : {0u, 1u, 2u, 5u, 10u}) {

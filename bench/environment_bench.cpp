@@ -22,10 +22,11 @@ int main(int argc, char** argv) {
 
   const tecs::bench::SpeedRuns r = tecs::bench::run_speed(sc, runs);
   const bool conical = sc.environment.shadow_model == tecs::core::Environment::ShadowModel::conical;
-  std::printf("environment_bench: %s, rk4 0.1 s, J2 + drag + tether drag + thermal (%s shadow): median %.0fx real "
-              "time (min %.0fx, max %.0fx, %d runs); per CPU second median %.0fx (min %.0fx, max %.0fx) "
-              "[%zu terminator crossings, checksum %.6g]\n",
-              sc.name.c_str(), conical ? "conical" : "cylindrical", r.median(), r.speeds.front(), r.speeds.back(), runs,
-              r.cpu_median(), r.cpu_speeds.front(), r.cpu_speeds.back(), r.terminator_crossings, r.checksum);
+  std::printf(
+      "environment_bench: %s, rk4 0.1 s, J2 + drag + tether drag + thermal (%s shadow): median %.0fx real "
+      "time (min %.0fx, max %.0fx, %d runs); per CPU second median %.0fx (min %.0fx, max %.0fx) "
+      "[%zu terminator crossings, checksum %.6g]\n",
+      sc.name.c_str(), conical ? "conical" : "cylindrical", r.median(), r.speeds.front(), r.speeds.back(), runs, r.cpu_median(),
+      r.cpu_speeds.front(), r.cpu_speeds.back(), r.terminator_crossings, r.checksum);
   return 0;
 }

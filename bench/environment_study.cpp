@@ -52,7 +52,11 @@ std::vector<Variant> variants() {
       {"Station Cd 2.0", cd(2.0)},
       {"Station Cd 2.6", cd(2.6)},
       {"Station area 1350 m^2", area(1350.0)},
-      {"F10.7 70, Station area 1350 m^2", [](Scenario& s) { s.environment.f107_sfu = s.environment.f107_mean_sfu = 70.0; station(s).frontal_area_m2 = 1350.0; }},
+      {"F10.7 70, Station area 1350 m^2",
+       [](Scenario& s) {
+         s.environment.f107_sfu = s.environment.f107_mean_sfu = 70.0;
+         station(s).frontal_area_m2 = 1350.0;
+       }},
       {"no drag", [](Scenario& s) { s.environment.drag = false; }},
       {"no thermal", [](Scenario& s) { s.environment.thermal = false; }},
       {"no J2", [](Scenario& s) { s.environment.j2 = false; }},
@@ -73,18 +77,22 @@ int main(int argc, char** argv) {
   double orbits = 20.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--orbits" && i + 1 < argc) orbits = std::atof(argv[++i]);
-    else if (a == "--out" && i + 1 < argc) out = argv[++i];
-    else if (!a.empty() && a[0] != '-') scenario_path = a;
+    if (a == "--orbits" && i + 1 < argc)
+      orbits = std::atof(argv[++i]);
+    else if (a == "--out" && i + 1 < argc)
+      out = argv[++i];
+    else if (!a.empty() && a[0] != '-')
+      scenario_path = a;
     else {
       std::fprintf(stderr, "usage: environment_study [SCENARIO.yaml] [--orbits N] [--out DIR]\n");
       return 2;
     }
   }
   const Scenario base = tecs::core::load_scenario(scenario_path);
-  std::printf("| variant | T_inf night min / day max [K] | Station front DC [g] | Station front peak |a-DC| [g] | Station front "
-              "line at Omega [g] | at 2 Omega [g] | Station side peak [g] | elevator front peak [g] | elevator long. line at "
-              "Omega [g] | elevator long. thermal line [g] (Hz) |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| variant | T_inf night min / day max [K] | Station front DC [g] | Station front peak |a-DC| [g] | Station front "
+      "line at Omega [g] | at 2 Omega [g] | Station side peak [g] | elevator front peak [g] | elevator long. line at "
+      "Omega [g] | elevator long. thermal line [g] (Hz) |\n|---|---|---|---|---|---|---|---|---|---|\n");
   int index = 0;
   for (const Variant& v : variants()) {
     Scenario sc = base;
@@ -112,9 +120,8 @@ int main(int argc, char** argv) {
     }
     const auto& front = st.axes[0].spectrum;
     auto front_line_g = [&](double f_Hz) { return tecs::analysis::line_near(front, f_Hz).amplitude; };
-    std::printf("| %s | %.0f / %.0f | %.2e | %.2e | %.2e | %.2e | %.2e | %.2e | %.2e | %s |\n", v.name.c_str(), tc, 1.3 * tc,
-                front.dc, st.axes[0].peak_fluctuation_g, front_line_g(m.orbital_frequency_Hz),
-                front_line_g(2.0 * m.orbital_frequency_Hz),
+    std::printf("| %s | %.0f / %.0f | %.2e | %.2e | %.2e | %.2e | %.2e | %.2e | %.2e | %s |\n", v.name.c_str(), tc, 1.3 * tc, front.dc,
+                st.axes[0].peak_fluctuation_g, front_line_g(m.orbital_frequency_Hz), front_line_g(2.0 * m.orbital_frequency_Hz),
                 st.axes[1].peak_fluctuation_g, el.axes[0].peak_fluctuation_g, m.elevator_long_orbital_line.amplitude, thermal);
     std::fflush(stdout);
   }

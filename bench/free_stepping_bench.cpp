@@ -58,8 +58,10 @@ Samples run(const Scenario& base, const Variant& v) {
   const auto start = std::chrono::steady_clock::now();
   while (plant.tick() < ticks) {
     const std::int64_t next = std::min(ticks, (plant.tick() / per_output + 1) * per_output);
-    if (v.free) plant.run_free_to(next);
-    else while (plant.tick() < next) plant.step();
+    if (v.free)
+      plant.run_free_to(next);
+    else
+      while (plant.tick() < next) plant.step();
     out.at_outputs.push_back(plant.measure());
   }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -68,8 +70,8 @@ Samples run(const Scenario& base, const Variant& v) {
   return out;
 }
 
-double max_difference(const Samples& a, const Samples& ref, const std::function<double(const tecs::plant::Measurements&,
-                                                                                         const tecs::plant::Measurements&)>& d) {
+double max_difference(const Samples& a, const Samples& ref,
+                      const std::function<double(const tecs::plant::Measurements&, const tecs::plant::Measurements&)>& d) {
   double worst = 0.0;
   for (std::size_t i = 0; i < std::min(a.at_outputs.size(), ref.at_outputs.size()); ++i) {
     worst = std::max(worst, d(a.at_outputs[i], ref.at_outputs[i]));
@@ -84,17 +86,19 @@ int main(int argc, char** argv) {
   double orbits = 3.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--orbits" && i + 1 < argc) orbits = std::atof(argv[++i]);
-    else if (!a.empty() && a[0] != '-') path = a;
+    if (a == "--orbits" && i + 1 < argc)
+      orbits = std::atof(argv[++i]);
+    else if (!a.empty() && a[0] != '-')
+      path = a;
     else {
       std::fprintf(stderr, "usage: free_stepping_bench [SCENARIO.yaml] [--orbits N]\n");
       return 2;
     }
   }
   Scenario sc = tecs::core::load_scenario(path);
-  const double period_s = 2.0 * tecs::core::kPi /
-                          std::sqrt(tecs::core::kEarthMu_m3_per_s2 /
-                                    std::pow(tecs::core::kEarthEquatorialRadius_m + sc.orbit.altitude_m, 3));
+  const double period_s =
+      2.0 * tecs::core::kPi /
+      std::sqrt(tecs::core::kEarthMu_m3_per_s2 / std::pow(tecs::core::kEarthEquatorialRadius_m + sc.orbit.altitude_m, 3));
   sc.simulation.duration_s = std::round(orbits * period_s / sc.simulation.output_interval_s) * sc.simulation.output_interval_s;
   const std::size_t station = tecs::core::reference_body_index(sc);
   const std::size_t elevator = station + 1;
@@ -110,11 +114,12 @@ int main(int argc, char** argv) {
       {"dopri45 rtol 1e-14 atol 1e-9 m, across ticks", Method::dopri45, 0.1, 1e-14, 1e-9, Density::evaluation, true},
   };
   const Samples ref = run(sc, reference);
-  std::printf("%s, %.0f s (%.3g orbits), outputs every %g s; reference %s: %.2f s wall\n\n", sc.name.c_str(),
-              sc.simulation.duration_s, orbits, sc.simulation.output_interval_s, reference.name.c_str(), ref.wall_s);
-  std::printf("| integration | wall [s] | x real time | steps (rejected) | derivative evaluations | max diff. Station "
-              "specific force [g] | elevator [g] | elevator position [m] | terminator times [s] |\n"
-              "|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("%s, %.0f s (%.3g orbits), outputs every %g s; reference %s: %.2f s wall\n\n", sc.name.c_str(), sc.simulation.duration_s,
+              orbits, sc.simulation.output_interval_s, reference.name.c_str(), ref.wall_s);
+  std::printf(
+      "| integration | wall [s] | x real time | steps (rejected) | derivative evaluations | max diff. Station "
+      "specific force [g] | elevator [g] | elevator position [m] | terminator times [s] |\n"
+      "|---|---|---|---|---|---|---|---|---|\n");
   const double g0 = tecs::core::kStandardGravity_m_per_s2;
   for (const Variant& v : variants) {
     const Samples s = run(sc, v);
@@ -132,8 +137,8 @@ int main(int argc, char** argv) {
     }
     std::printf("| %s | %.3f | %.0f | %lld (%lld) | %lld | %.2e | %.2e | %.2e | %.1e |\n", v.name.c_str(), s.wall_s,
                 sc.simulation.duration_s / s.wall_s, static_cast<long long>(s.stats.accepted_steps),
-                static_cast<long long>(s.stats.rejected_steps), static_cast<long long>(s.stats.derivative_evaluations),
-                force(station), force(elevator), position, terminator);
+                static_cast<long long>(s.stats.rejected_steps), static_cast<long long>(s.stats.derivative_evaluations), force(station),
+                force(elevator), position, terminator);
     std::fflush(stdout);
   }
   return 0;

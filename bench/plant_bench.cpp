@@ -18,9 +18,10 @@ int main(int argc, char** argv) {
   sc.environment.tether_drag = false;
 
   const tecs::bench::SpeedRuns r = tecs::bench::run_speed(sc, runs);
-  std::printf("plant_bench: %s, rk4 0.1 s, J2 on: median %.0fx real time (min %.0fx, max %.0fx, %d runs); per CPU "
-              "second median %.0fx (min %.0fx, max %.0fx) [checksum %.6g]\n",
-              sc.name.c_str(), r.median(), r.speeds.front(), r.speeds.back(), runs, r.cpu_median(), r.cpu_speeds.front(),
-              r.cpu_speeds.back(), r.checksum);
+  std::printf(
+      "plant_bench: %s, rk4 0.1 s, J2 on: median %.0fx real time (min %.0fx, max %.0fx, %d runs); per CPU "
+      "second median %.0fx (min %.0fx, max %.0fx) [checksum %.6g]\n",
+      sc.name.c_str(), r.median(), r.speeds.front(), r.speeds.back(), runs, r.cpu_median(), r.cpu_speeds.front(), r.cpu_speeds.back(),
+      r.checksum);
   return 0;
 }

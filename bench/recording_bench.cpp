@@ -74,8 +74,9 @@ Run run_once(const std::filesystem::path& path, rec::Compression c) {
     std::vector<std::uint16_t> ch;
     for (int t = 0; t < kTopics; ++t) {
       const std::string type = "tecs::Topic" + std::to_string(t);
-      const auto s = w.add_schema(type, "omgidl", rec::to_bytes("module tecs { struct Topic" + std::to_string(t) +
-                                                              " { unsigned long long tick; sequence<double> v; }; };"));
+      const auto s = w.add_schema(
+          type, "omgidl",
+          rec::to_bytes("module tecs { struct Topic" + std::to_string(t) + " { unsigned long long tick; sequence<double> v; }; };"));
       ch.push_back(w.add_channel("tecs/topic_" + std::to_string(t), "cdr", s));
     }
     for (std::uint64_t k = 0; k < kRateHz * kDurationS; ++k) {
@@ -101,9 +102,8 @@ Run run_once(const std::filesystem::path& path, rec::Compression c) {
   const auto t2 = std::chrono::steady_clock::now();
   const double c2 = cpu_s();
   if (err || r.read_messages != r.messages || checksum != r.payload_bytes) {
-    std::fprintf(stderr, "recording_bench: read back %llu of %llu messages%s%s\n",
-                 static_cast<unsigned long long>(r.read_messages), static_cast<unsigned long long>(r.messages),
-                 err ? ": " : "", err ? err->to_string().c_str() : "");
+    std::fprintf(stderr, "recording_bench: read back %llu of %llu messages%s%s\n", static_cast<unsigned long long>(r.read_messages),
+                 static_cast<unsigned long long>(r.messages), err ? ": " : "", err ? err->to_string().c_str() : "");
     std::exit(1);
   }
   r.write_s = std::chrono::duration<double>(t1 - t0).count();
@@ -137,8 +137,7 @@ int main(int argc, char** argv) {
       }
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("recording_bench: making the 600,000 samples alone takes %.3f s [%llu]\n", s,
-                static_cast<unsigned long long>(sum));
+    std::printf("recording_bench: making the 600,000 samples alone takes %.3f s [%llu]\n", s, static_cast<unsigned long long>(sum));
   }
 
   for (rec::Compression c : {rec::Compression::none, rec::Compression::lz4, rec::Compression::zstd}) {
@@ -156,13 +155,13 @@ int main(int argc, char** argv) {
       wmsg_cpu.push_back(n / last.write_cpu_s);
       rmsg_cpu.push_back(n / last.read_cpu_s);
     }
-    std::printf("recording_bench: %-4s %llu msgs, %.1f MB of samples -> %.1f MB file (%.2fx), median of %d:\n"
-                "  wall: write %.0f MB/s, %.2f M msgs/s; read %.2f M msgs/s\n"
-                "  CPU:  write %.0f MB/s, %.2f M msgs/s; read %.2f M msgs/s (per CPU-second)\n",
-                name.c_str(), static_cast<unsigned long long>(last.messages), static_cast<double>(last.payload_bytes) / 1e6,
-                static_cast<double>(last.file_bytes) / 1e6,
-                static_cast<double>(last.payload_bytes) / static_cast<double>(last.file_bytes), runs, median(wmb),
-                median(wmsg) / 1e6, median(rmsg) / 1e6, median(wmb_cpu), median(wmsg_cpu) / 1e6, median(rmsg_cpu) / 1e6);
+    std::printf(
+        "recording_bench: %-4s %llu msgs, %.1f MB of samples -> %.1f MB file (%.2fx), median of %d:\n"
+        "  wall: write %.0f MB/s, %.2f M msgs/s; read %.2f M msgs/s\n"
+        "  CPU:  write %.0f MB/s, %.2f M msgs/s; read %.2f M msgs/s (per CPU-second)\n",
+        name.c_str(), static_cast<unsigned long long>(last.messages), static_cast<double>(last.payload_bytes) / 1e6,
+        static_cast<double>(last.file_bytes) / 1e6, static_cast<double>(last.payload_bytes) / static_cast<double>(last.file_bytes), runs,
+        median(wmb), median(wmsg) / 1e6, median(rmsg) / 1e6, median(wmb_cpu), median(wmsg_cpu) / 1e6, median(rmsg_cpu) / 1e6);
   }
   std::filesystem::remove(path);
   return 0;

@@ -19,10 +19,10 @@
 namespace tecs::bench {
 
 struct SpeedRuns {
-  std::vector<double> speeds;           //!< x real time (wall clock), one per run, sorted
-  std::vector<double> cpu_speeds;       //!< simulated s per CPU s of the process, one per run, sorted
-  double checksum = 0.0;                //!< sum of the first segment's tension over the outputs (keeps the work alive)
-  std::size_t terminator_crossings = 0; //!< of the last run
+  std::vector<double> speeds;            //!< x real time (wall clock), one per run, sorted
+  std::vector<double> cpu_speeds;        //!< simulated s per CPU s of the process, one per run, sorted
+  double checksum = 0.0;                 //!< sum of the first segment's tension over the outputs (keeps the work alive)
+  std::size_t terminator_crossings = 0;  //!< of the last run
   double median() const { return speeds[speeds.size() / 2]; }
   double cpu_median() const { return cpu_speeds[cpu_speeds.size() / 2]; }
 };
@@ -55,8 +55,8 @@ inline SpeedRuns run_speed(const core::Scenario& sc, int runs) {
     out.speeds.push_back(plant.time_s() / wall_s);
     out.cpu_speeds.push_back(plant.time_s() / cpu_s);
     out.terminator_crossings = plant.terminator_events().size();
-    std::printf("run %d: %.0f s simulated in %.3f s wall (%.3f s CPU) = %.0fx real time (%.0fx per CPU second)\n", r + 1,
-                plant.time_s(), wall_s, cpu_s, out.speeds.back(), out.cpu_speeds.back());
+    std::printf("run %d: %.0f s simulated in %.3f s wall (%.3f s CPU) = %.0fx real time (%.0fx per CPU second)\n", r + 1, plant.time_s(),
+                wall_s, cpu_s, out.speeds.back(), out.cpu_speeds.back());
   }
   std::sort(out.speeds.begin(), out.speeds.end());
   std::sort(out.cpu_speeds.begin(), out.cpu_speeds.end());

@@ -33,16 +33,18 @@
 
 namespace {
 
-constexpr std::size_t kTickBytes = 520;    // a tecs/PlantTick of the paper's 4 bodies, 3 segments
-constexpr std::size_t kAnswerBytes = 64;   // a command, about
-constexpr std::int64_t kStop = -1;         // the tick number that ends a run
+constexpr std::size_t kTickBytes = 520;   // a tecs/PlantTick of the paper's 4 bodies, 3 segments
+constexpr std::size_t kAnswerBytes = 64;  // a command, about
+constexpr std::int64_t kStop = -1;        // the tick number that ends a run
 
 using tecs::exec::monotonic_ns;
 
 // Ends the run with what failed (and the system's reason, for a failed call).
 [[noreturn]] void fail(const std::string& what, bool system_call = true) {
-  if (system_call) std::fprintf(stderr, "tick_floor_bench: %s: %s\n", what.c_str(), std::strerror(errno));
-  else std::fprintf(stderr, "tick_floor_bench: %s\n", what.c_str());
+  if (system_call)
+    std::fprintf(stderr, "tick_floor_bench: %s: %s\n", what.c_str(), std::strerror(errno));
+  else
+    std::fprintf(stderr, "tick_floor_bench: %s\n", what.c_str());
   std::exit(1);
 }
 
@@ -78,8 +80,7 @@ void pin_to(int cpu) {
 void send_tick(const Endpoint& from, const Endpoint& to, std::int64_t tick, std::size_t bytes) {
   char buffer[kTickBytes] = {};
   std::memcpy(buffer, &tick, sizeof tick);
-  if (sendto(from.fd, buffer, bytes, 0, reinterpret_cast<const sockaddr*>(&to.address), sizeof to.address) !=
-      static_cast<ssize_t>(bytes))
+  if (sendto(from.fd, buffer, bytes, 0, reinterpret_cast<const sockaddr*>(&to.address), sizeof to.address) != static_cast<ssize_t>(bytes))
     fail("sendto");
 }
 
@@ -155,8 +156,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> positional;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--unpinned") pinned = false;
-    else positional.push_back(a);
+    if (a == "--unpinned")
+      pinned = false;
+    else
+      positional.push_back(a);
   }
   try {
     if (!positional.empty()) ticks = std::stoll(positional[0]);
@@ -173,8 +176,7 @@ int main(int argc, char** argv) {
   for (int r = 0; r < runs; ++r) us.push_back(run(ticks, pinned));
   std::sort(us.begin(), us.end());
   const double median = us.size() % 2 ? us[us.size() / 2] : (us[us.size() / 2 - 1] + us[us.size() / 2]) / 2;
-  std::printf("tick_floor_bench: %lld ticks x %d runs, %s: median %.1f us per tick (min %.1f, max %.1f)\n",
-              static_cast<long long>(ticks), runs, pinned ? "pinned as tecs launch --pin" : "unpinned", median, us.front(),
-              us.back());
+  std::printf("tick_floor_bench: %lld ticks x %d runs, %s: median %.1f us per tick (min %.1f, max %.1f)\n", static_cast<long long>(ticks),
+              runs, pinned ? "pinned as tecs launch --pin" : "unpinned", median, us.front(), us.back());
   return 0;
 }

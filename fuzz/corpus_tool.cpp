@@ -84,8 +84,10 @@ int mcap_seeds(const std::filesystem::path& file, const std::filesystem::path& o
       for (const auto& [id, c] : reader.channels()) {
         if (!per_channel.count(id)) continue;
         const auto s = reader.schemas().find(c.schema_id);
-        const std::uint16_t schema = s == reader.schemas().end() ? 0
-            : w.add_schema(s->second.name, s->second.encoding, std::as_bytes(std::span(idl_excerpt.data(), idl_excerpt.size())));
+        const std::uint16_t schema =
+            s == reader.schemas().end()
+                ? 0
+                : w.add_schema(s->second.name, s->second.encoding, std::as_bytes(std::span(idl_excerpt.data(), idl_excerpt.size())));
         channel[id] = w.add_channel(c.topic, c.message_encoding, schema, c.metadata);
       }
       for (const auto& m : kept) w.write(channel.at(m.channel_id), m.sequence, m.log_time_ns, m.publish_time_ns, m.data);

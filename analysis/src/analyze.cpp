@@ -54,10 +54,17 @@ Analysis analyze(const AnalyzeOptions& opt) {
       a.station_keeping_figures = !is_maneuver;
       a.maneuver_figures = is_maneuver;
       break;
-    case FigureSet::station_keeping: a.station_keeping_figures = true; break;
-    case FigureSet::maneuver: a.maneuver_figures = true; break;
-    case FigureSet::all: a.station_keeping_figures = a.maneuver_figures = true; break;
-    case FigureSet::none: break;
+    case FigureSet::station_keeping:
+      a.station_keeping_figures = true;
+      break;
+    case FigureSet::maneuver:
+      a.maneuver_figures = true;
+      break;
+    case FigureSet::all:
+      a.station_keeping_figures = a.maneuver_figures = true;
+      break;
+    case FigureSet::none:
+      break;
   }
   if (is_maneuver || a.maneuver_figures) a.maneuver = maneuver_metrics(a.run, a.elevator_accelerations, a.ideal);
 
@@ -66,10 +73,10 @@ Analysis analyze(const AnalyzeOptions& opt) {
   if (ec) throw RunDataError("cannot create the output folder " + a.out_dir.string() + ": " + ec.message());
   const auto& t = a.run.time_s();
   if (a.station_keeping_figures) {
-    a.figures.push_back(write_sbrf_figure(a.out_dir, 4, a.run.scenario_name, t, a.station_accelerations,
-                                          a.station_keeping.orbital_frequency_Hz));
-    a.figures.push_back(write_sbrf_figure(a.out_dir, 5, a.run.scenario_name, t, a.elevator_accelerations,
-                                          a.station_keeping.orbital_frequency_Hz));
+    a.figures.push_back(
+        write_sbrf_figure(a.out_dir, 4, a.run.scenario_name, t, a.station_accelerations, a.station_keeping.orbital_frequency_Hz));
+    a.figures.push_back(
+        write_sbrf_figure(a.out_dir, 5, a.run.scenario_name, t, a.elevator_accelerations, a.station_keeping.orbital_frequency_Hz));
   }
   if (a.maneuver_figures) {
     a.figures.push_back(write_crawl_figure(a.out_dir, a.run, a.elevator_accelerations, a.ideal));

@@ -77,8 +77,8 @@ fs::path run_gnuplot(const std::string& program, const fs::path& script) {
                        " ends:" + log_tail(log, 10));
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw GnuplotError(what + " failed with exit status " + std::to_string(WEXITSTATUS(status)) + "; its log " +
-                       log.string() + " ends:" + log_tail(log, 10));
+    throw GnuplotError(what + " failed with exit status " + std::to_string(WEXITSTATUS(status)) + "; its log " + log.string() +
+                       " ends:" + log_tail(log, 10));
   }
   return log;
 }
@@ -87,7 +87,8 @@ void plot_figure(const std::string& program, const fs::path& script, const fs::p
   const fs::path log = run_gnuplot(program, script);
   std::error_code ec;
   const auto size = fs::file_size(png, ec);
-  if (ec || size == 0) throw GnuplotError("gnuplot exited 0 on " + script.string() + " but made no " + png.string() + " (see " + log.string() + ")");
+  if (ec || size == 0)
+    throw GnuplotError("gnuplot exited 0 on " + script.string() + " but made no " + png.string() + " (see " + log.string() + ")");
 }
 
 }  // namespace tecs::analysis

@@ -39,8 +39,8 @@ void write_data_file(const fs::path& path, const std::string& what, const std::v
 
 std::string gnuplot_preamble(const std::string& made_by, const std::string& png, int width, int height) {
   std::ostringstream s;
-  s << "# Made by `" << made_by << "`: run `gnuplot " << fs::path(png).replace_extension(".gp").string()
-    << "` in this folder to remake " << png << ".\n"
+  s << "# Made by `" << made_by << "`: run `gnuplot " << fs::path(png).replace_extension(".gp").string() << "` in this folder to remake "
+    << png << ".\n"
     << "set encoding utf8\n"
     << "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
     << "  set terminal pngcairo size " << width << "," << height << " enhanced font \"Sans,10\"\n"

@@ -34,9 +34,8 @@ double max_abs(const std::vector<double>& x, std::size_t from, std::size_t to) {
 }
 }  // namespace
 
-StationKeepingMetrics station_keeping_metrics(const RunData& run, const BodyAccelerations& station,
-                                              const BodyAccelerations& elevator, const IdealElevator& ideal,
-                                              const std::string& station_name) {
+StationKeepingMetrics station_keeping_metrics(const RunData& run, const BodyAccelerations& station, const BodyAccelerations& elevator,
+                                              const IdealElevator& ideal, const std::string& station_name) {
   StationKeepingMetrics m;
   const double omega = ideal.omega_rad_per_s;
   m.orbital_frequency_Hz = omega / kTwoPi;

@@ -17,7 +17,8 @@ OrbitalRate orbital_rate(const RunData& run) {
             "sqrt(mu/R0^3), R0 = " + std::to_string(r / 1e3) + " km (equatorial radius + the scenario's altitude)"};
   }
   if (run.orbital_rate_rad_per_s) return {*run.orbital_rate_rad_per_s, "the run's initial orbital rate (summary.json)"};
-  throw RunDataError(run.source + ": the orbital rate is unknown: neither the scenario nor summary.json's "
+  throw RunDataError(run.source +
+                     ": the orbital rate is unknown: neither the scenario nor summary.json's "
                      "initial_equilibrium.rate_rad_per_s could be read (give the scenario with --scenario)");
 }
 

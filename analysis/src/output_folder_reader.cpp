@@ -80,8 +80,8 @@ void load_scenario_of(const fs::path& dir, const std::optional<fs::path>& given,
   } else if (run.scenario_file) {
     file = find_scenario_file(*run.scenario_file, dir);
     if (!file) {
-      run.notes.push_back("scenario file " + *run.scenario_file + " (named in summary.json) not found from here or above " +
-                          dir.string() + ": no masses, so distances are from the centre of mass, not the orbital centre");
+      run.notes.push_back("scenario file " + *run.scenario_file + " (named in summary.json) not found from here or above " + dir.string() +
+                          ": no masses, so distances are from the centre of mass, not the orbital centre");
       return;
     }
   } else {
@@ -113,8 +113,7 @@ void parse_timeseries_csv(const std::string& text, const std::string& source, Ru
   if (!lines.empty() && lines.back().empty()) {
     lines.pop_back();  // the newline that ends the last row
   } else if (lines.size() > 1) {
-    run.notes.push_back(source + ": line " + std::to_string(lines.size()) +
-                        " has no newline (the run stopped while writing it): dropped");
+    run.notes.push_back(source + ": line " + std::to_string(lines.size()) + " has no newline (the run stopped while writing it): dropped");
     lines.pop_back();
   }
   if (lines.empty() || lines.front().empty()) throw RunDataError(source + ":1: no header line");
@@ -140,21 +139,19 @@ void parse_timeseries_csv(const std::string& text, const std::string& source, Ru
       const auto f = fields[c];
       const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
       if (ec != std::errc() || end != f.data() + f.size() || f.empty()) {
-        throw RunDataError(where + ": column " + std::to_string(c + 1) + " (" + run.column_names[c] + "): \"" +
-                           std::string(f) + "\" is not a number");
+        throw RunDataError(where + ": column " + std::to_string(c + 1) + " (" + run.column_names[c] + "): \"" + std::string(f) +
+                           "\" is not a number");
       }
       if (!std::isfinite(v)) {
-        throw RunDataError(where + ": column " + std::to_string(c + 1) + " (" + run.column_names[c] + "): \"" +
-                           std::string(f) + "\" is not finite");
+        throw RunDataError(where + ": column " + std::to_string(c + 1) + " (" + run.column_names[c] + "): \"" + std::string(f) +
+                           "\" is not finite");
       }
       run.columns[c].push_back(v);
     }
   }
 }
 
-bool OutputFolderReader::accepts(const fs::path& path) const {
-  return fs::is_directory(path) && fs::exists(path / "timeseries.csv");
-}
+bool OutputFolderReader::accepts(const fs::path& path) const { return fs::is_directory(path) && fs::exists(path / "timeseries.csv"); }
 
 RunData OutputFolderReader::read(const fs::path& dir, const std::optional<fs::path>& scenario_file) const {
   RunData run;

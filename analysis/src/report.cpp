@@ -29,8 +29,10 @@ std::string tidy_exponent(std::string s) {
   if (e == std::string::npos) return s;
   std::size_t digits = e + 1;
   if (digits < s.size() && (s[digits] == '-' || s[digits] == '+')) {
-    if (s[digits] == '+') s.erase(digits, 1);
-    else ++digits;
+    if (s[digits] == '+')
+      s.erase(digits, 1);
+    else
+      ++digits;
   }
   while (digits + 1 < s.size() && s[digits] == '0') s.erase(digits, 1);
   return s;
@@ -82,32 +84,34 @@ std::vector<std::string> method_items(const Analysis& a) {
       "compared by magnitude.",
       "Spectra: periodic Hann window w_n = 0.5 - 0.5 cos(2 pi n/N); DC = sum(w x)/sum(w) (reported, and removed "
       "before the FFT); amplitude A_k = 2|X_k|/sum(w), so a sine of amplitude A on a bin reads A, and between bins "
-      "at least " + num(kHannWorstCaseScalloping, "%.4f") + " A at its nearer bin (Hann scalloping, -1.42 dB). Every "
-      "line below is interpolated between its bin and the larger neighbour through the Hann kernel "
-      "|sinc u|/(1 - u^2): a lone sine's amplitude to 1 % and its frequency to 1 % of a bin wherever it falls "
-      "(tested at every tenth of a bin). FFT: Eigen's unsupported FFT module (kissfft).",
-      "This run: N = " + std::to_string(s.samples) + " samples every " + num(s.sample_interval_s, "%g") +
-          " s, FFT length " + std::to_string(s.fft_length) + (s.fft_length == s.samples ? " (no padding)" : " (zero-padded)") +
-          ", bin width " + hz(s.bin_width_Hz) + ", up to " + hz(s.frequency_Hz.back()) + ".",
-      "Orbital rate: " + a.orbital_rate.source + ": Omega = " + num(a.orbital_rate.rad_per_s, "%.6g") +
-          " rad/s, Omega/2pi = " + hz(a.station_keeping.orbital_frequency_Hz) + " (period " +
-          num(kTwoPi / a.orbital_rate.rad_per_s, "%.1f") + " s).",
-      a.ideal.from_orbital_centre
-          ? "Distances d are from the orbital centre, I/(M R0) below the centre of mass (" +
-                num(a.ideal.height_m.front() + a.run.column(a.elevator + ".cmrf_z", "m").front(), "%.3f") +
-                " m at the start), with I = sum m_i z_i^2 from the CMRF positions and the scenario's masses."
-          : "Distances d are from the centre of mass: the scenario (masses) was not found, so the orbital centre's "
-            "offset (about 1 m for the paper's chain) is left out.",
+      "at least " +
+          num(kHannWorstCaseScalloping, "%.4f") +
+          " A at its nearer bin (Hann scalloping, -1.42 dB). Every "
+          "line below is interpolated between its bin and the larger neighbour through the Hann kernel "
+          "|sinc u|/(1 - u^2): a lone sine's amplitude to 1 % and its frequency to 1 % of a bin wherever it falls "
+          "(tested at every tenth of a bin). FFT: Eigen's unsupported FFT module (kissfft).",
+      "This run: N = " + std::to_string(s.samples) + " samples every " + num(s.sample_interval_s, "%g") + " s, FFT length " +
+          std::to_string(s.fft_length) + (s.fft_length == s.samples ? " (no padding)" : " (zero-padded)") + ", bin width " +
+          hz(s.bin_width_Hz) + ", up to " + hz(s.frequency_Hz.back()) + ".",
+      "Orbital rate: " + a.orbital_rate.source + ": Omega = " + num(a.orbital_rate.rad_per_s, "%.6g") + " rad/s, Omega/2pi = " +
+          hz(a.station_keeping.orbital_frequency_Hz) + " (period " + num(kTwoPi / a.orbital_rate.rad_per_s, "%.1f") + " s).",
+      a.ideal.from_orbital_centre ? "Distances d are from the orbital centre, I/(M R0) below the centre of mass (" +
+                                        num(a.ideal.height_m.front() + a.run.column(a.elevator + ".cmrf_z", "m").front(), "%.3f") +
+                                        " m at the start), with I = sum m_i z_i^2 from the CMRF positions and the scenario's masses."
+                                  : "Distances d are from the centre of mass: the scenario (masses) was not found, so the orbital centre's "
+                                    "offset (about 1 m for the paper's chain) is left out.",
       "Run kind: " + a.classification.reason + "."};
   if (a.maneuver) {
-    m.push_back("Ideal unperturbed elevator (Fig. 6): the chain a rigid line on the local vertical (no libration, "
-                "vibration, drag or J2), the elevator carried along it at the distance d(t) from the orbital centre that "
-                "the run shows. Hill's equations give the specific force it must feel: front 2 Omega d' (Coriolis), "
-                "longitudinal 3 Omega^2 d - d'' (gravity gradient less the crawl's own acceleration), side 0. The ideal "
-                "longitudinal is drawn as 3 Omega^2 d, and with the d'' term. d' and d'' are central differences of d.");
-    m.push_back("Crawl start and end: the first sample at which |crawler.rate| exceeds 0.1 % of its peak, the last at "
-                "which it exceeds 1 % (after the crawl the Coriolis damper still moves the crawler at ~0.1 %); "
-                "steady g-levels are the means before the start and after the end.");
+    m.push_back(
+        "Ideal unperturbed elevator (Fig. 6): the chain a rigid line on the local vertical (no libration, "
+        "vibration, drag or J2), the elevator carried along it at the distance d(t) from the orbital centre that "
+        "the run shows. Hill's equations give the specific force it must feel: front 2 Omega d' (Coriolis), "
+        "longitudinal 3 Omega^2 d - d'' (gravity gradient less the crawl's own acceleration), side 0. The ideal "
+        "longitudinal is drawn as 3 Omega^2 d, and with the d'' term. d' and d'' are central differences of d.");
+    m.push_back(
+        "Crawl start and end: the first sample at which |crawler.rate| exceeds 0.1 % of its peak, the last at "
+        "which it exceeds 1 % (after the crawl the Coriolis damper still moves the crawler at ~0.1 %); "
+        "steady g-levels are the means before the start and after the end.");
   }
   return m;
 }
@@ -117,19 +121,20 @@ std::vector<Block> document(const Analysis& a) {
   const auto& r = a.run;
   const auto& t = r.time_s();
   doc.push_back(heading("Run"));
-  std::vector<std::string> run_items = {
-      "Scenario: `" + r.scenario_name + "`" + (r.scenario_file ? " (" + *r.scenario_file + ")" : ""),
-      "Read from: `" + r.source + "`" + (r.status.empty() ? "" : ", status: " + r.status),
-      std::to_string(r.rows()) + " samples from " + num(t.front(), "%g") + " s to " + num(t.back(), "%g") + " s (" +
-          num((t.back() - t.front()) * a.orbital_rate.rad_per_s / kTwoPi, "%.2f") + " orbits)",
-      "Bodies analysed: Station `" + a.station + "`, elevator `" + a.elevator + "`",
-      "Kind: " + std::string(to_string(a.classification.kind)) + " - " + a.classification.reason};
+  std::vector<std::string> run_items = {"Scenario: `" + r.scenario_name + "`" + (r.scenario_file ? " (" + *r.scenario_file + ")" : ""),
+                                        "Read from: `" + r.source + "`" + (r.status.empty() ? "" : ", status: " + r.status),
+                                        std::to_string(r.rows()) + " samples from " + num(t.front(), "%g") + " s to " +
+                                            num(t.back(), "%g") + " s (" +
+                                            num((t.back() - t.front()) * a.orbital_rate.rad_per_s / kTwoPi, "%.2f") + " orbits)",
+                                        "Bodies analysed: Station `" + a.station + "`, elevator `" + a.elevator + "`",
+                                        "Kind: " + std::string(to_string(a.classification.kind)) + " - " + a.classification.reason};
   doc.push_back(list(run_items));
   doc.push_back(heading("Method"));
   doc.push_back(list(method_items(a)));
   doc.push_back(heading("Key figures beside the paper's"));
-  doc.push_back(para("Paper: Lorenzini, Cosmo, Vetrella, Moccia, \"Dynamics and Control of the Tether Elevator/Crawler "
-                     "System\", section Numerical Results; only values its text states are listed."));
+  doc.push_back(
+      para("Paper: Lorenzini, Cosmo, Vetrella, Moccia, \"Dynamics and Control of the Tether Elevator/Crawler "
+           "System\", section Numerical Results; only values its text states are listed."));
   if (!a.maneuver || a.station_keeping_figures || a.classification.kind == RunKind::station_keeping) {
     doc.push_back(para("Station keeping (Figs. 4-5):"));
     doc.push_back(comparison_table(a.station_keeping_rows));
@@ -174,8 +179,11 @@ nlohmann::json body_json(const BodyAccelerations& b) {
     const auto& c = b.axes[k];
     nlohmann::json lines = nlohmann::json::array();
     for (const auto& l : strongest_local_maxima(c.spectrum, 5)) lines.push_back(line_json(l));
-    j[kSbrfAxisNames[k]] = {{"column", c.column},       {"dc_g", c.spectrum.dc}, {"min_g", c.min_g},
-                            {"max_g", c.max_g},         {"peak_fluctuation_g", c.peak_fluctuation_g},
+    j[kSbrfAxisNames[k]] = {{"column", c.column},
+                            {"dc_g", c.spectrum.dc},
+                            {"min_g", c.min_g},
+                            {"max_g", c.max_g},
+                            {"peak_fluctuation_g", c.peak_fluctuation_g},
                             {"strongest_lines", lines}};
   }
   return j;
@@ -196,7 +204,7 @@ nlohmann::json summary(const Analysis& a) {
   j["kind"] = to_string(a.classification.kind);
   j["kind_reason"] = a.classification.reason;
   j["travel_range_m"] = a.classification.travel_range_m;
-  j["spectrum"] = {{"window", "periodic Hann"},   {"scaling", "2*|X_k|/sum(w)"},  {"samples", s.samples},
+  j["spectrum"] = {{"window", "periodic Hann"},  {"scaling", "2*|X_k|/sum(w)"},    {"samples", s.samples},
                    {"fft_length", s.fft_length}, {"bin_width_Hz", s.bin_width_Hz}, {"sample_interval_s", s.sample_interval_s}};
   j["orbital_rate_rad_per_s"] = a.orbital_rate.rad_per_s;
   j["orbital_frequency_Hz"] = sk.orbital_frequency_Hz;
@@ -266,25 +274,24 @@ void build_comparison_rows(Analysis& a) {
       {"Orbital period", num(paper::kOrbitalPeriod_s, "%g") + " s", num(kTwoPi / a.orbital_rate.rad_per_s, "%.1f") + " s",
        relative(kTwoPi / a.orbital_rate.rad_per_s, paper::kOrbitalPeriod_s)},
       {"Station front: fluctuation amplitude (Fig. 4a)", "order " + stated_g(paper::kStationFrontSideOrder_g),
-       "peak |a - DC| " + g(st[0].peak_fluctuation_g) + "; strongest line " + g(sk.station_front_line.amplitude) +
-           " at " + hz(sk.station_front_line.frequency_Hz) + "; DC " + g(st[0].spectrum.dc) +
+       "peak |a - DC| " + g(st[0].peak_fluctuation_g) + "; strongest line " + g(sk.station_front_line.amplitude) + " at " +
+           hz(sk.station_front_line.frequency_Hz) + "; DC " + g(st[0].spectrum.dc) +
            " (drag; ours: positive along the velocity, the paper gives no front DC)",
        order_agreement(st[0].peak_fluctuation_g, paper::kStationFrontSideOrder_g)},
       {"Station side: fluctuation amplitude (Fig. 4b)", "order " + stated_g(paper::kStationFrontSideOrder_g),
-       "peak |a - DC| " + g(st[1].peak_fluctuation_g) + "; strongest line " + g(sk.station_side_line.amplitude) +
-           " at " + hz(sk.station_side_line.frequency_Hz),
+       "peak |a - DC| " + g(st[1].peak_fluctuation_g) + "; strongest line " + g(sk.station_side_line.amplitude) + " at " +
+           hz(sk.station_side_line.frequency_Hz),
        order_agreement(st[1].peak_fluctuation_g, paper::kStationFrontSideOrder_g)},
       {"Station longitudinal DC (Fig. 4c)", stated_g(paper::kStationLongitudinalDc_g) + " (paper's sign)",
-       g(st[2].spectrum.dc) + " (ours: positive toward the Earth; gravity gradient 3 Omega^2 d at the Station: " +
-           g(sk.station_gravity_gradient_g) + ")",
+       g(st[2].spectrum.dc) +
+           " (ours: positive toward the Earth; gravity gradient 3 Omega^2 d at the Station: " + g(sk.station_gravity_gradient_g) + ")",
        "magnitudes: " + relative(std::abs(st[2].spectrum.dc), std::abs(paper::kStationLongitudinalDc_g))},
       {"Station longitudinal: strongest line in the thermal band 1e-3..1e-2 Hz (Fig. 4f)",
        "about " + stated_hz(paper::kStationThermalLine_Hz),
-       sk.station_long_thermal_line ? hz(sk.station_long_thermal_line->frequency_Hz) + " (" +
-                                          g(sk.station_long_thermal_line->amplitude) + ")"
-                                    : not_resolved,
-       sk.station_long_thermal_line ? relative(sk.station_long_thermal_line->frequency_Hz, paper::kStationThermalLine_Hz)
-                                    : "-"},
+       sk.station_long_thermal_line
+           ? hz(sk.station_long_thermal_line->frequency_Hz) + " (" + g(sk.station_long_thermal_line->amplitude) + ")"
+           : not_resolved,
+       sk.station_long_thermal_line ? relative(sk.station_long_thermal_line->frequency_Hz, paper::kStationThermalLine_Hz) : "-"},
       {"Elevator front: fluctuation amplitude (Fig. 5a)", "order " + stated_g(paper::kElevatorFrontOrder_g),
        "peak |a - DC| " + g(el[0].peak_fluctuation_g) + "; DC " + g(el[0].spectrum.dc) +
            " (drag; ours: positive along the velocity, the paper gives no front DC)",
@@ -303,11 +310,10 @@ void build_comparison_rows(Analysis& a) {
        order_agreement(sk.elevator_long_orbital_line.amplitude, paper::kElevatorOrbitalLine_g)},
       {"Elevator longitudinal: strongest line in the thermal band 1e-3..1e-2 Hz (Fig. 5f, Conclusions)",
        "order " + stated_g(paper::kElevatorThermalLines_g),
-       sk.elevator_long_thermal_line ? g(sk.elevator_long_thermal_line->amplitude) + " at " +
-                                           hz(sk.elevator_long_thermal_line->frequency_Hz)
-                                     : not_resolved,
-       sk.elevator_long_thermal_line ? order_agreement(sk.elevator_long_thermal_line->amplitude, paper::kElevatorThermalLines_g)
-                                     : "-"},
+       sk.elevator_long_thermal_line
+           ? g(sk.elevator_long_thermal_line->amplitude) + " at " + hz(sk.elevator_long_thermal_line->frequency_Hz)
+           : not_resolved,
+       sk.elevator_long_thermal_line ? order_agreement(sk.elevator_long_thermal_line->amplitude, paper::kElevatorThermalLines_g) : "-"},
   };
 
   const double station_max = a.station_accelerations.max_magnitude_g;
@@ -316,8 +322,8 @@ void build_comparison_rows(Analysis& a) {
   const bool in_range = elevator_level >= paper::kGLevelLow_g && elevator_level <= paper::kGLevelHigh_g;
   a.requirement_rows = {
       {"Station requirement (all frequencies)", "below " + stated_g(paper::kStationRequirement_g),
-       "max |a| over the run " + g(station_max) + " at " + num(a.station_accelerations.max_magnitude_time_s, "%g") +
-           " s (max |front| " + g(std::max(std::abs(st[0].min_g), std::abs(st[0].max_g))) + ", |side| " +
+       "max |a| over the run " + g(station_max) + " at " + num(a.station_accelerations.max_magnitude_time_s, "%g") + " s (max |front| " +
+           g(std::max(std::abs(st[0].min_g), std::abs(st[0].max_g))) + ", |side| " +
            g(std::max(std::abs(st[1].min_g), std::abs(st[1].max_g))) + ", |long| " +
            g(std::max(std::abs(st[2].min_g), std::abs(st[2].max_g))) + ")",
        met ? "met (" + num(paper::kStationRequirement_g / station_max, "%.3g") + " x margin)" : "NOT met"},
@@ -337,8 +343,10 @@ void build_comparison_rows(Analysis& a) {
     a.maneuver_rows = {
         {"Crawl starts", num(paper::kCrawlStart_s, "%g") + " s",
          (m.scenario_start_s ? "commanded at " + num(*m.scenario_start_s, "%g") + " s; " : std::string()) +
-             "crawler rate above 0.1 % of its peak from " + num(m.start_s, "%g") + " s (the MHT law starts as (alpha t)^4); "
-             "above 1 % until " + num(m.end_s, "%g") + " s",
+             "crawler rate above 0.1 % of its peak from " + num(m.start_s, "%g") +
+             " s (the MHT law starts as (alpha t)^4); "
+             "above 1 % until " +
+             num(m.end_s, "%g") + " s",
          m.scenario_start_s ? num(*m.scenario_start_s - paper::kCrawlStart_s, "%+g") + " s (commanded)"
                             : num(m.start_s - paper::kCrawlStart_s, "%+g") + " s"},
         {"Distance from the Station, start (Fig. 6a)", num(paper::kCrawlFrom_m / 1e3, "%g") + " km",
@@ -348,31 +356,27 @@ void build_comparison_rows(Analysis& a) {
              (m.target_distance_m ? " (scenario target " + num(*m.target_distance_m / 1e3, "%.4g") + " km)" : ""),
          relative(m.final_distance_m, paper::kCrawlTo_m)},
         {"Peak crawl speed (Fig. 6b)", "(figure only)",
-         num(m.peak_controlled_speed_m_per_s, "%.3g") + " m/s controlled, " + num(m.peak_actual_speed_m_per_s, "%.3g") +
-             " m/s actual",
+         num(m.peak_controlled_speed_m_per_s, "%.3g") + " m/s controlled, " + num(m.peak_actual_speed_m_per_s, "%.3g") + " m/s actual",
          "-"},
         {"Elevator front acceleration, peak during the crawl (Fig. 6c)", "close to the ideal (Coriolis)",
-         g(m.peak_front_g) + " vs ideal 2 Omega d' " + g(m.peak_ideal_front_g) + "; max |measured - ideal| " +
-             g(m.max_front_deviation_g),
+         g(m.peak_front_g) + " vs ideal 2 Omega d' " + g(m.peak_ideal_front_g) + "; max |measured - ideal| " + g(m.max_front_deviation_g),
          relative(m.peak_front_g, m.peak_ideal_front_g) + " at the peaks"},
         {"Elevator longitudinal g-level before -> after the crawl (Fig. 6d)", "smoothly to the steady state",
          g(m.initial_long_g) + " -> " + g(m.final_long_g) + " (ideal 3 Omega^2 d: " + g(m.initial_ideal_long_g) + " -> " +
              g(m.final_ideal_long_g) + ")",
          "after the crawl " + relative(m.final_long_g, m.final_ideal_long_g) + " from the ideal"},
-        {"Elevator longitudinal, max |measured - ideal| during the crawl (Fig. 6d)",
-         "\"mostly affected by the elasticity\"",
-         g(m.max_long_deviation_g) + " against 3 Omega^2 d; " + g(m.max_long_deviation_crawl_g) +
-             " against 3 Omega^2 d - d''",
+        {"Elevator longitudinal, max |measured - ideal| during the crawl (Fig. 6d)", "\"mostly affected by the elasticity\"",
+         g(m.max_long_deviation_g) + " against 3 Omega^2 d; " + g(m.max_long_deviation_crawl_g) + " against 3 Omega^2 d - d''",
          num(100.0 * m.max_long_deviation_crawl_g / m.final_ideal_long_g, "%.1f") + " % of the final level (with d'')"},
         {"Elevator side acceleration", "negligible, not shown",
          "max |side| " + g(m.max_side_g) + " (max |front| " + g(m.peak_front_g) + ")",
          m.max_side_g < 0.1 * m.peak_front_g ? "negligible (< 10 % of the front)" : "not negligible"},
     };
     const double final_level = std::abs(m.final_long_g);
-    a.requirement_rows[1] = {"Elevator g-level after the crawl",
-                             "range " + stated(paper::kGLevelLow_g) + " .. " + stated_g(paper::kGLevelHigh_g), g(final_level),
-                             final_level >= paper::kGLevelLow_g && final_level <= paper::kGLevelHigh_g ? "inside the range"
-                                                                                                        : "outside the range"};
+    a.requirement_rows[1] = {
+        "Elevator g-level after the crawl", "range " + stated(paper::kGLevelLow_g) + " .. " + stated_g(paper::kGLevelHigh_g),
+        g(final_level),
+        final_level >= paper::kGLevelLow_g && final_level <= paper::kGLevelHigh_g ? "inside the range" : "outside the range"};
   }
 }
 

@@ -15,19 +15,30 @@ std::string cell(const std::string& s) {
   return out;
 }
 
-
 //! HTML-escaped text, with `code` spans as <code>.
 std::string html_text(const std::string& s) {
   std::string out;
   bool code = false;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '`': out += code ? "</code>" : "<code>"; code = !code; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '`':
+        out += code ? "</code>" : "<code>";
+        code = !code;
+        break;
+      default:
+        out += c;
     }
   }
   if (code) out += "</code>";
@@ -49,8 +60,12 @@ std::string markdown(const std::string& title, const std::vector<Block>& doc) {
   md << "# " << title << "\n";
   for (const Block& b : doc) {
     switch (b.kind) {
-      case Block::Kind::heading: md << "\n## " << b.text << "\n"; break;
-      case Block::Kind::paragraph: md << "\n" << b.text << "\n"; break;
+      case Block::Kind::heading:
+        md << "\n## " << b.text << "\n";
+        break;
+      case Block::Kind::paragraph:
+        md << "\n" << b.text << "\n";
+        break;
       case Block::Kind::list:
         md << "\n";
         for (const auto& i : b.items) md << "- " << i << "\n";
@@ -69,8 +84,9 @@ std::string markdown(const std::string& title, const std::vector<Block>& doc) {
         break;
       }
       case Block::Kind::figure:
-        md << "\n### " << b.figure->id << " (" << b.figure->png << ")\n\n![" << b.figure->id << ": " << b.figure->png
-           << "](" << b.figure->png << ")\n\n" << b.figure->id << ": " << b.figure->caption << "\n";
+        md << "\n### " << b.figure->id << " (" << b.figure->png << ")\n\n![" << b.figure->id << ": " << b.figure->png << "]("
+           << b.figure->png << ")\n\n"
+           << b.figure->id << ": " << b.figure->caption << "\n";
         break;
     }
   }
@@ -92,8 +108,12 @@ std::string html(const std::string& title, const std::vector<Block>& doc) {
     << html_text(title) << "</h1>\n";
   for (const Block& b : doc) {
     switch (b.kind) {
-      case Block::Kind::heading: h << "<h2>" << html_text(b.text) << "</h2>\n"; break;
-      case Block::Kind::paragraph: h << "<p>" << html_text(b.text) << "</p>\n"; break;
+      case Block::Kind::heading:
+        h << "<h2>" << html_text(b.text) << "</h2>\n";
+        break;
+      case Block::Kind::paragraph:
+        h << "<p>" << html_text(b.text) << "</p>\n";
+        break;
       case Block::Kind::list:
         h << "<ul>\n";
         for (const auto& i : b.items) h << "<li>" << html_text(i) << "</li>\n";
@@ -111,10 +131,9 @@ std::string html(const std::string& title, const std::vector<Block>& doc) {
         h << "</table>\n";
         break;
       case Block::Kind::figure:
-        h << "<figure id=\"" << html_text(b.figure->png) << "\">\n<h3>" << html_text(b.figure->id) << " ("
-          << html_text(b.figure->png) << ")</h3>\n<img src=\"" << html_text(b.figure->png) << "\" alt=\""
-          << html_text(b.figure->id + ": " + b.figure->png) << "\">\n<figcaption>" << html_text(b.figure->id + ": " + b.figure->caption)
-          << "</figcaption>\n</figure>\n";
+        h << "<figure id=\"" << html_text(b.figure->png) << "\">\n<h3>" << html_text(b.figure->id) << " (" << html_text(b.figure->png)
+          << ")</h3>\n<img src=\"" << html_text(b.figure->png) << "\" alt=\"" << html_text(b.figure->id + ": " + b.figure->png)
+          << "\">\n<figcaption>" << html_text(b.figure->id + ": " + b.figure->caption) << "</figcaption>\n</figure>\n";
         break;
     }
   }

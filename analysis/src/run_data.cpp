@@ -50,9 +50,9 @@ double RunData::sample_interval_s() const {
   for (std::size_t i = 1; i < t.size(); ++i) {
     const double step = t[i] - t[i - 1];
     if (!(std::abs(step - dt) <= 1e-6 * std::abs(dt)) || !(dt > 0.0)) {
-      throw RunDataError(source + ": data row " + std::to_string(i + 1) + " (time " + std::to_string(t[i]) +
-                         " s): time step " + std::to_string(step) + " s differs from the run's mean step " +
-                         std::to_string(dt) + " s; the spectra need uniformly sampled rows");
+      throw RunDataError(source + ": data row " + std::to_string(i + 1) + " (time " + std::to_string(t[i]) + " s): time step " +
+                         std::to_string(step) + " s differs from the run's mean step " + std::to_string(dt) +
+                         " s; the spectra need uniformly sampled rows");
     }
   }
   return dt;

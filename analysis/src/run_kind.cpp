@@ -40,8 +40,7 @@ RunClassification classify_run(const RunData& run, const std::string& station, c
     what = "no crawler.travel column; the Station-elevator distance spans ";
   }
   c.kind = c.travel_range_m > kManeuverTravelRange_m ? RunKind::maneuver : RunKind::station_keeping;
-  c.reason = what + metres(c.travel_range_m) + (c.kind == RunKind::maneuver ? " > " : " <= ") +
-             metres(kManeuverTravelRange_m) + ": " +
+  c.reason = what + metres(c.travel_range_m) + (c.kind == RunKind::maneuver ? " > " : " <= ") + metres(kManeuverTravelRange_m) + ": " +
              (c.kind == RunKind::maneuver ? "a maneuver (Figs. 6-7)" : "station keeping (Figs. 4-5)");
   return c;
 }

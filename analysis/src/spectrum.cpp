@@ -140,10 +140,9 @@ SpectralLine strongest_line(const AmplitudeSpectrum& s, double f_lo_Hz, double f
     found = true;
   }
   if (!found) {
-    throw std::invalid_argument("no spectral bin between " + std::to_string(f_lo_Hz) + " and " +
-                                std::to_string(f_hi_Hz) + " Hz (bins every " + std::to_string(s.bin_width_Hz) +
-                                " Hz up to " + std::to_string(s.frequency_Hz.empty() ? 0.0 : s.frequency_Hz.back()) +
-                                " Hz)");
+    throw std::invalid_argument("no spectral bin between " + std::to_string(f_lo_Hz) + " and " + std::to_string(f_hi_Hz) +
+                                " Hz (bins every " + std::to_string(s.bin_width_Hz) + " Hz up to " +
+                                std::to_string(s.frequency_Hz.empty() ? 0.0 : s.frequency_Hz.back()) + " Hz)");
   }
   return interpolated_line(s, best);
 }

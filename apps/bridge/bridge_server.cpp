@@ -26,8 +26,8 @@ struct Client {
   std::map<std::uint32_t, std::uint32_t> subscriptions;  // subscription id -> channel id
   std::map<std::uint32_t, Clock::time_point> last_sent;  // channel id -> when its last message was sent (wall)
   std::uint64_t sent = 0, dropped = 0;
-  std::optional<Clock::time_point> behind_since;         // its backlog above the limit since
-  bool closing = false;                                  // closed for being too slow
+  std::optional<Clock::time_point> behind_since;  // its backlog above the limit since
+  bool closing = false;                           // closed for being too slow
   std::string name;
 };
 
@@ -46,9 +46,11 @@ class Bridge {
         server_(kSubprotocol, {.opened = [this](ClientId id, const std::string& remote) { open(id, remote); },
                                .closed = [this](ClientId id) { close(id); },
                                .text = [this](ClientId id, const std::string& text) { message(id, text); },
-                               .refused = [](const std::string& remote) {
-                                 exec::log::warn("refused a client from {}: it does not offer the {} subprotocol", remote, kSubprotocol);
-                               },
+                               .refused =
+                                   [](const std::string& remote) {
+                                     exec::log::warn("refused a client from {}: it does not offer the {} subprotocol", remote,
+                                                     kSubprotocol);
+                                   },
                                .tick = [this] { tick(); }}),
         start_(Clock::now()) {
     open_channels();
@@ -98,8 +100,9 @@ class Bridge {
     c.name = remote;
     std::vector<ChannelInfo> infos;
     for (const auto& ch : channels_) infos.push_back(ch.info);
-    server_.send_text(id, server_info_json("tecs bridge", {{"dds.domain", std::to_string(opt_.dds.domain)}, {"dds.partition", opt_.dds.partition}},
-                                           opt_.dds.partition));
+    server_.send_text(
+        id, server_info_json("tecs bridge", {{"dds.domain", std::to_string(opt_.dds.domain)}, {"dds.partition", opt_.dds.partition}},
+                             opt_.dds.partition));
     server_.send_text(id, advertise_json(infos));
     exec::log::info("client {} connected", c.name);
   }

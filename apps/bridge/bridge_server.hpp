@@ -27,13 +27,13 @@ namespace tecs::bridge {
 
 struct BridgeOptions {
   nodes::DdsRun dds;
-  std::string address = "127.0.0.1";     //!< where the WebSocket server listens (loopback by default)
-  std::uint16_t port = 8765;             //!< Foxglove's default
-  std::vector<std::string> topics;       //!< channels to offer; empty: every TECS topic
-  double max_rate_hz = 100.0;            //!< per client and channel, messages a wall second (decimation); 0: every sample
+  std::string address = "127.0.0.1";          //!< where the WebSocket server listens (loopback by default)
+  std::uint16_t port = 8765;                  //!< Foxglove's default
+  std::vector<std::string> topics;            //!< channels to offer; empty: every TECS topic
+  double max_rate_hz = 100.0;                 //!< per client and channel, messages a wall second (decimation); 0: every sample
   std::size_t max_buffered_bytes = 4u << 20;  //!< a client's socket backlog above which its messages are dropped [bytes]
-  double slow_client_s = 5.0;            //!< a client above the backlog this long is closed [s]
-  double duration_s = 0.0;               //!< stop after this many wall seconds (0: with the run) [s]
+  double slow_client_s = 5.0;                 //!< a client above the backlog this long is closed [s]
+  double duration_s = 0.0;                    //!< stop after this many wall seconds (0: with the run) [s]
   bool stop_on_final_tick = true;
 };
 

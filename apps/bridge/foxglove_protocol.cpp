@@ -26,12 +26,8 @@ std::uint32_t id_of(const nlohmann::json& j, const char* key, const std::string&
 }  // namespace
 
 std::string server_info_json(const std::string& name, const std::map<std::string, std::string>& metadata, const std::string& session_id) {
-  return nlohmann::json{{"op", "serverInfo"},
-                        {"name", name},
-                        {"capabilities", {"time"}},
-                        {"supportedEncodings", {"cdr"}},
-                        {"metadata", metadata},
-                        {"sessionId", session_id}}
+  return nlohmann::json{{"op", "serverInfo"},   {"name", name},           {"capabilities", {"time"}}, {"supportedEncodings", {"cdr"}},
+                        {"metadata", metadata}, {"sessionId", session_id}}
       .dump();
 }
 
@@ -58,13 +54,15 @@ ClientMessage parse_client_message(const std::string& text) {
   if (!j.contains("op") || !j.at("op").is_string()) throw std::invalid_argument("no \"op\"");
   const std::string op = j.at("op").get<std::string>();
   if (op == "subscribe") {
-    if (!j.contains("subscriptions") || !j.at("subscriptions").is_array()) throw std::invalid_argument("subscribe: no \"subscriptions\" array");
+    if (!j.contains("subscriptions") || !j.at("subscriptions").is_array())
+      throw std::invalid_argument("subscribe: no \"subscriptions\" array");
     Subscribe s;
     for (const auto& e : j.at("subscriptions")) s.subscriptions.emplace_back(id_of(e, "id", op), id_of(e, "channelId", op));
     return s;
   }
   if (op == "unsubscribe") {
-    if (!j.contains("subscriptionIds") || !j.at("subscriptionIds").is_array()) throw std::invalid_argument("unsubscribe: no \"subscriptionIds\" array");
+    if (!j.contains("subscriptionIds") || !j.at("subscriptionIds").is_array())
+      throw std::invalid_argument("unsubscribe: no \"subscriptionIds\" array");
     Unsubscribe u;
     for (const auto& e : j.at("subscriptionIds")) {
       if (!e.is_number_unsigned()) throw std::invalid_argument("unsubscribe: ids must be non-negative integers");

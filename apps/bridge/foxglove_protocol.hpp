@@ -22,9 +22,9 @@ inline constexpr const char* kSubprotocol = "foxglove.websocket.v1";
 
 struct ChannelInfo {
   std::uint32_t id = 0;
-  std::string topic;           //!< "tecs/SensorFrame"
-  std::string schema_name;     //!< "tecs::msg::SensorFrame"
-  std::string schema;          //!< the IDL text (every type the schema uses)
+  std::string topic;        //!< "tecs/SensorFrame"
+  std::string schema_name;  //!< "tecs::msg::SensorFrame"
+  std::string schema;       //!< the IDL text (every type the schema uses)
   std::string encoding = "cdr";
   std::string schema_encoding = "omgidl";
 };

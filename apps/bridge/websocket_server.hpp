@@ -20,7 +20,7 @@ class WebSocketServer {
     std::function<void(ClientId)> closed;
     std::function<void(ClientId, const std::string& text)> text;
     std::function<void(const std::string& remote)> refused;  //!< a client without the subprotocol
-    std::function<void()> tick;                               //!< every tick period, on the server's thread
+    std::function<void()> tick;                              //!< every tick period, on the server's thread
   };
 
   WebSocketServer(std::string subprotocol, Handlers handlers);

@@ -4,12 +4,13 @@
 
 namespace tecs::nodes {
 
-CommandInbox::CommandInbox(const dds::Reader<tecs_msg_ActuatorCommand>& reader, std::size_t segment_count,
-                           std::string active_source, OnComplete on_complete)
+CommandInbox::CommandInbox(const dds::Reader<tecs_msg_ActuatorCommand>& reader, std::size_t segment_count, std::string active_source,
+                           OnComplete on_complete)
     : reader_(reader), segment_count_(segment_count), on_complete_(std::move(on_complete)), active_(std::move(active_source)) {
   source(active_);
   delivering_.reel_rate_m_per_s.assign(segment_count, 0.0);
-  listener_.emplace(reader.handle(), [this] { take(); }, [this](const std::string& what) { fail(what); });
+  listener_.emplace(
+      reader.handle(), [this] { take(); }, [this](const std::string& what) { fail(what); });
 }
 
 CommandInbox::Source& CommandInbox::source(const std::string& name) {
@@ -144,4 +145,3 @@ bool CommandInbox::source_alive(const std::string& name) {
 void CommandInbox::detach() { listener_.reset(); }
 
 }  // namespace tecs::nodes
-

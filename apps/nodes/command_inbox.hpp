@@ -69,10 +69,10 @@ class CommandInbox {
  private:
   struct Source {
     std::string name;
-    dds_instance_handle_t writer = 0;   //!< of its last command
-    bool in = false;                    //!< its command of the expected tick is in `command`
-    bool required = false;              //!< lockstep: the expected tick waits for it (it answered the one before)
-    bool from_start = false;            //!< lockstep: the first expected tick waits for it (a standby)
+    dds_instance_handle_t writer = 0;  //!< of its last command
+    bool in = false;                   //!< its command of the expected tick is in `command`
+    bool required = false;             //!< lockstep: the expected tick waits for it (it answered the one before)
+    bool from_start = false;           //!< lockstep: the first expected tick waits for it (a standby)
     core::ActuatorCommand command;
   };
   void take();

@@ -5,9 +5,12 @@
 
 namespace tecs::nodes {
 
-ControlAuthority::ControlAuthority(const dds::Domain& domain, std::int64_t period_ns, std::string active,
-                                   std::vector<std::string> standbys)
-    : writer_(domain), period_ns_(period_ns), requests_(domain, /*keep_all=*/true), active_(std::move(active)), standbys_(std::move(standbys)) {
+ControlAuthority::ControlAuthority(const dds::Domain& domain, std::int64_t period_ns, std::string active, std::vector<std::string> standbys)
+    : writer_(domain),
+      period_ns_(period_ns),
+      requests_(domain, /*keep_all=*/true),
+      active_(std::move(active)),
+      standbys_(std::move(standbys)) {
   publish(0, "start", -1);
 }
 

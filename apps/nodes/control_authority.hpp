@@ -26,9 +26,9 @@
 namespace tecs::nodes {
 
 struct Handover {
-  std::int64_t tick = 0;       //!< the first tick applied from `to`
+  std::int64_t tick = 0;  //!< the first tick applied from `to`
   std::string from, to;
-  std::string reason;          //!< "requested", "failover", "reverted"
+  std::string reason;  //!< "requested", "failover", "reverted"
   std::int64_t request_id = -1;
 };
 

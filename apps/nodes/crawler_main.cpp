@@ -98,9 +98,10 @@ int run(const tecs::nodes::NodeOptions& opt, const std::string& state_file) {
 int main(int argc, char** argv) {
   tecs::nodes::NodeOptions opt;
   std::string state_file;
-  CLI::App app{"TECS crawler planner node: the elevator's MHT law over DDS; plans each tick's tecs/Guidance from the\n"
-               "sensors of the tick before; takes the scenario's maneuver or tecs/ManeuverRequest samples.\n"
-               "Example: tecs-crawler scenarios/crawl_1km_to_5km.yaml --domain 7 --partition tecs-1"};
+  CLI::App app{
+      "TECS crawler planner node: the elevator's MHT law over DDS; plans each tick's tecs/Guidance from the\n"
+      "sensors of the tick before; takes the scenario's maneuver or tecs/ManeuverRequest samples.\n"
+      "Example: tecs-crawler scenarios/crawl_1km_to_5km.yaml --domain 7 --partition tecs-1"};
   tecs::nodes::add_node_options(app, opt, "crawler", false);
   app.add_option("--state-file", state_file,
                  "Keep the planner's state (the maneuver it flies) in this file, and resume from it if it is there (a "

@@ -7,8 +7,8 @@
 
 namespace tecs::nodes {
 
-nlohmann::json health_json(const std::string& node, const std::string& mode, std::int64_t period_ns,
-                           const exec::RateGroupHealth& h, const exec::PeriodErrorHistogram* errors) {
+nlohmann::json health_json(const std::string& node, const std::string& mode, std::int64_t period_ns, const exec::RateGroupHealth& h,
+                           const exec::PeriodErrorHistogram* errors) {
   nlohmann::json j = {{"node", node},
                       {"mode", mode},
                       {"period_ns", period_ns},
@@ -21,8 +21,8 @@ nlohmann::json health_json(const std::string& node, const std::string& mode, std
                       {"scheduling", exec::scheduling_of_this_thread()}};
   if (errors && errors->count() > 0) {
     // Median and p99 to within 1/128 (exact below 128 ns), minimum and maximum exact.
-    j["period_error_ns"] = {{"median", errors->quantile(0.5)}, {"p99", errors->quantile(0.99)},
-                            {"max", errors->max()}, {"min", errors->min()}};
+    j["period_error_ns"] = {
+        {"median", errors->quantile(0.5)}, {"p99", errors->quantile(0.99)}, {"max", errors->max()}, {"min", errors->min()}};
   }
   return j;
 }

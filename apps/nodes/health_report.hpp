@@ -14,8 +14,8 @@
 namespace tecs::nodes {
 
 //! mode: "lockstep" or "realtime"; period_errors: null when the group had no deadlines.
-nlohmann::json health_json(const std::string& node, const std::string& mode, std::int64_t period_ns,
-                           const exec::RateGroupHealth& health, const exec::PeriodErrorHistogram* period_errors);
+nlohmann::json health_json(const std::string& node, const std::string& mode, std::int64_t period_ns, const exec::RateGroupHealth& health,
+                           const exec::PeriodErrorHistogram* period_errors);
 //! Writes it (nothing when path is empty); throws naming the path when it cannot.
 void write_health_report(const std::string& path, const nlohmann::json& report);
 

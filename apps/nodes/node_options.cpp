@@ -34,14 +34,13 @@ void apply_when_parsed(CLI::App& app, std::function<void()> apply) {
 }  // namespace
 
 void add_node_options(CLI::App& app, NodeOptions& o, const std::string& identity, bool scenario_required) {
-  auto* scenario = app.add_option("scenario", o.scenario_path,
-                                  scenario_required ? "Scenario YAML file"
-                                                    : "Scenario YAML file (default: the run's tecs/Scenario, as the plant publishes it)");
+  auto* scenario = app.add_option(
+      "scenario", o.scenario_path,
+      scenario_required ? "Scenario YAML file" : "Scenario YAML file (default: the run's tecs/Scenario, as the plant publishes it)");
   scenario->check(CLI::ExistingFile);
   if (scenario_required) scenario->required();
   add_dds_options(app, o.dds, identity);
-  app.add_option("--peer-timeout", o.peer_timeout_s, "Seconds a silent peer is waited for before it is lost")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--peer-timeout", o.peer_timeout_s, "Seconds a silent peer is waited for before it is lost")->check(CLI::PositiveNumber);
   app.add_option("--match-timeout", o.match_timeout_s, "Seconds to wait for peers at start-up")->check(CLI::PositiveNumber);
   app.add_option("--health-report", o.health_report, "Write the rate group's health to this JSON file when the node stops");
   add_cpus_flag(app, o.cpus);
@@ -63,8 +62,7 @@ void add_dds_options(CLI::App& app, DdsRun& run, const std::string& identity, co
     domain->required();
     partition->required();
   }
-  app.add_option("--dds-config", run.config, "Cyclone DDS configuration file (default: built-in, loopback only)")
-      ->check(CLI::ExistingFile);
+  app.add_option("--dds-config", run.config, "Cyclone DDS configuration file (default: built-in, loopback only)")->check(CLI::ExistingFile);
   app.add_option("--secure", run.keystore, "Run with DDS Security: this keystore's identity (tecs security init DIR)");
   app.add_option("--identity", run.identity, "The keystore's node to be, with --secure")->capture_default_str();
 }

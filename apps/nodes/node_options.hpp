@@ -33,7 +33,7 @@ struct DdsRun {
 dds::Domain join_run(const DdsRun& run);
 
 struct NodeOptions {
-  std::string scenario_path;      //!< empty: configure from the run's tecs/Scenario topic
+  std::string scenario_path;  //!< empty: configure from the run's tecs/Scenario topic
   DdsRun dds;
   double peer_timeout_s = 10.0;   //!< a peer silent this long is lost [s]
   double match_timeout_s = 30.0;  //!< peers not matched within this at start-up [s]

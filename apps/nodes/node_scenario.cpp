@@ -33,8 +33,8 @@ NodeScenario node_scenario(const NodeOptions& opt, const dds::Domain& domain) {
     });
     if (got) break;
     if (exec::monotonic_ns() > deadline) {
-      throw std::runtime_error("no scenario file given and no " + n.source + " sample within " +
-                               std::to_string(opt.match_timeout_s) + " s (is the plant running?)");
+      throw std::runtime_error("no scenario file given and no " + n.source + " sample within " + std::to_string(opt.match_timeout_s) +
+                               " s (is the plant running?)");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }

@@ -10,8 +10,8 @@
 
 namespace tecs::nodes {
 
-PlantCycle::PlantCycle(const core::Scenario& scenario, plant::Plant& plant, plant::RunOutput& output,
-                       const PlantWriters& writers, std::int64_t start_ns)
+PlantCycle::PlantCycle(const core::Scenario& scenario, plant::Plant& plant, plant::RunOutput& output, const PlantWriters& writers,
+                       std::int64_t start_ns)
     : scenario_(scenario),
       plant_(plant),
       output_(output),
@@ -33,9 +33,7 @@ void PlantCycle::publish() {
   dds::publish_telemetry(writers_.telemetry, frame_, specific_force_);
 }
 
-void PlantCycle::publish_health() const {
-  writers_.health.write(plant_.tick(), plant_.time_ns(), health_);
-}
+void PlantCycle::publish_health() const { writers_.health.write(plant_.tick(), plant_.time_ns(), health_); }
 
 void PlantCycle::advance(const core::ActuatorCommand* command, std::int64_t cycle_start_ns, std::int64_t overrun_after_ns) {
   const std::int64_t k = plant_.tick();

@@ -63,7 +63,7 @@ class PlantCycle {
   core::ActuatorCommand applied_;  // the command in force (held when one is late or refused)
   core::SensorFrame frame_;        // kept from tick to tick
   std::vector<Eigen::Vector3d> specific_force_;
-  bool refusing_ = false;          // a refusal has been said and not yet cleared
+  bool refusing_ = false;  // a refusal has been said and not yet cleared
   apps::Progress progress_;
   exec::WallSecondTicks wall_seconds_;
   std::int64_t last_status_ns_ = 0;

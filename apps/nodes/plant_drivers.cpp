@@ -47,7 +47,6 @@ std::string run_open_loop(const DriverContext& c) {
   return "completed";
 }
 
-
 }  // namespace
 
 std::string run_lockstep(const DriverContext& c) {
@@ -151,8 +150,8 @@ std::string run_lockstep(const DriverContext& c) {
           held.lock();
         }
         if ((gone || waited_s > 1.0) && !reported) {
-          const std::string what = "waiting for the tecs/ActuatorCommand of tick " + std::to_string(watched_tick) + " (" +
-                                   active + ")" + (gone ? ": its writer is gone (waiting for a replacement)" : "");
+          const std::string what = "waiting for the tecs/ActuatorCommand of tick " + std::to_string(watched_tick) + " (" + active + ")" +
+                                   (gone ? ": its writer is gone (waiting for a replacement)" : "");
           exec::log::warn("{}", what);
           // Said with the lock released: the peer's answer may be waiting for it.
           held.unlock();
@@ -218,8 +217,8 @@ std::string run_realtime(const DriverContext& c, exec::PeriodErrorHistogram& per
         // The active source has missed failover_ticks ticks in a row: a handover that did not
         // take goes back; else another source that answers takes over, from this tick.
         const std::vector<std::string> answered = inbox.answered();
-        const bool revert = c.authority.awaiting_first_answer() &&
-                            std::find(answered.begin(), answered.end(), c.authority.previous()) != answered.end();
+        const bool revert =
+            c.authority.awaiting_first_answer() && std::find(answered.begin(), answered.end(), c.authority.previous()) != answered.end();
         const std::string to = revert ? c.authority.previous() : c.authority.failover_candidate(answered);
         if (!to.empty() && inbox.command_of(to, command)) {
           c.authority.change(k, to, revert ? "reverted" : "failover");

@@ -25,14 +25,14 @@ struct DriverContext {
   PlantCycle& cycle;
   const dds::Reader<tecs_msg_ActuatorCommand>& commands;
   const dds::StatusWriter& status;
-  ControlAuthority& authority;          //!< whose commands are applied (control_authority.hpp)
+  ControlAuthority& authority;  //!< whose commands are applied (control_authority.hpp)
   std::size_t segment_count = 0;
-  bool want_commands = true;            //!< false: open loop (no reel controller), every drive stopped
+  bool want_commands = true;  //!< false: open loop (no reel controller), every drive stopped
   double peer_timeout_s = 10.0;
-  double handover_timeout_s = 5.0;      //!< lockstep: a source handed over to must answer within this [s]
-  int failover_ticks = 2;               //!< real time: ticks the active source may miss before another takes over
+  double handover_timeout_s = 5.0;  //!< lockstep: a source handed over to must answer within this [s]
+  int failover_ticks = 2;           //!< real time: ticks the active source may miss before another takes over
   std::int64_t control_period_ns = 0;
-  std::int64_t start_ns = 0;            //!< when tick 0 is due [CLOCK_MONOTONIC ns]
+  std::int64_t start_ns = 0;                         //!< when tick 0 is due [CLOCK_MONOTONIC ns]
   const volatile std::sig_atomic_t* stop = nullptr;  //!< set by a signal handler
 };
 

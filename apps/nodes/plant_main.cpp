@@ -15,14 +15,14 @@
 
 int main(int argc, char** argv) {
   tecs::nodes::PlantNodeOptions opt;
-  CLI::App app{"TECS plant node: simulates the scenario's plant and serves it over DDS at the control rate.\n"
-               "Example: tecs-plant scenarios/crawl_1km_to_5km.yaml --domain 7 --partition tecs-1 --out out/crawl"};
+  CLI::App app{
+      "TECS plant node: simulates the scenario's plant and serves it over DDS at the control rate.\n"
+      "Example: tecs-plant scenarios/crawl_1km_to_5km.yaml --domain 7 --partition tecs-1 --out out/crawl"};
   tecs::nodes::add_node_options(app, opt.node, "plant");
   app.add_option("--out", opt.out_dir, "Output folder (timeseries.csv, summary.json)")->required();
   app.add_option("--mode", opt.mode, "lockstep (deterministic, as fast as the loop goes) or realtime (paced)")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
-  app.add_flag("--no-reel-controller", opt.without_reel_controller,
-               "Do not wait for tecs/ActuatorCommand: open loop, every drive stopped");
+  app.add_flag("--no-reel-controller", opt.without_reel_controller, "Do not wait for tecs/ActuatorCommand: open loop, every drive stopped");
   app.add_option("--source", opt.source, "The reel controller (its source name) applied from tick 0 (default reel-controller)");
   app.add_option("--standby-source", opt.standby_sources,
                  "A standby reel controller to fail over to when the active one is lost; repeatable, in order")

@@ -29,7 +29,6 @@ namespace tecs::nodes {
 
 namespace {
 
-
 // The peers a run needs before its first tick, and who is missing.
 struct Peers {
   const dds::TelemetryWriters& telemetry;
@@ -59,8 +58,8 @@ struct Peers {
 nlohmann::json rate_group_json(const PlantNodeOptions& opt, const plant::Plant& plant, const PlantCycle& cycle, double wall_s,
                                const exec::PeriodErrorHistogram& period_errors) {
   const exec::RateGroupHealth& health = cycle.health();
-  nlohmann::json rg = health_json("plant", opt.mode, plant.timing().control_period_ns, health,
-                                  period_errors.count() > 0 ? &period_errors : nullptr);
+  nlohmann::json rg =
+      health_json("plant", opt.mode, plant.timing().control_period_ns, health, period_errors.count() > 0 ? &period_errors : nullptr);
   rg["ticks"] = plant.tick();
   rg["control_period_ns"] = plant.timing().control_period_ns;
   rg["late_commands"] = health.late_inputs;  // the plant's late inputs are late actuator commands
@@ -142,11 +141,14 @@ int run_plant_node(const PlantNodeOptions& opt) {
 
   // Wait until every peer is matched, so the first tick is not lost.
   const bool has_planner = scenario.crawler_index().has_value();
-  const Peers peers{telemetry, commands,
-                    static_cast<std::uint32_t>(opt.expected_frame_readers >= 0
-                                                   ? opt.expected_frame_readers
-                                                   : (want_commands ? command_writers(opt) + (has_planner ? 1 : 0) : 0)),
-                    static_cast<std::uint32_t>(opt.expected_instance_readers), want_commands, command_writers(opt)};
+  const Peers peers{
+      telemetry,
+      commands,
+      static_cast<std::uint32_t>(opt.expected_frame_readers >= 0 ? opt.expected_frame_readers
+                                                                 : (want_commands ? command_writers(opt) + (has_planner ? 1 : 0) : 0)),
+      static_cast<std::uint32_t>(opt.expected_instance_readers),
+      want_commands,
+      command_writers(opt)};
   status.write(-1, dds::NodeState::starting, "waiting for peers");
   const std::int64_t match_deadline = exec::monotonic_ns() + static_cast<std::int64_t>(opt.node.match_timeout_s * 1e9);
   std::vector<std::pair<std::string, std::uint32_t>> recorded_writers;
@@ -159,8 +161,8 @@ int run_plant_node(const PlantNodeOptions& opt) {
   while (!missing().empty()) {
     if (exec::stop_requested()) return 2;
     if (exec::monotonic_ns() > match_deadline) {
-      exec::log::error("peers not matched within {} s:{} (domain {}, partition {})", opt.node.match_timeout_s, missing(),
-                       domain.id(), domain.partition());
+      exec::log::error("peers not matched within {} s:{} (domain {}, partition {})", opt.node.match_timeout_s, missing(), domain.id(),
+                       domain.partition());
       run_control.write(0, 0, dds::RunState::failed, "peers not matched:" + missing());
       return 1;
     }

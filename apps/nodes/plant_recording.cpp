@@ -33,7 +33,9 @@ PlantRecording::~PlantRecording() {
   if (thread_.joinable()) thread_.join();
 }
 
-void PlantRecording::start() { thread_ = std::thread([this] { run(); }); }
+void PlantRecording::start() {
+  thread_ = std::thread([this] { run(); });
+}
 
 void PlantRecording::run() {
   pthread_setname_np(pthread_self(), "tecs-recording");
@@ -58,8 +60,8 @@ void PlantRecording::run() {
 }
 
 RecordingResult PlantRecording::finish(double linger_s, double wall_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                               std::chrono::duration<double>(linger_s));
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(linger_s));
   const std::set<std::string> own(own_topics_.begin(), own_topics_.end());
   // The thread drains meanwhile; the session's state is read here only through DDS's counts.
   while (std::chrono::steady_clock::now() < deadline && session_.writers_left(own)) std::this_thread::sleep_for(kDrainPeriod);

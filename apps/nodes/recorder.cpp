@@ -35,7 +35,8 @@ std::optional<dds::Writer<tecs_msg_ScenarioText>> publish_scenario(const dds::Do
 }
 
 // Step 2: until the --wait-for writers are matched (or the time is up), recording meanwhile.
-void wait_for_writers(RecordingSession& session, const RecorderOptions& opt, const std::vector<std::pair<std::string, std::uint32_t>>& waits) {
+void wait_for_writers(RecordingSession& session, const RecorderOptions& opt,
+                      const std::vector<std::pair<std::string, std::uint32_t>>& waits) {
   const auto deadline = Clock::now() + seconds(opt.match_timeout_s);
   for (std::string missing = session.unmatched(waits); !missing.empty(); missing = session.unmatched(waits)) {
     if (exec::stop_requested()) return;
@@ -91,12 +92,15 @@ void add_recorder_options(CLI::App& app, RecorderOptions& o) {
   app.add_option("--scenario", o.scenario, "Publish this scenario on tecs/Scenario (transient-local), so it is recorded")
       ->check(CLI::ExistingFile);
   app.add_option("--match-timeout", o.match_timeout_s, "Seconds to wait for the --wait-for writers")->check(CLI::PositiveNumber);
-  app.add_option("--compression", o.choice.compression, "Chunk compression: zstd, lz4 or none")->check(CLI::IsMember({"zstd", "lz4", "none"}));
+  app.add_option("--compression", o.choice.compression, "Chunk compression: zstd, lz4 or none")
+      ->check(CLI::IsMember({"zstd", "lz4", "none"}));
   app.add_option("--chunk-size", o.choice.chunk_size_bytes, "Uncompressed bytes per chunk")->check(CLI::Range(1024, 1 << 30));
   app.add_option("--flush-interval", o.flush_interval_s, "Close a chunk at least this often [wall s]")->check(CLI::PositiveNumber);
   app.add_option("--duration", o.max_duration_s, "Stop after this many wall seconds (default: no limit)")->check(CLI::NonNegativeNumber);
-  app.add_option("--linger", o.linger_s, "After the final tick: record until the writers are gone, at most this long [s]")->check(CLI::NonNegativeNumber);
-  app.add_option("--first-tick", o.choice.first_tick, "The run's first tick (tecs launch: 0): samples of earlier ticks missing count as lost");
+  app.add_option("--linger", o.linger_s, "After the final tick: record until the writers are gone, at most this long [s]")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--first-tick", o.choice.first_tick,
+                 "The run's first tick (tecs launch: 0): samples of earlier ticks missing count as lost");
   app.add_flag("--commands-every-tick", o.choice.commands_every_tick,
                "Command topics answer every tick (lockstep): a tick without a command counts as a lost sample");
   app.add_flag("!--no-stop-on-final", o.choice.stop_on_final_tick, "Keep recording after a sample with final_tick = true");
@@ -111,7 +115,7 @@ int run_recorder(const RecorderOptions& opt) {
 
   dds::Domain domain = join_run(opt.dds);
   RecordingSession session(domain, opt.out_file, opt.choice);
-  session.unmatched(waits);  // refuses a --wait-for topic that is not recorded
+  session.unmatched(waits);     // refuses a --wait-for topic that is not recorded
   session.open_readers(false);  // 1. everything but telemetry
   const auto scenario_writer = publish_scenario(domain, opt.scenario);
   exec::log::info("recording {} topics on DDS domain {}, partition {} to {}", session.topic_count(), opt.dds.domain, opt.dds.partition,

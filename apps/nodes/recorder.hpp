@@ -32,18 +32,18 @@
 namespace tecs::nodes {
 
 struct RecorderOptions {
-  DdsRun dds;                             //!< --domain, --partition, --dds-config
-  std::string out_file;                   //!< the MCAP file
-  std::string stats_file;                 //!< JSON statistics; "" = beside the MCAP file, <stem>.json
-  RecordingChoice choice;                 //!< topics, compression, chunk size, decimation, how losses count
-  std::vector<std::string> wait_for;      //!< "tecs/ActuatorCommand" or "tecs/ActuatorCommand=2": writers to match first
-  std::optional<std::string> scenario;    //!< publish this scenario file on tecs/Scenario (a plant that does not; ours does)
-  double match_timeout_s = 30.0;          //!< longest wait for the --wait-for writers [s]
-  double settle_s = 0.1;                  //!< after they match, before the telemetry readers [s]
-  double linger_s = 3.0;                  //!< after the final tick, record until the writers are gone, at most this long [s]
-  double max_duration_s = 0.0;            //!< stop after this many wall seconds (0: no limit) [s]
-  double flush_interval_s = 1.0;          //!< close a chunk at least this often (wall time) [s]
-  std::vector<int> cpus;                  //!< run on these CPUs only (empty: wherever the OS puts it)
+  DdsRun dds;                           //!< --domain, --partition, --dds-config
+  std::string out_file;                 //!< the MCAP file
+  std::string stats_file;               //!< JSON statistics; "" = beside the MCAP file, <stem>.json
+  RecordingChoice choice;               //!< topics, compression, chunk size, decimation, how losses count
+  std::vector<std::string> wait_for;    //!< "tecs/ActuatorCommand" or "tecs/ActuatorCommand=2": writers to match first
+  std::optional<std::string> scenario;  //!< publish this scenario file on tecs/Scenario (a plant that does not; ours does)
+  double match_timeout_s = 30.0;        //!< longest wait for the --wait-for writers [s]
+  double settle_s = 0.1;                //!< after they match, before the telemetry readers [s]
+  double linger_s = 3.0;                //!< after the final tick, record until the writers are gone, at most this long [s]
+  double max_duration_s = 0.0;          //!< stop after this many wall seconds (0: no limit) [s]
+  double flush_interval_s = 1.0;        //!< close a chunk at least this often (wall time) [s]
+  std::vector<int> cpus;                //!< run on these CPUs only (empty: wherever the OS puts it)
 };
 
 //! Records until the final tick (and then until the telemetry and command writers are gone,

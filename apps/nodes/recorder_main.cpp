@@ -10,10 +10,11 @@
 
 int main(int argc, char** argv) {
   tecs::nodes::RecorderOptions opt;
-  CLI::App app{"TECS recorder node: writes every TECS topic of a run to one MCAP file (CDR as DDS carried it,\n"
-               "the IDL as schema, logged at sim time). Stops after the final tick, on SIGINT/SIGTERM or --duration.\n"
-               "Exit status: 0 recorded, no loss; 1 error; 2 stopped by a signal; 3 samples lost.\n"
-               "Example: tecs-recorder --domain 7 --partition tecs-1 --out out/crawl/recording.mcap"};
+  CLI::App app{
+      "TECS recorder node: writes every TECS topic of a run to one MCAP file (CDR as DDS carried it,\n"
+      "the IDL as schema, logged at sim time). Stops after the final tick, on SIGINT/SIGTERM or --duration.\n"
+      "Exit status: 0 recorded, no loss; 1 error; 2 stopped by a signal; 3 samples lost.\n"
+      "Example: tecs-recorder --domain 7 --partition tecs-1 --out out/crawl/recording.mcap"};
   tecs::nodes::add_recorder_options(app, opt);
   tecs::exec::log::Options log;
   tecs::nodes::add_log_options(app, log);

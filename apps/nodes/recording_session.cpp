@@ -26,11 +26,16 @@ static_assert(dds::kStampTickOffset == 4 && dds::kStampTimeOffset == 12, "tecs::
 
 const char* profile_name(dds::QosProfile p) {
   switch (p) {
-    case dds::QosProfile::telemetry: return "telemetry";
-    case dds::QosProfile::command: return "command";
-    case dds::QosProfile::guidance: return "guidance";
-    case dds::QosProfile::heartbeat: return "heartbeat";
-    case dds::QosProfile::config: return "config";
+    case dds::QosProfile::telemetry:
+      return "telemetry";
+    case dds::QosProfile::command:
+      return "command";
+    case dds::QosProfile::guidance:
+      return "guidance";
+    case dds::QosProfile::heartbeat:
+      return "heartbeat";
+    case dds::QosProfile::config:
+      return "config";
   }
   return "?";
 }
@@ -39,9 +44,12 @@ const char* qos_text(dds::QosProfile p) {
   switch (p) {
     case dds::QosProfile::telemetry:
     case dds::QosProfile::command:
-    case dds::QosProfile::guidance: return "reliable, volatile; recorded KEEP_ALL";
-    case dds::QosProfile::heartbeat: return "best effort, volatile; recorded KEEP_ALL";
-    case dds::QosProfile::config: return "reliable, transient-local; recorded KEEP_ALL";
+    case dds::QosProfile::guidance:
+      return "reliable, volatile; recorded KEEP_ALL";
+    case dds::QosProfile::heartbeat:
+      return "best effort, volatile; recorded KEEP_ALL";
+    case dds::QosProfile::config:
+      return "reliable, transient-local; recorded KEEP_ALL";
   }
   return "?";
 }
@@ -115,7 +123,10 @@ struct RecordingSession::State {
   std::vector<cdr::Field> fields;
 
   State(const dds::Domain& d, const fs::path& f, const RecordingChoice& c)
-      : domain(d), file(f), choice(c), schema(cdr::IdlSchema::parse(dds::idl_text(), "tecs.idl")),
+      : domain(d),
+        file(f),
+        choice(c),
+        schema(cdr::IdlSchema::parse(dds::idl_text(), "tecs.idl")),
         schema_data(rec::to_bytes(dds::idl_text())) {}
 
   void add_topic(const dds::TopicInfo& info);
@@ -163,10 +174,10 @@ void RecordingSession::State::add_topic(const dds::TopicInfo& info) {
   t.info = info;
   const std::uint16_t schema_id = writer->add_schema(t.info.type_name, "omgidl", schema_data);
   std::map<std::string, std::string> metadata = {{"dds.type", t.info.type_name},
-                            {"dds.qos", qos_text(t.info.profile)},
-                            {"dds.profile", profile_name(t.info.profile)},
-                            {"dds.domain", std::to_string(domain.id())},
-                            {"dds.partition", domain.partition()}};
+                                                 {"dds.qos", qos_text(t.info.profile)},
+                                                 {"dds.profile", profile_name(t.info.profile)},
+                                                 {"dds.domain", std::to_string(domain.id())},
+                                                 {"dds.partition", domain.partition()}};
   if (counts_ticks(t.info.profile)) metadata["tecs.record_every"] = std::to_string(choice.record_every);
   t.channel = writer->add_channel(t.info.name, "cdr", schema_id, metadata);
   if (const cdr::StructDef* s = schema.find_struct(t.info.type_name)) {
@@ -239,8 +250,8 @@ void RecordingSession::State::record(TopicState& t, std::span<const std::byte> b
   if (counts_ticks(t.info.profile)) {
     const std::int64_t slot = floor_div(tick, every);
     const auto key = t.key_of_handle.find(instance);
-    auto [it, inserted] = t.instances.try_emplace(key == t.key_of_handle.end() ? std::string() : key->second,
-                                                  TopicState::Instance{slot, slot, 0, 0});
+    auto [it, inserted] =
+        t.instances.try_emplace(key == t.key_of_handle.end() ? std::string() : key->second, TopicState::Instance{slot, slot, 0, 0});
     auto& in = it->second;
     if (!inserted && slot > in.last + 1) in.gaps += static_cast<std::uint64_t>(slot - in.last - 1);
     in.first = std::min(in.first, slot);
@@ -256,7 +267,9 @@ void RecordingSession::State::record(TopicState& t, std::span<const std::byte> b
 std::size_t RecordingSession::drain() {
   std::size_t n = 0;
   for (auto& t : state_->topics) {
-    if (t.reader) n += static_cast<std::size_t>(t.reader->take([&](std::span<const std::byte> b, const dds_sample_info_t& i) { state_->record(t, b, i.instance_handle); }));
+    if (t.reader)
+      n += static_cast<std::size_t>(
+          t.reader->take([&](std::span<const std::byte> b, const dds_sample_info_t& i) { state_->record(t, b, i.instance_handle); }));
   }
   return n;
 }
@@ -302,8 +315,8 @@ void RecordingSession::State::count_losses() {
     std::optional<std::int64_t> earliest;
     for (const auto& [k, in] : t.instances) {
       if (t.info.profile == dds::QosProfile::telemetry) {
-        t.slot_gaps += in.gaps + static_cast<std::uint64_t>(in.first - std::min(run_first, in.first)) +
-                       static_cast<std::uint64_t>(run_last - in.last);
+        t.slot_gaps +=
+            in.gaps + static_cast<std::uint64_t>(in.first - std::min(run_first, in.first)) + static_cast<std::uint64_t>(run_last - in.last);
       } else if (periodic(in)) {
         t.slot_gaps += in.gaps;
         earliest = std::min(earliest.value_or(in.first), in.first);
@@ -330,10 +343,15 @@ RecordingResult RecordingSession::finish(const std::string& stopped_by, double w
     const std::uint64_t rejected = t.reader ? t.reader->samples_rejected() : 0;
     const std::uint64_t topic_lost = lost + rejected + counted_lost(t);
     result.lost += topic_lost;
-    nlohmann::json j = {{"type", t.info.type_name},        {"qos_profile", profile_name(t.info.profile)},
-                        {"messages", t.messages},          {"bytes", t.bytes},
-                        {"instances", t.instances.size()}, {"dds_samples_lost", lost},
-                        {"dds_samples_rejected", rejected}, {"tick_gaps", t.slot_gaps}, {"lost", topic_lost}};
+    nlohmann::json j = {{"type", t.info.type_name},
+                        {"qos_profile", profile_name(t.info.profile)},
+                        {"messages", t.messages},
+                        {"bytes", t.bytes},
+                        {"instances", t.instances.size()},
+                        {"dds_samples_lost", lost},
+                        {"dds_samples_rejected", rejected},
+                        {"tick_gaps", t.slot_gaps},
+                        {"lost", topic_lost}};
     if (!counts_ticks(t.info.profile)) j.erase("instances");
     if (counts_ticks(t.info.profile) && s.choice.record_every > 1) {
       j["record_every"] = s.choice.record_every;
@@ -346,12 +364,13 @@ RecordingResult RecordingSession::finish(const std::string& stopped_by, double w
     if (t.bad_stamps) j["samples_without_stamp"] = t.bad_stamps;
     stats["topics"][t.info.name] = j;
     if (topic_lost > 0) {
-      exec::log::error("recording: LOST samples on {}: {} reported lost by DDS, {} rejected, {} recorded ticks missing", t.info.name,
-                       lost, rejected, t.slot_gaps);
+      exec::log::error("recording: LOST samples on {}: {} reported lost by DDS, {} rejected, {} recorded ticks missing", t.info.name, lost,
+                       rejected, t.slot_gaps);
     } else if (t.slot_gaps > 0) {
-      exec::log::info("recording: {} has no sample on {} recorded ticks (in real time a late node skips ticks; "
-                      "--commands-every-tick counts them as lost)",
-                      t.info.name, t.slot_gaps);
+      exec::log::info(
+          "recording: {} has no sample on {} recorded ticks (in real time a late node skips ticks; "
+          "--commands-every-tick counts them as lost)",
+          t.info.name, t.slot_gaps);
     }
   }
   s.writer->close();

@@ -34,13 +34,13 @@ namespace tecs::nodes {
 
 //! What a recording keeps, and how it counts.
 struct RecordingChoice {
-  std::vector<std::string> topics;        //!< topic names to record; empty: every TECS topic
-  std::string compression = "zstd";       //!< zstd, lz4 or none
+  std::vector<std::string> topics;   //!< topic names to record; empty: every TECS topic
+  std::string compression = "zstd";  //!< zstd, lz4 or none
   std::uint64_t chunk_size_bytes = 1024 * 1024;
-  std::int64_t record_every = 1;          //!< per-tick topics: only ticks that are multiples of this
-  std::optional<std::int64_t> first_tick; //!< the run's first tick, when known (a launch: 0): earlier ones missing are lost
-  bool commands_every_tick = false;       //!< lockstep: every tick has its commands (missing ones are lost)
-  bool stop_on_final_tick = true;         //!< final_seen() after a sample whose `final_tick` member is true
+  std::int64_t record_every = 1;           //!< per-tick topics: only ticks that are multiples of this
+  std::optional<std::int64_t> first_tick;  //!< the run's first tick, when known (a launch: 0): earlier ones missing are lost
+  bool commands_every_tick = false;        //!< lockstep: every tick has its commands (missing ones are lost)
+  bool stop_on_final_tick = true;          //!< final_seen() after a sample whose `final_tick` member is true
 };
 
 //! The session's result, as written to its statistics file.

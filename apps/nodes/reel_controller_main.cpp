@@ -21,7 +21,7 @@ struct Options {
   tecs::nodes::NodeOptions node;
   std::string controller;
   bool no_guidance = false;
-  std::string source;          // its name on every topic; default reel-controller (reel-controller-standby with --standby)
+  std::string source;  // its name on every topic; default reel-controller (reel-controller-standby with --standby)
   bool standby = false;
   std::int64_t from_tick = 0;  // the first tick it answers, activated on its frame
 };
@@ -75,9 +75,10 @@ int main(int argc, char** argv) {
   Options opt;
   std::string names;
   for (const auto& n : tecs::controllers::reel_controller_names()) names += (names.empty() ? "" : ", ") + n;
-  CLI::App app{"TECS reel controller node: every actuator's command, each tick, from the plant's sensors and the\n"
-               "planner's guidance, over DDS.\n"
-               "Example: tecs-reel-controller scenarios/station_keeping.yaml --domain 7 --partition tecs-1 --controller paper"};
+  CLI::App app{
+      "TECS reel controller node: every actuator's command, each tick, from the plant's sensors and the\n"
+      "planner's guidance, over DDS.\n"
+      "Example: tecs-reel-controller scenarios/station_keeping.yaml --domain 7 --partition tecs-1 --controller paper"};
   tecs::nodes::add_node_options(app, opt.node, "reel-controller", false);
   app.add_option("--controller", opt.controller, "Implementation: " + names + " (default: the scenario's)");
   app.add_flag("--no-guidance", opt.no_guidance,

@@ -25,7 +25,6 @@ namespace tecs::nodes {
 
 namespace {
 
-
 constexpr std::int64_t kSecond_ns = 1'000'000'000LL;
 
 // A frame and a guidance sample sized as the scenario sizes them: the mailboxes' storage.
@@ -97,9 +96,7 @@ class TickNode {
   std::optional<int> supervise(std::unique_lock<std::mutex>& held);
   void publish_health(std::int64_t tick);
   bool guidance_needed(std::int64_t k) const { return law_.reads_guidance && law_.needs_guidance(k); }
-  bool inputs_in(std::int64_t k) const {
-    return sensors_slot_.has(k) && (!guidance_needed(k) || guidance_slot_.has(k));
-  }
+  bool inputs_in(std::int64_t k) const { return sensors_slot_.has(k) && (!guidance_needed(k) || guidance_slot_.has(k)); }
 
   const TickNodeLaw& law_;
   const NodeOptions& opt_;
@@ -116,16 +113,16 @@ class TickNode {
   std::mutex lock_;  // the law, the cycle state and the run state below
   std::condition_variable changed_;
   std::condition_variable input_arrived_;  // real time: a cycle waits in its input window
-  core::SensorFrame sensors_;  // the cycle's copies of its inputs
+  core::SensorFrame sensors_;              // the cycle's copies of its inputs
   core::Guidance guidance_;
   exec::RateGroupHealth lockstep_health_;
   exec::RateGroup* rate_group_ = nullptr;  // real time
   HoldReport report_;
   std::optional<dds::TimeMode> mode_;
-  std::int64_t next_tick_ = -1;     // lockstep: the tick to answer next (-1: the first frame's)
-  std::int64_t last_tick_ = -1;     // the newest frame's tick
-  std::int64_t last_heard_ns_ = 0;  // when it came
-  bool guidance_lost_ = false;      // lockstep: guidance gone for the peer timeout; ticks hold without waiting
+  std::int64_t next_tick_ = -1;        // lockstep: the tick to answer next (-1: the first frame's)
+  std::int64_t last_tick_ = -1;        // the newest frame's tick
+  std::int64_t last_heard_ns_ = 0;     // when it came
+  bool guidance_lost_ = false;         // lockstep: guidance gone for the peer timeout; ticks hold without waiting
   std::int64_t waiting_since_ns_ = 0;  // lockstep: since when next_tick_'s frame waits for guidance
   bool reported_guidance_wait_ = false;
   bool reported_silence_ = false;
@@ -136,9 +133,7 @@ class TickNode {
   std::optional<std::string> error_;
 };
 
-exec::RateGroupHealth& health_of(exec::RateGroup* rg, exec::RateGroupHealth& lockstep) {
-  return rg ? rg->health() : lockstep;
-}
+exec::RateGroupHealth& health_of(exec::RateGroup* rg, exec::RateGroupHealth& lockstep) { return rg ? rg->health() : lockstep; }
 
 void TickNode::fail(const std::string& what) {
   std::lock_guard<std::mutex> hold(lock_);
@@ -165,9 +160,8 @@ void TickNode::on_frames() {
 
 void TickNode::on_guidance() {
   const std::int64_t now = exec::monotonic_ns();
-  guidance_reader_->take([&](const tecs_msg_Guidance& m) {
-    guidance_slot_.put(m.stamp.tick, now, [&](core::Guidance& g) { dds::from_msg(m, g); });
-  });
+  guidance_reader_->take(
+      [&](const tecs_msg_Guidance& m) { guidance_slot_.put(m.stamp.tick, now, [&](core::Guidance& g) { dds::from_msg(m, g); }); });
   {
     std::lock_guard<std::mutex> hold(lock_);  // orders the put before a waiter's check
   }
@@ -286,8 +280,8 @@ std::optional<int> TickNode::supervise(std::unique_lock<std::mutex>& held) {
   const double silent_s = static_cast<double>(now - last_heard_ns_) * 1e-9;
   const double limit_s = last_tick < 0 ? opt_.match_timeout_s : opt_.peer_timeout_s;
   if (silent_s > 1.0 && !reported_silence_) {
-    const std::string what = last_tick < 0 ? "no tecs/SensorFrame from the plant yet"
-                                           : "the plant has been silent since tick " + std::to_string(last_tick);
+    const std::string what =
+        last_tick < 0 ? "no tecs/SensorFrame from the plant yet" : "the plant has been silent since tick " + std::to_string(last_tick);
     exec::log::warn("{}", what);
     held.unlock();
     status_.write(last_tick, dds::NodeState::waiting, what);
@@ -296,9 +290,9 @@ std::optional<int> TickNode::supervise(std::unique_lock<std::mutex>& held) {
     reported_tick_ = last_tick;
   }
   if (silent_s > limit_s) {
-    const std::string what = last_tick < 0 ? "no tecs/SensorFrame from the plant within " + std::to_string(limit_s) + " s"
-                                           : "lost the plant: silent since tick " + std::to_string(last_tick) + " for " +
-                                                 std::to_string(silent_s) + " s";
+    const std::string what =
+        last_tick < 0 ? "no tecs/SensorFrame from the plant within " + std::to_string(limit_s) + " s"
+                      : "lost the plant: silent since tick " + std::to_string(last_tick) + " for " + std::to_string(silent_s) + " s";
     exec::log::error("{}", what);
     status_.write(last_tick, dds::NodeState::failed, what);
     return 1;
@@ -399,7 +393,8 @@ int TickNode::run(const dds::Domain& domain) {
   const exec::StopOnSignal stop_on_signal;
   last_heard_ns_ = exec::monotonic_ns();
   auto on_error = [this](const std::string& what) { fail("taking a sample: " + what); };
-  dds::DataListener control_listener(run_control_.handle(), [this] { on_run_control(); }, on_error);
+  dds::DataListener control_listener(
+      run_control_.handle(), [this] { on_run_control(); }, on_error);
   on_run_control();
   status_.write(-1, dds::NodeState::ready, "waiting for the plant");
   // The run's time mode comes with its run control, before its first tick.
@@ -419,7 +414,9 @@ int TickNode::run(const dds::Domain& domain) {
   }
   health_writer_.emplace(domain, law_.node, *mode_, period_ns_);
   std::optional<dds::DataListener> guidance_listener;
-  if (guidance_reader_) guidance_listener.emplace(guidance_reader_->handle(), [this] { on_guidance(); }, on_error);
+  if (guidance_reader_)
+    guidance_listener.emplace(
+        guidance_reader_->handle(), [this] { on_guidance(); }, on_error);
   if (guidance_reader_) on_guidance();
   // Someone to receive the first output, before the first input.
   {
@@ -436,7 +433,8 @@ int TickNode::run(const dds::Domain& domain) {
     }
   }
   frames_.emplace(domain);
-  dds::DataListener frame_listener(frames_->handle(), [this] { on_frames(); }, on_error);
+  dds::DataListener frame_listener(
+      frames_->handle(), [this] { on_frames(); }, on_error);
   on_frames();  // what arrived before the listener was attached
   int status = 0;
   if (*mode_ == dds::TimeMode::realtime) {
@@ -462,8 +460,7 @@ int TickNode::run(const dds::Domain& domain) {
 
 }  // namespace
 
-int run_tick_node(const TickNodeLaw& law, const NodeOptions& options, const core::Scenario& scenario,
-                  const dds::Domain& domain) {
+int run_tick_node(const TickNodeLaw& law, const NodeOptions& options, const core::Scenario& scenario, const dds::Domain& domain) {
   TickNode node(law, options, scenario, domain);
   return node.run(domain);
 }

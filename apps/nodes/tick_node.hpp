@@ -34,7 +34,7 @@
 namespace tecs::nodes {
 
 struct TickNodeLaw {
-  std::string node;            //!< its name on tecs/NodeStatus and tecs/RateGroupHealth
+  std::string node;             //!< its name on tecs/NodeStatus and tecs/RateGroupHealth
   bool reads_guidance = false;  //!< whether it reads tecs/Guidance at all
   //! Whether tick k's cycle needs the guidance of tick k (the reel controller: from tick 1 on,
   //! when a planner flies the run).
@@ -61,7 +61,6 @@ struct TickNodeLaw {
 //! Runs the node until the plant's run is over (tecs/RunControl final_tick), the plant is lost,
 //! or a signal. Returns the exit status: 0 the run finished; 1 the plant was lost or the node
 //! failed; 2 stopped by a signal. Writes opt.health_report at the end.
-int run_tick_node(const TickNodeLaw& law, const NodeOptions& options, const core::Scenario& scenario,
-                  const dds::Domain& domain);
+int run_tick_node(const TickNodeLaw& law, const NodeOptions& options, const core::Scenario& scenario, const dds::Domain& domain);
 
 }  // namespace tecs::nodes

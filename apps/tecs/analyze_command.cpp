@@ -71,8 +71,7 @@ CommandRunner add_analyze_command(CLI::App& app) {
                   "Scenario file of the run, if the one summary.json names cannot be found (its masses place the "
                   "orbital centre)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--figures", opt->figures, "Which figures: auto (from the data), 4-5, 6-7, all, none")
-      ->capture_default_str();
+  cmd->add_option("--figures", opt->figures, "Which figures: auto (from the data), 4-5, 6-7, all, none")->capture_default_str();
   cmd->add_option("--station", opt->station, "Name of the Station body in the run's columns")->capture_default_str();
   cmd->add_option("--elevator", opt->elevator, "Name of the elevator body (default: the scenario's crawling body, else elevator)");
   cmd->add_option("--gnuplot", opt->gnuplot, "The gnuplot program (Debian package gnuplot-nox)")->capture_default_str();

@@ -27,7 +27,8 @@ CommandRunner add_bridge_command(CLI::App& app) {
   cmd->add_option("--slow-client", opt->slow_client_s, "Seconds a client may stay above --max-buffered before it is closed")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--duration", opt->duration_s, "Stop after this many wall seconds (default: with the run)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--duration", opt->duration_s, "Stop after this many wall seconds (default: with the run)")
+      ->check(CLI::NonNegativeNumber);
   return [opt] { return bridge::run_bridge(*opt); };
 }
 

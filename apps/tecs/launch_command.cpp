@@ -57,7 +57,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-
 const std::vector<std::string> kNodes = {"plant", "reel-controller", "crawler"};
 
 struct LaunchOptions {
@@ -66,25 +65,25 @@ struct LaunchOptions {
   std::vector<std::string> without;
   std::string mode = "lockstep";
   std::string dds_config;
-  std::string keystore;          // --secure DIR: every node runs with its identity in this keystore
-  std::string hosts;             // --hosts FILE: each node on a host of its own (network namespaces made for the run)
-  std::uint32_t domain = 0;      // 0: one of the run's own (from the launcher's pid and time)
-  std::string partition;         // empty: one of the run's own
+  std::string keystore;      // --secure DIR: every node runs with its identity in this keystore
+  std::string hosts;         // --hosts FILE: each node on a host of its own (network namespaces made for the run)
+  std::uint32_t domain = 0;  // 0: one of the run's own (from the launcher's pid and time)
+  std::string partition;     // empty: one of the run's own
   std::string controller;
   double peer_timeout_s = 10.0;
   bool no_record = false;
   bool pin = false;
-  std::vector<std::string> cpu;  // NODE=CPUS
-  bool record_instances = false;  // the per-instance telemetry topics too
+  std::vector<std::string> cpu;            // NODE=CPUS
+  bool record_instances = false;           // the per-instance telemetry topics too
   std::vector<std::string> record_topics;  // empty: every topic but the per-instance ones
-  std::int64_t record_every = 1;   // per-tick topics: every Nth tick
-  std::string recorder = "plant";  // who records: the plant in process, or a tecs-recorder process
-  int live_port = 0;               // > 0: a tecs bridge on this port (Foxglove Studio, live)
-  int rt_priority = 0;            // SCHED_FIFO priority of the nodes (0: the default policy)
-  bool idle_poll = false;         // keep every CPU busy at idle priority while the run lasts
-  std::vector<std::string> standby;  // nodes to back with a hot standby (reel-controller)
-  std::vector<std::string> respawn;  // NODE or NODE=N: restart it when it dies, at most N times (3)
-  std::vector<std::string> swaps;    // TICK:CONTROLLER, as tecs run --swap
+  std::int64_t record_every = 1;           // per-tick topics: every Nth tick
+  std::string recorder = "plant";          // who records: the plant in process, or a tecs-recorder process
+  int live_port = 0;                       // > 0: a tecs bridge on this port (Foxglove Studio, live)
+  int rt_priority = 0;                     // SCHED_FIFO priority of the nodes (0: the default policy)
+  bool idle_poll = false;                  // keep every CPU busy at idle priority while the run lasts
+  std::vector<std::string> standby;        // nodes to back with a hot standby (reel-controller)
+  std::vector<std::string> respawn;        // NODE or NODE=N: restart it when it dies, at most N times (3)
+  std::vector<std::string> swaps;          // TICK:CONTROLLER, as tecs run --swap
   double handover_timeout_s = 5.0;
   int failover_ticks = 2;
 };
@@ -132,7 +131,8 @@ std::map<std::string, int> respawn_limits(const std::vector<std::string>& asked)
     const auto eq = a.find('=');
     const std::string node = a.substr(0, eq);
     if (node != "reel-controller" && node != "crawler") {
-      throw std::runtime_error("--respawn " + a + ": only reel-controller and crawler are restarted (the plant is the time "
+      throw std::runtime_error("--respawn " + a +
+                               ": only reel-controller and crawler are restarted (the plant is the time "
                                "master, a new one would be a new run; a new recorder would start a new file)");
     }
     int n = 3;
@@ -158,9 +158,7 @@ bool csv_has_a_row(const fs::path& csv) {
   return std::getline(in, line) && std::getline(in, line) && !line.empty();
 }
 
-bool per_instance_topic(const dds::TopicInfo& t) {
-  return t.profile == dds::QosProfile::telemetry && t.descriptor->m_nkeys > 0;
-}
+bool per_instance_topic(const dds::TopicInfo& t) { return t.profile == dds::QosProfile::telemetry && t.descriptor->m_nkeys > 0; }
 
 struct Child {
   std::string node;
@@ -176,7 +174,8 @@ fs::path self_dir() { return fs::read_symlink("/proc/self/exe").parent_path(); }
 
 std::string describe(int status) {
   if (WIFEXITED(status)) return "exit status " + std::to_string(WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+  if (WIFSIGNALED(status))
+    return std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
   return "status " + std::to_string(status);
 }
 
@@ -247,8 +246,9 @@ void report_real_time(const fs::path& rate_group, bool idle_poll) {
     late_anywhere = late_anywhere || g.value("late_inputs", 0) > 0 || g.value("slips", 0) > 0;
   }
   if (late_anywhere && !idle_poll) {
-    exec::log::info("on a VM most late commands and overruns come from idle vCPUs halting between ticks: "
-                    "--idle-poll (with --rt-priority N) removes them (docs/dds.md, real time)");
+    exec::log::info(
+        "on a VM most late commands and overruns come from idle vCPUs halting between ticks: "
+        "--idle-poll (with --rt-priority N) removes them (docs/dds.md, real time)");
   }
 }
 
@@ -263,8 +263,8 @@ struct LaunchPlan {
   std::vector<std::string> without;
   std::map<std::string, int> respawn;
   bool standby = false;
-  bool plant_records = false;     // the plant records in process (ours)
-  bool recorder_process = false;  // a tecs-recorder node records (the plant is not ours)
+  bool plant_records = false;      // the plant records in process (ours)
+  bool recorder_process = false;   // a tecs-recorder node records (the plant is not ours)
   std::optional<HostsFile> hosts;  // --hosts: the hosts, made as network namespaces tecs-TAG-HOST
   std::string host_tag;            // TAG
 };
@@ -328,8 +328,10 @@ void check_credentials(const LaunchOptions& opt, const LaunchPlan& plan) {
 // --hosts: every node runs in its host's namespace (ip netns exec), with that host's Cyclone
 // configuration (OUT/dds/HOST.xml, written by write_host_configs).
 void place_on_hosts(const LaunchOptions& opt, LaunchPlan& plan) {
-  if (!opt.dds_config.empty()) throw std::runtime_error("--hosts and --dds-config: each host gets a configuration of its own; give one of them");
-  if (opt.live_port > 0) throw std::runtime_error("--hosts and --live: the live view's port would be inside the plant's host; run tecs bridge yourself");
+  if (!opt.dds_config.empty())
+    throw std::runtime_error("--hosts and --dds-config: each host gets a configuration of its own; give one of them");
+  if (opt.live_port > 0)
+    throw std::runtime_error("--hosts and --live: the live view's port would be inside the plant's host; run tecs bridge yourself");
   plan.hosts = load_hosts(opt.hosts);
   plan.host_tag = std::to_string(getpid());
   const std::string ip = ip_tool();
@@ -374,8 +376,14 @@ LaunchPlan plan_launch(const LaunchOptions& opt) {
   const fs::path logs = plan.out / "logs";
   const std::vector<std::string> topics = recorded_topics(opt);
 
-  std::vector<std::string> common = {opt.scenario, "--domain", std::to_string(plan.domain), "--partition", plan.partition,
-                                     "--peer-timeout", std::to_string(opt.peer_timeout_s), "--log-level",
+  std::vector<std::string> common = {opt.scenario,
+                                     "--domain",
+                                     std::to_string(plan.domain),
+                                     "--partition",
+                                     plan.partition,
+                                     "--peer-timeout",
+                                     std::to_string(opt.peer_timeout_s),
+                                     "--log-level",
                                      exec::log::console_level_name()};
   const std::vector<std::string> dds = dds_arguments(opt);
   common.insert(common.end(), dds.begin(), dds.end());
@@ -392,14 +400,14 @@ LaunchPlan plan_launch(const LaunchOptions& opt) {
     // SensorFrame readers before the first tick: the reel controller (and its standby), the
     // crawler planner (also when left out: their replacements read it too) and the recording.
     if (record || plan.standby || swapped_in > 0) {
-      a.insert(a.end(), {"--expect-peers", std::to_string(1 + (plan.standby ? 1 : 0) + swapped_in + (has_crawler ? 1 : 0) +
-                                                          (record ? 1 : 0))});
+      a.insert(a.end(),
+               {"--expect-peers", std::to_string(1 + (plan.standby ? 1 : 0) + swapped_in + (has_crawler ? 1 : 0) + (record ? 1 : 0))});
     }
     for (const auto& sw : swaps) a.insert(a.end(), {"--handover", std::to_string(sw.tick) + ":" + sw.source});
     if (record && opt.record_instances) a.insert(a.end(), {"--expect-instance-readers", "1"});
     if (plan.standby) a.insert(a.end(), {"--standby-source", kStandbySource});
-    a.insert(a.end(), {"--handover-timeout", std::to_string(opt.handover_timeout_s), "--failover-ticks",
-                       std::to_string(opt.failover_ticks)});
+    a.insert(a.end(),
+             {"--handover-timeout", std::to_string(opt.handover_timeout_s), "--failover-ticks", std::to_string(opt.failover_ticks)});
     if (plan.plant_records) {
       a.insert(a.end(), {"--record", (plan.out / "recording.mcap").string(), "--record-every", std::to_string(opt.record_every)});
       a.push_back("--record-topics");
@@ -437,11 +445,23 @@ LaunchPlan plan_launch(const LaunchOptions& opt) {
     plan.nodes.emplace_back(node, node_argv(node));
   }
   if (plan.recorder_process) {
-    std::vector<std::string> a = {(bin / "tecs-recorder").string(), "--domain", std::to_string(plan.domain), "--partition",
-                                  plan.partition, "--out", (plan.out / "recording.mcap").string(),
-                                  "--wait-for", "tecs/ActuatorCommand=" + std::to_string(1 + (plan.standby ? 1 : 0) + swapped_in),
-                                  "--first-tick", "0", "--record-every", std::to_string(opt.record_every),
-                                  "--log-level", exec::log::console_level_name(), "--log-file", (logs / "recorder.log").string()};
+    std::vector<std::string> a = {(bin / "tecs-recorder").string(),
+                                  "--domain",
+                                  std::to_string(plan.domain),
+                                  "--partition",
+                                  plan.partition,
+                                  "--out",
+                                  (plan.out / "recording.mcap").string(),
+                                  "--wait-for",
+                                  "tecs/ActuatorCommand=" + std::to_string(1 + (plan.standby ? 1 : 0) + swapped_in),
+                                  "--first-tick",
+                                  "0",
+                                  "--record-every",
+                                  std::to_string(opt.record_every),
+                                  "--log-level",
+                                  exec::log::console_level_name(),
+                                  "--log-file",
+                                  (logs / "recorder.log").string()};
     if (has_crawler) a.insert(a.end(), {"--wait-for", "tecs/Guidance"});
     if (opt.mode == "lockstep") a.push_back("--commands-every-tick");
     a.push_back("--topics");
@@ -451,10 +471,10 @@ LaunchPlan plan_launch(const LaunchOptions& opt) {
     plan.nodes.emplace_back("recorder", a);
   }
   if (opt.live_port > 0) {
-    plan.nodes.emplace_back("bridge", std::vector<std::string>{(bin / "tecs").string(), "bridge", "--domain", std::to_string(plan.domain),
-                                                               "--partition", plan.partition, "--port", std::to_string(opt.live_port),
-                                                               "--log-level", exec::log::console_level_name(), "--log-file",
-                                                               (logs / "bridge.log").string()});
+    plan.nodes.emplace_back(
+        "bridge", std::vector<std::string>{(bin / "tecs").string(), "bridge", "--domain", std::to_string(plan.domain), "--partition",
+                                           plan.partition, "--port", std::to_string(opt.live_port), "--log-level",
+                                           exec::log::console_level_name(), "--log-file", (logs / "bridge.log").string()});
     plan.nodes.back().second.insert(plan.nodes.back().second.end(), dds.begin(), dds.end());
   }
   check_credentials(opt, plan);
@@ -469,7 +489,7 @@ void prepare_output(const fs::path& out) {
   fs::remove(out / "rate_group.json", no_matter);
   fs::remove(out / "recording.mcap", no_matter);
   fs::remove(out / "recording.json", no_matter);
-  fs::remove(out / "timeseries.csv", no_matter);  // a cut counts from this run's first row, not an old one
+  fs::remove(out / "timeseries.csv", no_matter);              // a cut counts from this run's first row, not an old one
   for (const char* dir : {"rate_groups", "state", "logs"}) {  // the planner's state: never resumed by a new run
     fs::remove_all(out / dir, no_matter);
     fs::create_directories(out / dir);
@@ -692,8 +712,7 @@ CommandRunner add_launch_command(CLI::App& app) {
                   "PORT: serve the run live to Foxglove Studio on ws://localhost:PORT (a tecs bridge node; Foxglove's default "
                   "port is 8765)")
       ->check(CLI::Range(1, 65535));
-  cmd->add_option("--record-topics", opt->record_topics,
-                  "Topics to record (default: every topic but the per-instance telemetry)");
+  cmd->add_option("--record-topics", opt->record_topics, "Topics to record (default: every topic but the per-instance telemetry)");
   cmd->add_option("--record-every", opt->record_every,
                   "Of the per-tick topics (telemetry, commands, guidance) record every Nth tick only (long runs)")
       ->check(CLI::PositiveNumber);

@@ -123,7 +123,8 @@ analysis::RunData McapRunReader::read(const fs::path& path, const std::optional<
   run.scenario_name = sc.name;
   for (const auto& s : sc.segments) {
     if (s.beads > 0) {
-      run.notes.push_back("the tethers have mass (beads): the CMRF positions are relative to the bodies' centre of mass, without the beads");
+      run.notes.push_back(
+          "the tethers have mass (beads): the CMRF positions are relative to the bodies' centre of mass, without the beads");
       break;
     }
   }
@@ -139,7 +140,8 @@ analysis::RunData McapRunReader::read(const fs::path& path, const std::optional<
     if (m.channel.topic == "tecs/RunControl") {
       const cdr::Value* final_tick = find_field(fields, "final_tick");
       const cdr::Value* state = find_field(fields, "state");
-      if (final_tick && final_tick->b && state) run.status = state->as_double() == 2.0 ? "completed" : "ended at tick " + std::to_string(stamp.tick);
+      if (final_tick && final_tick->b && state)
+        run.status = state->as_double() == 2.0 ? "completed" : "ended at tick " + std::to_string(stamp.tick);
       return;
     }
     if (!stride) {

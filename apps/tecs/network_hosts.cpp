@@ -109,7 +109,7 @@ std::string find_ip_tool() {
 
 HostsFile load_hosts(const fs::path& file) {
   YAML::Node root;
-  const std::string text = core::read_text_file(file);  // FileError names the path
+  const std::string text = core::read_text_file(file);           // FileError names the path
   core::refuse_yaml_that_hangs_the_parser(text, file.string());  // as every YAML file of the project (yaml_precheck.hpp)
   try {
     root = YAML::Load(text);
@@ -120,11 +120,13 @@ HostsFile load_hosts(const fs::path& file) {
   h.file = file;
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
-    if (key != "hosts" && key != "prefix_length") throw std::runtime_error(where(file, kv.first, key) + ": unknown key (hosts, prefix_length)");
+    if (key != "hosts" && key != "prefix_length")
+      throw std::runtime_error(where(file, kv.first, key) + ": unknown key (hosts, prefix_length)");
   }
   if (root["prefix_length"]) {
     h.prefix_length = root["prefix_length"].as<int>();
-    if (h.prefix_length < 8 || h.prefix_length > 30) throw std::runtime_error(where(file, root["prefix_length"], "prefix_length") + ": 8-30");
+    if (h.prefix_length < 8 || h.prefix_length > 30)
+      throw std::runtime_error(where(file, root["prefix_length"], "prefix_length") + ": 8-30");
   }
   const YAML::Node list = root["hosts"];
   if (!list || !list.IsSequence() || list.size() == 0) throw std::runtime_error(file.string() + ": hosts: a list of hosts is needed");
@@ -156,7 +158,8 @@ HostsFile load_hosts(const fs::path& file) {
       if (!cut["after_s"] || !cut["for_s"]) throw std::runtime_error(where(file, cut, at + ".cut") + ": needs after_s and for_s");
       host.cut_after_s = cut["after_s"].as<double>();
       host.cut_for_s = cut["for_s"].as<double>();
-      if (!(host.cut_after_s >= 0.0) || !(host.cut_for_s > 0.0)) throw std::runtime_error(where(file, cut, at + ".cut") + ": after_s >= 0, for_s > 0");
+      if (!(host.cut_after_s >= 0.0) || !(host.cut_for_s > 0.0))
+        throw std::runtime_error(where(file, cut, at + ".cut") + ": after_s >= 0, for_s > 0");
     }
     for (const auto& node : host.nodes) {
       if (node != "plant" && node != "reel-controller" && node != "crawler") {
@@ -225,7 +228,9 @@ void NetworkHosts::cut_links() {
     }
   }
   const auto start = std::chrono::steady_clock::now();
-  auto at = [&](double s) { return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s)); };
+  auto at = [&](double s) {
+    return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s));
+  };
   std::vector<std::pair<double, std::pair<std::string, bool>>> events;  // time, host, cut (or mend)
   for (const auto& h : hosts_.hosts) {
     if (h.cut_after_s < 0) continue;

@@ -24,8 +24,8 @@ std::map<std::string, std::string> node_placement(bool pin, const std::vector<st
     if (std::find(kPlacedNodes.begin(), kPlacedNodes.end(), node) == kPlacedNodes.end()) {
       throw std::runtime_error("--cpu " + entry + ": no such node (nodes: plant, reel-controller, crawler, recorder)");
     }
-    bool well_formed = !list.empty() && list.front() != ',' && list.back() != ',' &&
-                       list.find(",,") == std::string::npos && list.find_first_not_of("0123456789,") == std::string::npos;
+    bool well_formed = !list.empty() && list.front() != ',' && list.back() != ',' && list.find(",,") == std::string::npos &&
+                       list.find_first_not_of("0123456789,") == std::string::npos;
     if (!well_formed) throw std::runtime_error("--cpu " + entry + ": expected NODE=CPUS, CPUS like 1 or 0,1");
     placement[node] = list;
   }

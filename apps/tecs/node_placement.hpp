@@ -15,7 +15,6 @@ namespace tecs::apps {
 
 //! node -> CPU list ("1", "0,1"); nodes not named are absent. available: the CPUs the launcher
 //! may use, lowest first. Throws std::runtime_error naming the bad --cpu entry.
-std::map<std::string, std::string> node_placement(bool pin, const std::vector<std::string>& cpu_options,
-                                                  const std::vector<int>& available);
+std::map<std::string, std::string> node_placement(bool pin, const std::vector<std::string>& cpu_options, const std::vector<int>& available);
 
 }  // namespace tecs::apps

@@ -18,8 +18,8 @@ const cdr::CdrDecoder& RecordingDecoders::decoder(const recording::MessageView& 
   }
   auto& schema = schemas_[m.schema->id];
   if (!schema) {
-    schema = std::make_shared<const cdr::IdlSchema>(
-        cdr::IdlSchema::parse(recording::to_string(m.schema->data), file_ + ": schema " + std::to_string(m.schema->id) + " (" + m.schema->name + ")"));
+    schema = std::make_shared<const cdr::IdlSchema>(cdr::IdlSchema::parse(
+        recording::to_string(m.schema->data), file_ + ": schema " + std::to_string(m.schema->id) + " (" + m.schema->name + ")"));
   }
   auto d = std::make_unique<cdr::CdrDecoder>(*schema, m.schema->name);
   return *by_channel_.emplace(m.channel.id, std::move(d)).first->second;

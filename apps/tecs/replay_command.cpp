@@ -141,7 +141,10 @@ std::vector<std::string> replayed_topics(const ReplayOptions& opt, const recordi
 class Replay {
  public:
   Replay(const ReplayOptions& opt, recording::McapReader& reader)
-      : opt_(opt), lockstep_(opt.mode == "lockstep"), reader_(reader), decoders_(opt.file),
+      : opt_(opt),
+        lockstep_(opt.mode == "lockstep"),
+        reader_(reader),
+        decoders_(opt.file),
         domain_(nodes::join_run(opt.dds)),
         answer_offset_(opt.answer == "tecs/Guidance" ? 1 : 0) {  // the answer of tick k is stamped k (guidance: k + 1)
     dds::enable_write_batching();
@@ -177,7 +180,8 @@ class Replay {
     if (run_control_) run_control_->write(last_tick_.value_or(0) + 1, 0, failed_ ? dds::RunState::failed : dds::RunState::finished);
     // Everything written reaches every reader that has matched before this process goes.
     for (const auto& [t, w] : writers_) {
-      if (!w->wait_for_acks(opt_.match_timeout_s)) exec::log::warn("{}: not every reader acknowledged within {} s", t, opt_.match_timeout_s);
+      if (!w->wait_for_acks(opt_.match_timeout_s))
+        exec::log::warn("{}: not every reader acknowledged within {} s", t, opt_.match_timeout_s);
     }
     if (read_error_ && reader_.data_complete()) exec::log::warn("{}", read_error_->to_string());
   }
@@ -289,9 +293,9 @@ class Replay {
     if (r != recorded_answers_.end() && r->second == *got) {
       ++identical_;
     } else if (!first_mismatch_) {
-      first_mismatch_ = r == recorded_answers_.end()
-                            ? "tick " + std::to_string(k) + ": no recorded " + opt_.answer + " to compare with"
-                            : "tick " + std::to_string(k) + ", " + opt_.answer + " " + first_difference(decoders_, answer_view(), r->second, *got);
+      first_mismatch_ = r == recorded_answers_.end() ? "tick " + std::to_string(k) + ": no recorded " + opt_.answer + " to compare with"
+                                                     : "tick " + std::to_string(k) + ", " + opt_.answer + " " +
+                                                           first_difference(decoders_, answer_view(), r->second, *got);
     }
   }
 
@@ -382,20 +386,19 @@ int run_replay(const ReplayOptions& opt) {
 
 CommandRunner add_replay_command(CLI::App& app) {
   auto opt = std::make_shared<ReplayOptions>();
-  auto* cmd = app.add_subcommand(
-      "replay",
-      "Publish a recording's topics back on DDS (the recorded CDR bytes). Lockstep (default): the plant's\n"
-      "sensors and the planner's guidance tick by tick, waiting for the unit under test's answer and comparing it\n"
-      "with the recorded one.\n"
-      "Exit status: 0 done (lockstep: every answer identical); 1 a different or missing answer; 2 bad input.\n"
-      "Example: tecs-reel-controller SCENARIO --domain 9 --partition hil &\n"
-      "         tecs replay out/crawl/recording.mcap --domain 9 --partition hil");
+  auto* cmd =
+      app.add_subcommand("replay",
+                         "Publish a recording's topics back on DDS (the recorded CDR bytes). Lockstep (default): the plant's\n"
+                         "sensors and the planner's guidance tick by tick, waiting for the unit under test's answer and comparing it\n"
+                         "with the recorded one.\n"
+                         "Exit status: 0 done (lockstep: every answer identical); 1 a different or missing answer; 2 bad input.\n"
+                         "Example: tecs-reel-controller SCENARIO --domain 9 --partition hil &\n"
+                         "         tecs replay out/crawl/recording.mcap --domain 9 --partition hil");
   cmd->add_option("file", opt->file, "MCAP recording")->required()->check(CLI::ExistingFile);
   nodes::add_dds_options(*cmd, opt->dds, "replay", "to publish on");
   cmd->add_option("--mode", opt->mode, "lockstep, scaled (recorded sim time / --rate) or fast")
       ->check(CLI::IsMember({"lockstep", "scaled", "fast"}));
-  cmd->add_option("--topics", opt->topics,
-                  "Topics to publish (default: lockstep the sensors and the guidance, else every recorded topic)");
+  cmd->add_option("--topics", opt->topics, "Topics to publish (default: lockstep the sensors and the guidance, else every recorded topic)");
   cmd->add_option("--answer", opt->answer,
                   "Lockstep: the topic whose sample of tick k ends tick k (tecs/ActuatorCommand; tecs/Guidance: of tick k+1)");
   cmd->add_option("--wait-readers", opt->wait_readers, "Lockstep: topics that need a matched reader before the first tick");

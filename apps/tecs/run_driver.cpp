@@ -14,8 +14,7 @@
 
 namespace tecs::apps {
 
-int drive_run(const RunDriverOptions& opt, const core::Scenario& scenario, plant::Plant& plant,
-              const std::function<void()>& step) {
+int drive_run(const RunDriverOptions& opt, const core::Scenario& scenario, plant::Plant& plant, const std::function<void()>& step) {
   plant::RunOutput output(opt.out_dir, scenario);
   const exec::StopOnSignal stop_on_signal;
   Progress progress(!opt.quiet && isatty(STDERR_FILENO), static_cast<double>(plant.timing().duration_ns) * 1e-9);
@@ -43,8 +42,8 @@ int drive_run(const RunDriverOptions& opt, const core::Scenario& scenario, plant
   }
   progress.finish();
   output.finish(plant.measure(), plant.integrator().stats(), plant.initial_equilibrium(), wall_s(), status);
-  const std::string what = fmt::format("{}: {}, {} s simulated in {:.3f} s wall; output: {} (timeseries.csv, summary.json)",
-                                       scenario.name, status, plant.time_s(), wall_s(), output.dir().string());
+  const std::string what = fmt::format("{}: {}, {} s simulated in {:.3f} s wall; output: {} (timeseries.csv, summary.json)", scenario.name,
+                                       status, plant.time_s(), wall_s(), output.dir().string());
   if (status == "completed") {
     exec::log::info("{}", what);
   } else {

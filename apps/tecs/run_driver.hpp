@@ -12,14 +12,13 @@
 namespace tecs::apps {
 
 struct RunDriverOptions {
-  std::string command;   //!< "sim", "run": for messages
+  std::string command;  //!< "sim", "run": for messages
   std::string out_dir;
   bool quiet = false;
 };
 
 //! Steps `step` until the plant has run the scenario's ticks, writing plant.measure() every
 //! output interval. Returns the exit status: 0 completed, 1 failed or interrupted.
-int drive_run(const RunDriverOptions& options, const core::Scenario& scenario, plant::Plant& plant,
-              const std::function<void()>& step);
+int drive_run(const RunDriverOptions& options, const core::Scenario& scenario, plant::Plant& plant, const std::function<void()>& step);
 
 }  // namespace tecs::apps

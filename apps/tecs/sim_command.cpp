@@ -35,8 +35,9 @@ int run_sim(const SimOptions& opt) {
     return drive_run({"sim", opt.out, opt.quiet}, scenario, plant, [&] { plant.step(); });
   }
   scenario.environment.density_update = core::Environment::DensityUpdate::evaluation;
-  spdlog::info("tecs sim: t = 0 s: dopri45 steps across the control ticks (outputs by dense output, the density at "
-               "every stage; --every-tick to stop at each tick)");
+  spdlog::info(
+      "tecs sim: t = 0 s: dopri45 steps across the control ticks (outputs by dense output, the density at "
+      "every stage; --every-tick to stop at each tick)");
   plant::Plant plant(scenario);
   const std::int64_t per_output = plant.timing().ticks_per_output, ticks = plant.timing().ticks;
   return drive_run({"sim", opt.out, opt.quiet}, scenario, plant,
@@ -52,8 +53,9 @@ CommandRunner add_sim_command(CLI::App& app) {
   cmd->add_option("scenario", opt->scenario, "Scenario YAML file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", opt->out, "Output folder (created)")->required();
   cmd->add_flag("--quiet", opt->quiet, "No progress line");
-  cmd->add_flag("--every-tick", opt->every_tick, "dopri45: stop at every control tick (as under control) instead of "
-                                                 "stepping across them");
+  cmd->add_flag("--every-tick", opt->every_tick,
+                "dopri45: stop at every control tick (as under control) instead of "
+                "stepping across them");
   return [opt] { return run_sim(*opt); };
 }
 

@@ -43,8 +43,8 @@ struct SwapOptions {
   std::string source;     // its source name (default reel-controller-TO)
   std::string to_source;  // or an existing source
   std::int64_t at_tick = -1;
-  std::string scenario;   // for the started controller (default: the run's tecs/Scenario)
-  std::string log;        // its output (default: this process's)
+  std::string scenario;  // for the started controller (default: the run's tecs/Scenario)
+  std::string log;       // its output (default: this process's)
   double timeout_s = 30.0;
 };
 
@@ -107,7 +107,8 @@ int run_swap(const SwapOptions& opt) {
                   .at_tick = opt.at_tick});
   requests.flush();
   requests.wait_for_acks(5.0);
-  exec::log::info("asked the plant to apply {}{}", source, opt.at_tick >= 0 ? " from tick " + std::to_string(opt.at_tick) : std::string(" at once"));
+  exec::log::info("asked the plant to apply {}{}", source,
+                  opt.at_tick >= 0 ? " from tick " + std::to_string(opt.at_tick) : std::string(" at once"));
   // The plant's word: its tecs/ControlAuthority naming the source (or going back from it).
   std::optional<std::int64_t> applied_from;
   std::optional<std::string> went_back;
@@ -115,8 +116,10 @@ int run_swap(const SwapOptions& opt) {
     authority.take([&](const tecs_msg_ControlAuthority& a) {
       const std::string active = a.active_source ? a.active_source : "";
       const std::string previous = a.previous_source ? a.previous_source : "";
-      if (a.request_id == request_id && active == source) applied_from = a.stamp.tick;
-      else if (!applied_from && previous == source && a.reason == tecs_msg_HANDOVER_REVERTED) went_back = active;
+      if (a.request_id == request_id && active == source)
+        applied_from = a.stamp.tick;
+      else if (!applied_from && previous == source && a.reason == tecs_msg_HANDOVER_REVERTED)
+        went_back = active;
     });
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -133,13 +136,12 @@ int run_swap(const SwapOptions& opt) {
 
 CommandRunner add_swap_command(CLI::App& app) {
   auto opt = std::make_shared<SwapOptions>();
-  auto* cmd = app.add_subcommand(
-      "swap",
-      "Hand a running stack's actuators to another reel controller while the loop runs: ours by name (started\n"
-      "here, activated on the frame of --at-tick), or one already answering (--to-source). The plant switches\n"
-      "at the tick boundary; the handover is in launch.json and summary.json (handovers).\n"
-      "Exit status: 0 applied; 1 not applied (the plant went back, or timed out).\n"
-      "Example: tecs swap --domain 17 --partition tecs-123-456 --to passive --at-tick 20000");
+  auto* cmd = app.add_subcommand("swap",
+                                 "Hand a running stack's actuators to another reel controller while the loop runs: ours by name (started\n"
+                                 "here, activated on the frame of --at-tick), or one already answering (--to-source). The plant switches\n"
+                                 "at the tick boundary; the handover is in launch.json and summary.json (handovers).\n"
+                                 "Exit status: 0 applied; 1 not applied (the plant went back, or timed out).\n"
+                                 "Example: tecs swap --domain 17 --partition tecs-123-456 --to passive --at-tick 20000");
   nodes::add_dds_options(*cmd, opt->dds, "operator", "of the run (launch.json)");
   cmd->add_option("--to", opt->to, "Start our reel controller of this implementation (paper, passive, none) and apply it");
   cmd->add_option("--source", opt->source, "Its source name (default reel-controller-NAME)");

@@ -64,9 +64,12 @@ std::pair<std::size_t, std::size_t> parse_case_range(const std::string& text, st
 std::string duration_text(double s) {
   char b[48];
   const auto t = static_cast<long long>(s + 0.5);
-  if (t >= 3600) std::snprintf(b, sizeof b, "%lld h %02lld min", t / 3600, t / 60 % 60);
-  else if (t >= 60) std::snprintf(b, sizeof b, "%lld min %02lld s", t / 60, t % 60);
-  else std::snprintf(b, sizeof b, "%lld s", t);
+  if (t >= 3600)
+    std::snprintf(b, sizeof b, "%lld h %02lld min", t / 3600, t / 60 % 60);
+  else if (t >= 60)
+    std::snprintf(b, sizeof b, "%lld min %02lld s", t / 60, t % 60);
+  else
+    std::snprintf(b, sizeof b, "%lld s", t);
   return b;
 }
 
@@ -78,8 +81,8 @@ class SweepProgressLine {
     if (!enabled_) return;
     const std::size_t left = p.total - p.already_done - p.ran;
     const double per_case_s = p.ran ? p.wall_s / static_cast<double>(p.ran) : 0.0;
-    std::fprintf(stderr, "\r  cases %zu / %zu (%zu failed)   %.1f cases/min   %s left   ", p.already_done + p.ran, p.total,
-                 p.not_completed, p.wall_s > 0.0 ? 60.0 * static_cast<double>(p.ran) / p.wall_s : 0.0,
+    std::fprintf(stderr, "\r  cases %zu / %zu (%zu failed)   %.1f cases/min   %s left   ", p.already_done + p.ran, p.total, p.not_completed,
+                 p.wall_s > 0.0 ? 60.0 * static_cast<double>(p.ran) / p.wall_s : 0.0,
                  duration_text(per_case_s * static_cast<double>(left)).c_str());
     std::fflush(stderr);
   }
@@ -111,8 +114,8 @@ int collect(const fs::path& dir, const std::vector<sweep::SweepCase>* plan) {
   const sweep::Collected c = sweep::read_results(dir, plan);
   sweep::write_results(dir, c);
   const std::string what = std::to_string(c.cases.size()) + " cases: " + std::to_string(c.completed) + " completed, " +
-                           std::to_string(c.not_completed) + " failed or refused, " + std::to_string(c.missing) +
-                           " missing; " + (dir / "results.csv").string() + ", " + (dir / "results.json").string();
+                           std::to_string(c.not_completed) + " failed or refused, " + std::to_string(c.missing) + " missing; " +
+                           (dir / "results.csv").string() + ", " + (dir / "results.json").string();
   if (c.missing) {
     exec::log::warn("tecs sweep: {} (run the sweep again, or resubmit the job array, to run the missing ones)", what);
     return 3;
@@ -167,7 +170,8 @@ int write_slurm(const SweepCliOptions& o, const SweepPlan& plan) {
 
 int run_sweep_command(const SweepCliOptions& o) {
   if (o.sweep_file.empty()) throw std::invalid_argument("a sweep file is needed: tecs sweep SWEEP.yaml --out DIR (tecs sweep --help)");
-  if (o.out.empty() == o.slurm.empty()) throw std::invalid_argument("give exactly one of --out DIR (run here) and --slurm DIR (a job array)");
+  if (o.out.empty() == o.slurm.empty())
+    throw std::invalid_argument("give exactly one of --out DIR (run here) and --slurm DIR (a job array)");
   const SweepPlan plan = plan_sweep(o.sweep_file);
   return o.slurm.empty() ? run_local(o, plan) : write_slurm(o, plan);
 }
@@ -201,16 +205,18 @@ int run_report(const SweepCliOptions& o) {
 
 CommandRunner add_sweep_command(CLI::App& app) {
   auto o = std::make_shared<SweepCliOptions>();
-  auto* cmd = app.add_subcommand("sweep",
-                                 "Parametric sweep of a scenario (docs/sweeps.md): every case in this process on --jobs threads,\n"
-                                 "resumable, one row per case in DIR/results.csv and .json; or a Slurm job array (--slurm).\n"
-                                 "Examples:\n  tecs sweep scenarios/sweeps/mht_alpha_gamma.yaml --out out/sweep\n"
-                                 "  tecs sweep report out/sweep\n"
-                                 "  tecs sweep scenarios/sweeps/mht_alpha_gamma.yaml --slurm /shared/sweep && sbatch /shared/sweep/sweep.sbatch\n"
-                                 "  tecs sweep collect /shared/sweep");
+  auto* cmd =
+      app.add_subcommand("sweep",
+                         "Parametric sweep of a scenario (docs/sweeps.md): every case in this process on --jobs threads,\n"
+                         "resumable, one row per case in DIR/results.csv and .json; or a Slurm job array (--slurm).\n"
+                         "Examples:\n  tecs sweep scenarios/sweeps/mht_alpha_gamma.yaml --out out/sweep\n"
+                         "  tecs sweep report out/sweep\n"
+                         "  tecs sweep scenarios/sweeps/mht_alpha_gamma.yaml --slurm /shared/sweep && sbatch /shared/sweep/sweep.sbatch\n"
+                         "  tecs sweep collect /shared/sweep");
   cmd->add_option("sweep_file", o->sweep_file, "Sweep YAML file")->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Sweep folder: run the cases here (created; a case already there is not run again)");
-  cmd->add_option("--jobs,-j", o->jobs, "Worker threads (default: every core, " + std::to_string(o->jobs) + ")")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs,-j", o->jobs, "Worker threads (default: every core, " + std::to_string(o->jobs) + ")")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--case-range", o->case_range, "FIRST:END: only cases FIRST to END-1 (a cluster task's block); no results.csv");
   cmd->add_flag("--quiet", o->quiet, "No progress line");
   cmd->add_option("--slurm", o->slurm, "Sweep folder on a shared file system: write DIR/sweep.sbatch, a Slurm job array of the cases");
@@ -220,7 +226,8 @@ CommandRunner add_sweep_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--partition", o->partition, "With --slurm: the partition");
   cmd->add_option("--time", o->time_limit, "With --slurm: each task's time limit, e.g. 00:30:00");
-  auto* collect_cmd = cmd->add_subcommand("collect", "Merge a sweep folder's case files into DIR/results.csv and .json (after a job array)");
+  auto* collect_cmd =
+      cmd->add_subcommand("collect", "Merge a sweep folder's case files into DIR/results.csv and .json (after a job array)");
   collect_cmd->add_option("dir", o->collect_dir, "Sweep folder")->required()->check(CLI::ExistingDirectory);
   auto* report_cmd = cmd->add_subcommand("report", "Figures of each output against each swept key, and the Pareto front, in DIR/report");
   report_cmd->add_option("dir", o->report_dir, "Sweep folder")->required()->check(CLI::ExistingDirectory);

@@ -44,9 +44,9 @@ namespace {
 
 struct VerifyOptions {
   std::string file;
-  std::string controller;                  // in process: a reel controller
-  std::string planner;                     // in process: a crawler planner
-  std::string node;                        // external: reel-controller or crawler
+  std::string controller;  // in process: a reel controller
+  std::string planner;     // in process: a crawler planner
+  std::string node;        // external: reel-controller or crawler
   nodes::DdsRun dds;
   std::string source = "reel-controller";  // whose recorded commands to hold a controller against
   std::string scenario;
@@ -178,11 +178,13 @@ int run_verify(const VerifyOptions& opt) {
                                               : verify_external(opt, run, cmp);
   if (out.note) exec::log::warn("{}", *out.note);
   std::string notes;
-  if (out.missing) notes += "; " + std::to_string(out.missing) + " ticks without a recorded answer skipped (the recorded node did not answer them)";
+  if (out.missing)
+    notes += "; " + std::to_string(out.missing) + " ticks without a recorded answer skipped (the recorded node did not answer them)";
   if (out.held) notes += "; " + std::to_string(out.held) + " ticks whose recorded command was held skipped (its law did not run on them)";
-  const std::string what = opt.file + ": " + (opt.node.empty() ? who : opt.node + " on domain " + std::to_string(opt.dds.domain) +
-                                                                           ", partition " + opt.dds.partition) +
-                           " against the recorded " + (guidance ? std::string("tecs/Guidance") : "tecs/ActuatorCommand of " + opt.source);
+  const std::string what =
+      opt.file + ": " +
+      (opt.node.empty() ? who : opt.node + " on domain " + std::to_string(opt.dds.domain) + ", partition " + opt.dds.partition) +
+      " against the recorded " + (guidance ? std::string("tecs/Guidance") : "tecs/ActuatorCommand of " + opt.source);
   cmp.print(what, who, notes);
   if (out.refusal) std::cout << "error: " << *out.refusal << "\n";
   const bool ok = cmp.agree() && !out.refusal;
@@ -293,7 +295,8 @@ Outcome verify_external(const VerifyOptions& opt, const RecordedRun& run, Compar
       }
       if (got) break;
       if (Clock::now() > deadline) {
-        out.refusal = "tick " + std::to_string(tick) + ": no answer from " + opt.node + " within " + std::to_string(opt.answer_timeout_s) + " s";
+        out.refusal =
+            "tick " + std::to_string(tick) + ": no answer from " + opt.node + " within " + std::to_string(opt.answer_timeout_s) + " s";
         break;
       }
       std::this_thread::sleep_for(std::chrono::microseconds(100));
@@ -303,8 +306,10 @@ Outcome verify_external(const VerifyOptions& opt, const RecordedRun& run, Compar
       ++(controller && run.commands.count(tick) ? out.held : out.missing);
       continue;
     }
-    if (controller) compare_commands(cmp, tick, frame.time_ns, run.commands.at(tick).command, command);
-    else compare_guidance(cmp, answer_tick * timing.control_period_ns, run.guidance.at(answer_tick), answer);
+    if (controller)
+      compare_commands(cmp, tick, frame.time_ns, run.commands.at(tick).command, command);
+    else
+      compare_guidance(cmp, answer_tick * timing.control_period_ns, run.guidance.at(answer_tick), answer);
   }
   control.write(run.frames.empty() ? 0 : run.frames.rbegin()->first + 1, 0, dds::RunState::finished);
   frames.wait_for_acks(5.0);
@@ -317,15 +322,15 @@ CommandRunner add_verify_command(CLI::App& app) {
   auto opt = std::make_shared<VerifyOptions>();
   std::string names;
   for (const auto& n : controllers::reel_controller_names()) names += (names.empty() ? "" : ", ") + n;
-  auto* cmd = app.add_subcommand(
-      "verify",
-      "Hold a node against a recording tick by tick: a reel controller or a crawler planner in this process, or a\n"
-      "process on a domain and partition (ours or not), fed the recorded inputs; print the first divergence\n"
-      "(tick, topic, field, both values) and a summary.\n"
-      "Exit status: 0 agree; 1 diverge; 2 the recording cannot be used.\n"
-      "Example: tecs verify out/crawl/recording.mcap --controller paper\n"
-      "         tecs verify out/crawl/recording.mcap --planner mht\n"
-      "         tecs verify out/crawl/recording.mcap --node reel-controller --domain 9 --partition hil");
+  auto* cmd =
+      app.add_subcommand("verify",
+                         "Hold a node against a recording tick by tick: a reel controller or a crawler planner in this process, or a\n"
+                         "process on a domain and partition (ours or not), fed the recorded inputs; print the first divergence\n"
+                         "(tick, topic, field, both values) and a summary.\n"
+                         "Exit status: 0 agree; 1 diverge; 2 the recording cannot be used.\n"
+                         "Example: tecs verify out/crawl/recording.mcap --controller paper\n"
+                         "         tecs verify out/crawl/recording.mcap --planner mht\n"
+                         "         tecs verify out/crawl/recording.mcap --node reel-controller --domain 9 --partition hil");
   cmd->add_option("file", opt->file, "MCAP recording (tecs launch writes OUT/recording.mcap)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--controller", opt->controller, "A reel controller to verify in this process: " + names);
   cmd->add_option("--planner", opt->planner, "A crawler planner to verify in this process: mht");

@@ -28,8 +28,10 @@ Tolerances Tolerances::parse(const std::vector<std::string>& tolerance, double r
     } catch (const std::exception&) {
     }
     if (!(x >= 0.0) || !std::isfinite(x)) throw std::invalid_argument("--tolerance " + item + ": expected X or FIELD=X with X >= 0");
-    if (eq == std::string::npos) t.absolute = x;
-    else t.per_field[item.substr(0, eq)] = x;
+    if (eq == std::string::npos)
+      t.absolute = x;
+    else
+      t.per_field[item.substr(0, eq)] = x;
   }
   return t;
 }

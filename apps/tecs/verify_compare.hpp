@@ -17,9 +17,9 @@
 namespace tecs::apps {
 
 struct Tolerances {
-  double absolute = 0.0;                   //!< every field
+  double absolute = 0.0;                    //!< every field
   std::map<std::string, double> per_field;  //!< by path, or path without [index]
-  double relative = 0.0;                   //!< of |recorded|
+  double relative = 0.0;                    //!< of |recorded|
   //! Parses --tolerance values (X or FIELD=X); throws std::invalid_argument naming the bad one.
   static Tolerances parse(const std::vector<std::string>& tolerance, double relative);
   bool exact() const { return absolute == 0.0 && per_field.empty() && relative == 0.0; }
@@ -31,8 +31,7 @@ class Comparison {
   Comparison(std::string topic, Tolerances tolerances, int show) : topic_(std::move(topic)), tol_(std::move(tolerances)), show_(show) {}
 
   //! One field of one tick; absent values (nullopt) are a divergence.
-  void check(std::int64_t tick, std::int64_t time_ns, const std::string& field, std::optional<double> recorded,
-             std::optional<double> ours);
+  void check(std::int64_t tick, std::int64_t time_ns, const std::string& field, std::optional<double> recorded, std::optional<double> ours);
   //! Closes the tick's checks: counts it compared, and diverging if any field did.
   void end_tick(std::int64_t tick);
 

@@ -18,8 +18,7 @@ class FieldReader {
   const cdr::Value& value(const std::string& path) const {
     const cdr::Value* v = find_field(fields_, path);
     if (!v) {
-      throw UnusableRecording(file_ + ": " + topic_ + " tick " + std::to_string(tick_) + ": no field " + path +
-                              " in the recorded schema");
+      throw UnusableRecording(file_ + ": " + topic_ + " tick " + std::to_string(tick_) + ": no field " + path + " in the recorded schema");
     }
     return *v;
   }
@@ -52,8 +51,7 @@ core::SensorFrame frame_of(const FieldReader& r, const cdr::StampValue& stamp, c
   if (segments != sc.segments.size() || bodies != sc.bodies.size()) {
     throw UnusableRecording(file + ": tecs/SensorFrame tick " + std::to_string(stamp.tick) + ": " + std::to_string(segments) +
                             " segments and " + std::to_string(bodies) + " bodies, but the scenario has " +
-                            std::to_string(sc.segments.size()) + " and " + std::to_string(sc.bodies.size()) +
-                            " (the wrong --scenario?)");
+                            std::to_string(sc.segments.size()) + " and " + std::to_string(sc.bodies.size()) + " (the wrong --scenario?)");
   }
   core::SensorFrame f;
   f.tick = stamp.tick;

@@ -32,7 +32,7 @@ struct RecordedRun {
   std::map<std::int64_t, core::SensorFrame> frames;
   std::map<std::int64_t, core::Guidance> guidance;
   std::map<std::int64_t, RecordedCommand> commands;  //!< of the source asked
-  bool complete = true;  //!< the file was closed (false: a recorder killed mid-run)
+  bool complete = true;                              //!< the file was closed (false: a recorder killed mid-run)
 };
 
 //! The recording's first tecs/Scenario sample, parsed; throws UnusableRecording when there is none.

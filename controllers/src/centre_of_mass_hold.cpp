@@ -33,8 +33,8 @@ double station_height_per_length(const ChainParameters& chain, std::size_t j) {
     if (i <= j) below_kg += chain.masses_kg[i];
   }
   // Paying out segment j lowers bodies 0..j against bodies j+1.. .
-  if (j < chain.reference_body) return below_kg / total_kg;          // the Station is above: the CM goes down
-  return -(total_kg - below_kg) / total_kg;                          // the Station is below: the CM goes up
+  if (j < chain.reference_body) return below_kg / total_kg;  // the Station is above: the CM goes down
+  return -(total_kg - below_kg) / total_kg;                  // the Station is below: the CM goes up
 }
 
 double counterweight_rate(std::span<const double> rates, const ChainParameters& chain) {
@@ -51,12 +51,11 @@ CentreOfMassHold::CentreOfMassHold(const core::Scenario& sc, const ChainParamete
   station_height_per_length_ = station_height_per_length(chain, 0);
   time_constant_s_ = sc.control.centre_of_mass_time_constant_s;
   const core::RadialEquilibrium eq = core::solve_radial_equilibrium(sc);
-  lowest_frequency_rad_per_s_ =
-      longitudinal_frequency(chain.axial_stiffness_N[0], eq.deployed_length_m[0], chain.reduced_mass_kg(0));
+  lowest_frequency_rad_per_s_ = longitudinal_frequency(chain.axial_stiffness_N[0], eq.deployed_length_m[0], chain.reduced_mass_kg(0));
   const double loss = 1.0 / (2.0 * lowest_frequency_rad_per_s_ * time_constant_s_);
   if (loss > kMaxDampingRatioLoss) {
-    throw ControlError("control.centre_of_mass_time_constant_s " + std::to_string(time_constant_s_) +
-                       " s would take " + std::to_string(loss) + " from the damping ratio of " + sc.segments[0].name +
+    throw ControlError("control.centre_of_mass_time_constant_s " + std::to_string(time_constant_s_) + " s would take " +
+                       std::to_string(loss) + " from the damping ratio of " + sc.segments[0].name +
                        " (w = " + std::to_string(lowest_frequency_rad_per_s_) + " rad/s); give at least " +
                        std::to_string(1.0 / (2.0 * lowest_frequency_rad_per_s_ * kMaxDampingRatioLoss)) + " s");
   }

@@ -45,9 +45,8 @@ void validate_sensors(const core::SensorFrame& f, const ChainParameters& chain) 
   // Every name below is built only for the error it goes into: this runs on every tick.
   auto at = [&] { return "tick " + std::to_string(f.tick) + ": "; };
   if (f.segments.size() != chain.segment_count() || f.bodies.size() != chain.body_count()) {
-    throw ControlError(at() + "sensor frame has " + std::to_string(f.segments.size()) + " segments and " +
-                       std::to_string(f.bodies.size()) + " bodies; the chain has " +
-                       std::to_string(chain.segment_count()) + " and " + std::to_string(chain.body_count()));
+    throw ControlError(at() + "sensor frame has " + std::to_string(f.segments.size()) + " segments and " + std::to_string(f.bodies.size()) +
+                       " bodies; the chain has " + std::to_string(chain.segment_count()) + " and " + std::to_string(chain.body_count()));
   }
   for (std::size_t j = 0; j < f.segments.size(); ++j) {
     const auto& s = f.segments[j];
@@ -64,8 +63,7 @@ void validate_sensors(const core::SensorFrame& f, const ChainParameters& chain) 
   for (std::size_t i = 0; i < f.bodies.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
       require_finite(f.bodies[i].position_m[k], f.tick, [&] { return "bodies[" + std::to_string(i) + "].position_m"; });
-      require_finite(f.bodies[i].velocity_m_per_s[k], f.tick,
-                     [&] { return "bodies[" + std::to_string(i) + "].velocity_m_per_s"; });
+      require_finite(f.bodies[i].velocity_m_per_s[k], f.tick, [&] { return "bodies[" + std::to_string(i) + "].velocity_m_per_s"; });
     }
   }
   require_finite(f.crawler_travel_m, f.tick, "crawler_travel_m");

@@ -12,8 +12,7 @@ namespace {
 double libration_after(const core::SensorFrame& f, double h_s) {
   const auto& bottom = f.bodies.front();
   const auto& top = f.bodies.back();
-  return core::in_plane_libration_rad(bottom.position_m + h_s * bottom.velocity_m_per_s,
-                                      top.position_m + h_s * top.velocity_m_per_s);
+  return core::in_plane_libration_rad(bottom.position_m + h_s * bottom.velocity_m_per_s, top.position_m + h_s * top.velocity_m_per_s);
 }
 // In-plane offset of body c from the straight line between bodies a and b (its own tether's
 // ends): along the along-track axis made normal to that line [m].
@@ -36,8 +35,8 @@ void size_damping(CoriolisDamping& damping, const ChainParameters& chain) {
   damping.tether_offset_m.assign(chain.tether_count, 0.0);
 }
 
-CoriolisDamping coriolis_damping(const core::SensorFrame& f, const ChainParameters& chain,
-                                 double libration_damping_ratio, double lateral_damping_ratio) {
+CoriolisDamping coriolis_damping(const core::SensorFrame& f, const ChainParameters& chain, double libration_damping_ratio,
+                                 double lateral_damping_ratio) {
   CoriolisDamping out;
   size_damping(out, chain);
   coriolis_damping(f, chain, libration_damping_ratio, lateral_damping_ratio, out);
@@ -70,9 +69,9 @@ void coriolis_damping(const core::SensorFrame& f, const ChainParameters& chain, 
     while (last + 1 < chain.segment_count() && chain.tether_of_segment[last + 1] == chain.tether_of_segment[c]) ++last;
     const std::size_t a = first, b = last + 1;
     out.lateral_m = in_plane_offset_from_line(f, a, b, c, 0.0);
-    out.lateral_rate_m_per_s = (in_plane_offset_from_line(f, a, b, c, kDerivativeStep_s) -
-                                in_plane_offset_from_line(f, a, b, c, -kDerivativeStep_s)) /
-                               (2.0 * kDerivativeStep_s);
+    out.lateral_rate_m_per_s =
+        (in_plane_offset_from_line(f, a, b, c, kDerivativeStep_s) - in_plane_offset_from_line(f, a, b, c, -kDerivativeStep_s)) /
+        (2.0 * kDerivativeStep_s);
     const auto& below = f.segments[c - 1];
     const auto& above = f.segments[c];
     const double m = chain.masses_kg[c];

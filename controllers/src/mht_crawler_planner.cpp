@@ -137,8 +137,8 @@ class MhtCrawlerPlanner final : public CrawlerPlanner {
     lowest_segment_per_travel_ = real("lowest_segment_per_travel");
     profile_.reset();
     if (kv.count("profile.travel_m")) {
-      profile_parameters_ = MhtParameters{real("profile.alpha_per_s"), real("profile.gamma"), real("profile.chi"),
-                                          real("profile.cutoff_m")};
+      profile_parameters_ =
+          MhtParameters{real("profile.alpha_per_s"), real("profile.gamma"), real("profile.chi"), real("profile.cutoff_m")};
       profile_.emplace(real("profile.travel_m"), profile_parameters_);
     }
     ++version_;
@@ -171,10 +171,14 @@ class MhtCrawlerPlanner final : public CrawlerPlanner {
     out.planned_travel_m = travel_before_m_ + x1;
     out.planned_speed_m_per_s = profile_->speed_m_per_s(tau1);
     if (compensate_) out.reel_feedforward_m_per_s[0] = lowest_segment_per_travel_ * out.crawler_rate_m_per_s;
-    if (tau0 < profile_->time_of_max_speed_s()) out.phase = core::CrawlPhase::accelerating;
-    else if (tau0 < profile_->end_of_cruise_s()) out.phase = core::CrawlPhase::cruising;
-    else if (tau0 < profile_->cutoff_time_s()) out.phase = core::CrawlPhase::decelerating;
-    else out.phase = core::CrawlPhase::arrived;
+    if (tau0 < profile_->time_of_max_speed_s())
+      out.phase = core::CrawlPhase::accelerating;
+    else if (tau0 < profile_->end_of_cruise_s())
+      out.phase = core::CrawlPhase::cruising;
+    else if (tau0 < profile_->cutoff_time_s())
+      out.phase = core::CrawlPhase::decelerating;
+    else
+      out.phase = core::CrawlPhase::arrived;
     last_travel_m_ = x1;
     if (out.phase == core::CrawlPhase::arrived) {
       profile_.reset();
@@ -199,8 +203,7 @@ class MhtCrawlerPlanner final : public CrawlerPlanner {
 
  private:
   void start(const core::Maneuver& m, std::int64_t time_ns, const core::SensorFrame& f) {
-    const double target_m = m.target_distance_m ? *m.target_distance_m
-                                                : distance_for_g_level(*m.target_g_level, f.orbit_rate_rad_per_s);
+    const double target_m = m.target_distance_m ? *m.target_distance_m : distance_for_g_level(*m.target_g_level, f.orbit_rate_rad_per_s);
     const StretchCorrection sc = correct_for_stretch(scenario(), chain(), f, target_m, m.compensate_center_of_mass);
     pending_.reset();
     started_ = true;

@@ -20,8 +20,8 @@ MhtProfile::MhtProfile(double total_travel_m, const MhtParameters& p) : p_(p) {
   if (!(p.chi > 0.0 && p.chi < 1.0)) throw ControlError("MHT law: chi must be in (0, 1), got " + std::to_string(p.chi));
   sign_ = total_travel_m > 0.0 ? 1.0 : -1.0;
   total_m_ = std::abs(total_travel_m);
-  accel_decel_m_ = p.chi * total_m_;         // Eq. (4b)
-  cruise_m_ = (1.0 - p.chi) * total_m_;      // Eq. (4c)
+  accel_decel_m_ = p.chi * total_m_;     // Eq. (4b)
+  cruise_m_ = (1.0 - p.chi) * total_m_;  // Eq. (4c)
   const double g = p.gamma;
   const double u_a = std::sqrt((g - 1.0) / (g + 1.0));
   t_a_s_ = std::atanh(u_a) / p.alpha_per_s;
@@ -29,8 +29,8 @@ MhtProfile::MhtProfile(double total_travel_m, const MhtParameters& p) : p_(p) {
   t_b_s_ = t_a_s_ + cruise_m_ / v_max_;
   const double decel_m = accel_decel_m_ * (1.0 - std::pow(u_a, g));
   if (!(p.cutoff_m > 0.0) || !(p.cutoff_m < decel_m)) {
-    throw ControlError("MHT law: the cut-off sigma must be > 0 m and shorter than the deceleration phase (" +
-                       std::to_string(decel_m) + " m), got " + std::to_string(p.cutoff_m) + " m");
+    throw ControlError("MHT law: the cut-off sigma must be > 0 m and shorter than the deceleration phase (" + std::to_string(decel_m) +
+                       " m), got " + std::to_string(p.cutoff_m) + " m");
   }
   const double u_sigma = std::pow(1.0 - p.cutoff_m / accel_decel_m_, 1.0 / g);
   t_sigma_s_ = std::atanh(u_sigma) / p.alpha_per_s + (t_b_s_ - t_a_s_);
@@ -53,9 +53,12 @@ double MhtProfile::tanh_acceleration(double t) const {
 double MhtProfile::position_m(double t) const {
   if (t <= 0.0) return 0.0;
   double x;
-  if (t < t_a_s_) x = tanh_part(t);                                                          // Eq. (3a)
-  else if (t < t_b_s_) x = tanh_part(t_a_s_) + cruise_m_ * (t - t_a_s_) / (t_b_s_ - t_a_s_);  // Eq. (3b)
-  else x = tanh_part(std::min(t, t_sigma_s_) - (t_b_s_ - t_a_s_)) + cruise_m_;                // Eq. (3c), held after t_sigma
+  if (t < t_a_s_)
+    x = tanh_part(t);  // Eq. (3a)
+  else if (t < t_b_s_)
+    x = tanh_part(t_a_s_) + cruise_m_ * (t - t_a_s_) / (t_b_s_ - t_a_s_);  // Eq. (3b)
+  else
+    x = tanh_part(std::min(t, t_sigma_s_) - (t_b_s_ - t_a_s_)) + cruise_m_;  // Eq. (3c), held after t_sigma
   return sign_ * x;
 }
 

@@ -48,8 +48,7 @@ void PaperReelController::on_update(double period_s, const core::SensorFrame& f,
   for (std::size_t j = 0; j < chain_.segment_count(); ++j) {
     const auto& s = f.segments[j];
     const double rate = dampers_[j].update(segment_length_rate(f, j), feedforward_m_per_s[j], s.deployed_length_m,
-                                           chain_.axial_stiffness_N[j],
-                                           chain_.reduced_mass_kg(j), settings_.damping_ratio, period_s);
+                                           chain_.axial_stiffness_N[j], chain_.reduced_mass_kg(j), settings_.damping_ratio, period_s);
     if (settings_.longitudinal_damping && segment_is_actuated(j, chain_)) segment_rates[j] = rate;
   }
   if (settings_.in_plane_damping) {

@@ -30,9 +30,9 @@ class PaperReelController final : public ReelController {
   std::vector<LongitudinalDamper> dampers_;
   CoriolisDamper coriolis_;
   CoriolisDamping last_coriolis_;
-  std::vector<double> segment_rates_m_per_s_;  //!< workspace, per segment
-  std::vector<double> coriolis_rates_m_per_s_; //!< workspace, per segment: the Coriolis terms
-  ActuatorRates allocated_;                    //!< workspace
+  std::vector<double> segment_rates_m_per_s_;   //!< workspace, per segment
+  std::vector<double> coriolis_rates_m_per_s_;  //!< workspace, per segment: the Coriolis terms
+  ActuatorRates allocated_;                     //!< workspace
 };
 
 }  // namespace tecs::controllers

@@ -53,8 +53,7 @@ class PassiveReelController final : public ReelController {
     std::fill(segment_rates.begin(), segment_rates.end(), 0.0);
     for (std::size_t j = 0; j < chain_.segment_count(); ++j) {
       if (!segment_is_actuated(j, chain_)) continue;
-      const double rate = (f.segments[j].tension_N - preload_N_[j] - stiffness_N_per_m_[j] * extension_m_[j]) /
-                          dashpot_N_s_per_m_[j];
+      const double rate = (f.segments[j].tension_N - preload_N_[j] - stiffness_N_per_m_[j] * extension_m_[j]) / dashpot_N_s_per_m_[j];
       extension_m_[j] += rate * period_s;
       segment_rates[j] = rate;
     }

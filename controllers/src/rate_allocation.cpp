@@ -29,13 +29,17 @@ void allocate_rates(std::span<const double> d, const ChainParameters& chain, Act
   };
   if (chain.crawler_body) {
     const std::size_t below = *chain.crawler_body - 1, above = *chain.crawler_body;
-    if (!chain.has_reel[below]) out.crawler_rate_m_per_s = d[below];
-    else if (!chain.has_reel[above]) out.crawler_rate_m_per_s = -d[above];
+    if (!chain.has_reel[below])
+      out.crawler_rate_m_per_s = d[below];
+    else if (!chain.has_reel[above])
+      out.crawler_rate_m_per_s = -d[above];
   }
   for (std::size_t j = 0; j < s; ++j) {
     const double rest = d[j] - from_crawler(j);
-    if (chain.has_reel[j]) out.reel_rate_m_per_s[j] = rest;
-    else out.unreachable_m_per_s[j] = rest;
+    if (chain.has_reel[j])
+      out.reel_rate_m_per_s[j] = rest;
+    else
+      out.unreachable_m_per_s[j] = rest;
   }
 }
 

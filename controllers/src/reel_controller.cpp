@@ -16,11 +16,10 @@ void validate_guidance(const core::Guidance& g, std::int64_t tick, const ChainPa
                        std::to_string(chain.segment_count()) + " segments");
   }
   for (std::size_t j = 0; j < g.reel_feedforward_m_per_s.size(); ++j) {
-    require_finite(g.reel_feedforward_m_per_s[j], tick,
-                   [&] { return "guidance reel_feedforward_m_per_s[" + std::to_string(j) + "]"; });
+    require_finite(g.reel_feedforward_m_per_s[j], tick, [&] { return "guidance reel_feedforward_m_per_s[" + std::to_string(j) + "]"; });
     if (!chain.has_reel[j] && g.reel_feedforward_m_per_s[j] != 0.0) {
-      throw ControlError(at() + "reel_feedforward_m_per_s[" + std::to_string(j) + "] is " +
-                         std::to_string(g.reel_feedforward_m_per_s[j]) + " m/s on a segment without a reel");
+      throw ControlError(at() + "reel_feedforward_m_per_s[" + std::to_string(j) + "] is " + std::to_string(g.reel_feedforward_m_per_s[j]) +
+                         " m/s on a segment without a reel");
     }
   }
   require_finite(g.crawler_rate_m_per_s, tick, "guidance crawler_rate_m_per_s");
@@ -40,13 +39,13 @@ void ReelController::on_activate(const core::SensorFrame& first) {
 
 void ReelController::on_join(double, const core::SensorFrame&, const core::Guidance&) {}
 
-void ReelController::update(std::int64_t time_ns, std::int64_t period_ns, const core::SensorFrame& sensors,
-                            const core::Guidance* guidance, core::ActuatorCommand& out) {
+void ReelController::update(std::int64_t time_ns, std::int64_t period_ns, const core::SensorFrame& sensors, const core::Guidance* guidance,
+                            core::ActuatorCommand& out) {
   require_active(sensors.tick, "update");
   if (period_ns <= 0) throw ControlError(name() + ": tick " + std::to_string(sensors.tick) + ": period must be > 0 ns");
   if (sensors.time_ns != time_ns) {
-    throw ControlError(name() + ": tick " + std::to_string(sensors.tick) + ": sensor time " +
-                       std::to_string(sensors.time_ns) + " ns is not the update time " + std::to_string(time_ns) + " ns");
+    throw ControlError(name() + ": tick " + std::to_string(sensors.tick) + ": sensor time " + std::to_string(sensors.time_ns) +
+                       " ns is not the update time " + std::to_string(time_ns) + " ns");
   }
   const ChainParameters& c = chain();
   validate_sensors(sensors, c);

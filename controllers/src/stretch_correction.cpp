@@ -9,20 +9,18 @@
 
 namespace tecs::controllers {
 
-double compensation_ratio(const ChainParameters& chain) {
-  return chain.masses_kg[*chain.crawler_body] / chain.masses_kg.front();
-}
+double compensation_ratio(const ChainParameters& chain) { return chain.masses_kg[*chain.crawler_body] / chain.masses_kg.front(); }
 
 namespace {
 
 struct ChainAfter {
-  double distance_m = 0.0;        //!< Station–elevator
-  double lowest_deployed_m = 0.0; //!< natural length of the lowest segment
+  double distance_m = 0.0;         //!< Station–elevator
+  double lowest_deployed_m = 0.0;  //!< natural length of the lowest segment
 };
 
 // The chain after a natural travel of the elevator, at equilibrium.
-ChainAfter chain_after(const core::Scenario& base, const ChainParameters& chain, const std::vector<double>& deployed_m,
-                       double travel_m, bool compensate) {
+ChainAfter chain_after(const core::Scenario& base, const ChainParameters& chain, const std::vector<double>& deployed_m, double travel_m,
+                       bool compensate) {
   core::Scenario sc = base;
   const std::size_t c = *chain.crawler_body;
   for (std::size_t j = 0; j < sc.segments.size(); ++j) {
@@ -39,15 +37,15 @@ ChainAfter chain_after(const core::Scenario& base, const ChainParameters& chain,
   return {std::abs(eq.offsets_m[c] - eq.offsets_m[chain.reference_body]), eq.deployed_length_m[0]};
 }
 
-double distance_after(const core::Scenario& base, const ChainParameters& chain, const std::vector<double>& deployed_m,
-                      double travel_m, bool compensate) {
+double distance_after(const core::Scenario& base, const ChainParameters& chain, const std::vector<double>& deployed_m, double travel_m,
+                      bool compensate) {
   return chain_after(base, chain, deployed_m, travel_m, compensate).distance_m;
 }
 
 }  // namespace
 
-StretchCorrection correct_for_stretch(const core::Scenario& scenario, const ChainParameters& chain,
-                                      const core::SensorFrame& now, double target_m, bool compensate) {
+StretchCorrection correct_for_stretch(const core::Scenario& scenario, const ChainParameters& chain, const core::SensorFrame& now,
+                                      double target_m, bool compensate) {
   if (!chain.crawler_body) throw ControlError("maneuver: the chain has no crawler (elevator) body");
   if (!std::isfinite(target_m) || !(target_m > 0.0)) {
     throw ControlError("maneuver: target distance must be finite and > 0 m, got " + std::to_string(target_m));

@@ -23,8 +23,7 @@ double in_plane_libration_rad(const Eigen::Vector3d& bottom_m, const Eigen::Vect
 }
 
 ChainGeometry chain_geometry_in_orbital_axes(std::span<const Eigen::Vector3d> positions_m,
-                                             std::span<const Eigen::Vector3d> velocities_m_per_s,
-                                             std::span<const double> masses_kg) {
+                                             std::span<const Eigen::Vector3d> velocities_m_per_s, std::span<const double> masses_kg) {
   const std::size_t n = positions_m.size();
   if (n < 2 || velocities_m_per_s.size() != n || masses_kg.size() != n) {
     throw std::invalid_argument("chain_geometry: needs at least two bodies with positions, velocities and masses");

@@ -8,11 +8,10 @@
 
 namespace tecs::core {
 
-Eigen::Matrix3d eci_from_orbital_frame(const Eigen::Vector3d& position_m,
-                                       const Eigen::Vector3d& velocity_m_per_s) {
-  const Eigen::Vector3d z = -position_m.normalized();                     // to the Earth
+Eigen::Matrix3d eci_from_orbital_frame(const Eigen::Vector3d& position_m, const Eigen::Vector3d& velocity_m_per_s) {
+  const Eigen::Vector3d z = -position_m.normalized();                         // to the Earth
   const Eigen::Vector3d y = velocity_m_per_s.cross(position_m).normalized();  // = -h/|h|
-  const Eigen::Vector3d x = y.cross(z);                                   // along track
+  const Eigen::Vector3d x = y.cross(z);                                       // along track
   Eigen::Matrix3d m;
   m.col(0) = x;
   m.col(1) = y;
@@ -21,12 +20,11 @@ Eigen::Matrix3d eci_from_orbital_frame(const Eigen::Vector3d& position_m,
 }
 
 Eigen::Vector3d orbit_normal(double inclination_rad, double raan_rad) {
-  return {std::sin(raan_rad) * std::sin(inclination_rad), -std::cos(raan_rad) * std::sin(inclination_rad),
-          std::cos(inclination_rad)};
+  return {std::sin(raan_rad) * std::sin(inclination_rad), -std::cos(raan_rad) * std::sin(inclination_rad), std::cos(inclination_rad)};
 }
 
-InertialState circular_orbit_state(double radius_m, double inclination_rad, double raan_rad,
-                                   double argument_of_latitude_rad, double rate_rad_per_s) {
+InertialState circular_orbit_state(double radius_m, double inclination_rad, double raan_rad, double argument_of_latitude_rad,
+                                   double rate_rad_per_s) {
   // P toward the ascending node, Q 90 deg ahead in the orbit plane.
   const Eigen::Vector3d p(std::cos(raan_rad), std::sin(raan_rad), 0.0);
   const Eigen::Vector3d h = orbit_normal(inclination_rad, raan_rad);
@@ -39,9 +37,7 @@ InertialState circular_orbit_state(double radius_m, double inclination_rad, doub
   return s;
 }
 
-double kepler_mean_motion(double radius_m) {
-  return std::sqrt(kEarthMu_m3_per_s2 / (radius_m * radius_m * radius_m));
-}
+double kepler_mean_motion(double radius_m) { return std::sqrt(kEarthMu_m3_per_s2 / (radius_m * radius_m * radius_m)); }
 
 double kepler_period(double radius_m) { return 2.0 * kPi / kepler_mean_motion(radius_m); }
 

@@ -11,7 +11,6 @@
 
 namespace tecs::core {
 
-
 double axial_stiffness(const TetherMaterial& material) {
   return material.youngs_modulus_Pa * kPi * material.diameter_m * material.diameter_m / 4.0;
 }
@@ -95,11 +94,12 @@ RadialEquilibrium solve_chain_equilibrium(const Scenario& sc, std::size_t lowest
       const double link_change_m = -eq.offsets_m[station] / station_height_per_length / static_cast<double>(k);
       change_m = std::abs(eq.offsets_m[station]);
       for (std::size_t j = 0; j < k; ++j) {
-        if (sc.segments[j].natural_length_m) natural_m[j] += link_change_m;
-        else eq.stretched_length_m[j] += link_change_m;
+        if (sc.segments[j].natural_length_m)
+          natural_m[j] += link_change_m;
+        else
+          eq.stretched_length_m[j] += link_change_m;
         if (!(natural_m[j] > 0.0) && sc.segments[j].natural_length_m) {
-          throw std::invalid_argument("segment " + sc.segments[j].name +
-                                      ": no positive length puts the centre of mass at the Station");
+          throw std::invalid_argument("segment " + sc.segments[j].name + ": no positive length puts the centre of mass at the Station");
         }
         if (!stretch && sc.segments[j].natural_length_m) eq.stretched_length_m[j] = natural_m[j];
       }
@@ -107,8 +107,7 @@ RadialEquilibrium solve_chain_equilibrium(const Scenario& sc, std::size_t lowest
     for (std::size_t j = 0; j < s; ++j) {
       const auto& seg = sc.segments[j];
       if (eq.tension_N[j] < 0.0 && stretch) {
-        throw std::invalid_argument("segment " + seg.name + " would be in compression (" +
-                                    std::to_string(eq.tension_N[j]) +
+        throw std::invalid_argument("segment " + seg.name + " would be in compression (" + std::to_string(eq.tension_N[j]) +
                                     " N) at equilibrium: a tether cannot hold this configuration");
       }
       if (seg.natural_length_m && stretch) {

@@ -102,12 +102,12 @@ std::vector<Body> read_bodies(YamlMap& top) {
     }
     if (b.crawler) {
       if (i == 0 || i + 1 == items.size()) {
-        m.fail("crawler", "only an inner body can crawl (it moves along the tether on both sides of it); '" +
-                              b.name + "' is an end of the chain");
+        m.fail("crawler",
+               "only an inner body can crawl (it moves along the tether on both sides of it); '" + b.name + "' is an end of the chain");
       }
       if (crawler) {
-        m.fail("crawler", "at most one body can have a crawler; '" + bodies[*crawler].name + "' (bodies[" +
-                              std::to_string(*crawler) + "]) has one already");
+        m.fail("crawler", "at most one body can have a crawler; '" + bodies[*crawler].name + "' (bodies[" + std::to_string(*crawler) +
+                              "]) has one already");
       }
       crawler = i;
     }
@@ -124,8 +124,8 @@ Reel read_reel(const YamlNode& node, const std::vector<Body>& bodies, std::size_
   const YamlNode at = m.required("at");
   r.at_body = body_by_name(at, bodies);
   if (r.at_body != lower && r.at_body != lower + 1) {
-    at.fail("must be an end of this segment: '" + bodies[lower].name + "' or '" + bodies[lower + 1].name +
-            "', got '" + bodies[r.at_body].name + "'");
+    at.fail("must be an end of this segment: '" + bodies[lower].name + "' or '" + bodies[lower + 1].name + "', got '" +
+            bodies[r.at_body].name + "'");
   }
   r.limits.max_rate_m_per_s = m.number_or("max_rate_m_s", r.limits.max_rate_m_per_s, Bounds::positive(), "m/s");
   r.limits.max_acceleration_m_per_s2 =
@@ -143,9 +143,8 @@ void check_between(const YamlNode& node, const std::vector<Body>& bodies, std::s
   const std::size_t lower = body_by_name(ends[0], bodies);
   const std::size_t upper = body_by_name(ends[1], bodies);
   if (lower != j || upper != j + 1) {
-    node.fail("must be " + wanted + ": segments[" + std::to_string(j) + "] joins bodies[" + std::to_string(j) +
-              "] and bodies[" + std::to_string(j + 1) + "], consecutive and lowest first; got [" +
-              bodies[lower].name + ", " + bodies[upper].name + "]");
+    node.fail("must be " + wanted + ": segments[" + std::to_string(j) + "] joins bodies[" + std::to_string(j) + "] and bodies[" +
+              std::to_string(j + 1) + "], consecutive and lowest first; got [" + bodies[lower].name + ", " + bodies[upper].name + "]");
   }
 }
 
@@ -165,8 +164,10 @@ Segment read_segment(const YamlNode& node, std::size_t j, const std::vector<Body
   s.lower = j;
   s.upper = j + 1;
   check_between(m.required("between"), bodies, j);
-  if (const std::optional<YamlNode> mat = m.find("material")) s.material = material_by_name(*mat, materials);
-  else s.material = materials.at("kevlar");
+  if (const std::optional<YamlNode> mat = m.find("material"))
+    s.material = material_by_name(*mat, materials);
+  else
+    s.material = materials.at("kevlar");
   s.natural_length_m = m.optional_number("natural_length_m", Bounds::positive(), "m");
   s.stretched_length_m = m.optional_number("stretched_length_m", Bounds::positive(), "m");
   if (s.natural_length_m && s.stretched_length_m) {
@@ -186,9 +187,8 @@ std::vector<Segment> read_segments(YamlMap& top, const std::vector<Body>& bodies
   const YamlNode list_node = top.required("segments");
   const std::vector<YamlNode> items = list_node.as_list();
   if (items.size() + 1 != bodies.size()) {
-    list_node.fail("must list exactly " + std::to_string(bodies.size() - 1) +
-                   " segments, one between each pair of consecutive bodies (" + std::to_string(bodies.size()) +
-                   " bodies), got " + std::to_string(items.size()));
+    list_node.fail("must list exactly " + std::to_string(bodies.size() - 1) + " segments, one between each pair of consecutive bodies (" +
+                   std::to_string(bodies.size()) + " bodies), got " + std::to_string(items.size()));
   }
   std::vector<Segment> segments;
   for (std::size_t j = 0; j < items.size(); ++j) {
@@ -224,8 +224,7 @@ std::string read_epoch(const YamlNode& node) {
   const auto field = [&](std::size_t at, std::size_t n) { return std::stoi(s.substr(at, n)); };
   const int year = field(0, 4), month = field(5, 2), day = field(8, 2);
   const int hour = field(11, 2), minute = field(14, 2), second = field(17, 2);
-  if (month < 1 || month > 12 || day < 1 || day > days_in_month(year, month) || hour > 23 || minute > 59 ||
-      second > 59) {
+  if (month < 1 || month > 12 || day < 1 || day > days_in_month(year, month) || hour > 23 || minute > 59 || second > 59) {
     node.fail(format + ", got '" + s + "', which is not a valid date and time");
   }
   return s;
@@ -268,8 +267,7 @@ Environment read_environment(const YamlNode& node) {
   e.tether_drag_coefficient = m.number_or("tether_drag_coefficient", e.tether_drag_coefficient, Bounds::non_negative(), "");
   e.solar_flux_W_per_m2 = m.number_or("solar_flux_W_m2", e.solar_flux_W_per_m2, Bounds::closed(0.0, 2000.0), "W/m^2");
   e.earth_albedo = m.number_or("earth_albedo", e.earth_albedo, Bounds::closed(0.0, 1.0), "");
-  e.earth_infrared_temperature_K =
-      m.number_or("earth_ir_temperature_K", e.earth_infrared_temperature_K, Bounds::closed(0.0, 400.0), "K");
+  e.earth_infrared_temperature_K = m.number_or("earth_ir_temperature_K", e.earth_infrared_temperature_K, Bounds::closed(0.0, 400.0), "K");
   m.finish();
   return e;
 }
@@ -303,15 +301,14 @@ ControlSettings read_control(const YamlNode& node, const std::vector<Segment>& s
   c.longitudinal_damping = m.boolean_or("longitudinal_damping", c.longitudinal_damping);
   c.in_plane_damping = m.boolean_or("in_plane_damping", c.in_plane_damping);
   c.damping_ratio = m.number_or("damping_ratio", c.damping_ratio, Bounds::open_closed(0.0, 2.0), "");
-  c.libration_damping_ratio =
-      m.number_or("libration_damping_ratio", c.libration_damping_ratio, Bounds::open_closed(0.0, 2.0), "");
+  c.libration_damping_ratio = m.number_or("libration_damping_ratio", c.libration_damping_ratio, Bounds::open_closed(0.0, 2.0), "");
   c.lateral_damping_ratio = m.number_or("lateral_damping_ratio", c.lateral_damping_ratio, Bounds::open_closed(0.0, 2.0), "");
   c.centre_of_mass_hold = m.boolean_or("centre_of_mass_hold", c.centre_of_mass_hold);
   c.centre_of_mass_time_constant_s =
       m.number_or("centre_of_mass_time_constant_s", c.centre_of_mass_time_constant_s, Bounds::positive(), "s");
   if (c.centre_of_mass_hold && (segments.empty() || !segments.front().reel)) {
-    m.fail("centre_of_mass_hold", "needs a reel on the lowest segment (" +
-                                      (segments.empty() ? std::string("there is none") : segments.front().name) + ")");
+    m.fail("centre_of_mass_hold",
+           "needs a reel on the lowest segment (" + (segments.empty() ? std::string("there is none") : segments.front().name) + ")");
   }
   m.finish();
   return c;
@@ -332,7 +329,8 @@ IntegratorSettings read_integrator(const YamlNode& node) {
   using Method = IntegratorSettings::Method;
   YamlMap m(node);
   IntegratorSettings i;
-  i.method = m.choice_or("method", i.method, {{"rk4", Method::rk4}, {"dopri45", Method::dopri45}, {"abm4", Method::abm4}, {"leapfrog", Method::leapfrog}});
+  i.method = m.choice_or("method", i.method,
+                         {{"rk4", Method::rk4}, {"dopri45", Method::dopri45}, {"abm4", Method::abm4}, {"leapfrog", Method::leapfrog}});
   i.step_s = m.number_or("step_s", i.step_s, Bounds::positive(), "s");
   i.relative_tolerance = m.number_or("relative_tolerance", i.relative_tolerance, Bounds::positive(), "");
   i.absolute_tolerance_m = m.number_or("absolute_tolerance_m", i.absolute_tolerance_m, Bounds::positive(), "m");
@@ -358,19 +356,18 @@ SimulationSettings read_simulation(const YamlNode& node) {
                                   format_number(s.control_rate_Hz) + " Hz (" + format_number(period_ns) + " ns)");
   }
   const double tick_ns = std::round(period_ns);
-  const std::string period = "the control period (" + format_number(tick_ns / kNsPerS) + " s at " +
-                             format_number(s.control_rate_Hz) + " Hz)";
+  const std::string period =
+      "the control period (" + format_number(tick_ns / kNsPerS) + " s at " + format_number(s.control_rate_Hz) + " Hz)";
   const double step_ns = s.integrator.step_s * kNsPerS;
   const double steps = std::round(tick_ns / step_ns);
   if (steps < 1.0 || std::abs(steps * step_ns - tick_ns) > 1.0) {
-    const std::string message = "must divide " + period + " into a whole number of steps (within 1 ns), got " +
-                                format_number(s.integrator.step_s) + " s";
+    const std::string message =
+        "must divide " + period + " into a whole number of steps (within 1 ns), got " + format_number(s.integrator.step_s) + " s";
     if (integrator) YamlMap(*integrator).fail("step_s", message);
     throw YamlError(node.file(), node.line(), node.column(), node.path() + ".integrator.step_s", message + " (default)");
   }
   if (!whole_multiple(s.output_interval_s * kNsPerS, tick_ns)) {
-    m.fail("output_interval_s",
-           "must be a whole multiple of " + period + ", got " + format_number(s.output_interval_s) + " s");
+    m.fail("output_interval_s", "must be a whole multiple of " + period + ", got " + format_number(s.output_interval_s) + " s");
   }
   if (!whole_multiple(s.duration_s * kNsPerS, tick_ns)) {
     m.fail("duration_s", "must be a whole multiple of " + period + ", got " + format_number(s.duration_s) + " s");
@@ -402,8 +399,7 @@ Maneuver read_maneuver(const YamlNode& node, const std::vector<Body>& bodies, co
   for (const Body& b : bodies) has_crawler = has_crawler || b.crawler.has_value();
   if (!has_crawler) node.fail("needs a body with a crawler (the elevator); none of the bodies has one");
   if (g.start_s >= sim.duration_s) {
-    m.fail("start_s", "must be < simulation.duration_s (" + format_number(sim.duration_s) + " s), got " +
-                          format_number(g.start_s) + " s");
+    m.fail("start_s", "must be < simulation.duration_s (" + format_number(sim.duration_s) + " s), got " + format_number(g.start_s) + " s");
   }
   return g;
 }

@@ -1,6 +1,5 @@
 #include "tecs/core/signals.hpp"
 
-
 namespace tecs::core {
 
 std::size_t reference_body_index(const Scenario& scenario) {

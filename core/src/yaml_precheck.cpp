@@ -9,9 +9,9 @@ namespace tecs::core {
 
 namespace {
 struct ScanState {
-  int flow_depth = 0;       //!< open [ and { outside quotes
-  char quote = 0;           //!< ' or " while inside a quoted scalar (across lines)
-  int block_indent = -1;    //!< >= 0: inside a block scalar's content, its header line's indentation
+  int flow_depth = 0;     //!< open [ and { outside quotes
+  char quote = 0;         //!< ' or " while inside a quoted scalar (across lines)
+  int block_indent = -1;  //!< >= 0: inside a block scalar's content, its header line's indentation
 };
 
 std::size_t indentation(std::string_view line) {
@@ -38,8 +38,10 @@ std::string_view scan(std::string_view line, ScanState& s) {
     const char c = line[i];
     if (s.quote) {
       if (c == s.quote) {
-        if (s.quote == '\'' && i + 1 < line.size() && line[i + 1] == '\'') ++i;  // '' inside '...'
-        else s.quote = 0;
+        if (s.quote == '\'' && i + 1 < line.size() && line[i + 1] == '\'')
+          ++i;  // '' inside '...'
+        else
+          s.quote = 0;
       } else if (c == '\\' && s.quote == '"') {
         ++i;
       }

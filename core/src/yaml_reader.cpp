@@ -15,8 +15,7 @@ namespace tecs::core {
 
 namespace {
 
-std::string locate(const std::string& file, int line, int column, const std::string& key,
-                   const std::string& message) {
+std::string locate(const std::string& file, int line, int column, const std::string& key, const std::string& message) {
   std::string s = file;
   if (line > 0) s += ":" + std::to_string(line) + ":" + std::to_string(column);
   s += ": ";
@@ -62,8 +61,7 @@ std::string join(const std::vector<std::string>& names) {
 // as a number or a boolean. Quoted scalars carry the tag "!", `!!str 5` its own tag.
 bool is_plain_or_numeric(const YAML::Node& n) {
   const std::string& tag = n.Tag();
-  return tag == "?" || tag == "tag:yaml.org,2002:float" || tag == "tag:yaml.org,2002:int" ||
-         tag == "tag:yaml.org,2002:bool";
+  return tag == "?" || tag == "tag:yaml.org,2002:float" || tag == "tag:yaml.org,2002:int" || tag == "tag:yaml.org,2002:bool";
 }
 
 bool is_non_finite_spelling(std::string_view s) {
@@ -93,8 +91,8 @@ bool Bounds::contains(double x) const {
 std::string Bounds::describe(std::string_view unit) const {
   const std::string u = unit.empty() ? "" : " " + std::string(unit);
   if (low && high) {
-    return "in " + std::string(low_inclusive ? "[" : "(") + format_number(*low) + ", " +
-           format_number(*high) + (high_inclusive ? "]" : ")") + u;
+    return "in " + std::string(low_inclusive ? "[" : "(") + format_number(*low) + ", " + format_number(*high) +
+           (high_inclusive ? "]" : ")") + u;
   }
   if (low) return (low_inclusive ? ">= " : "> ") + format_number(*low) + u;
   if (high) return (high_inclusive ? "<= " : "< ") + format_number(*high) + u;
@@ -137,9 +135,8 @@ namespace {
 
 // A node of the document at `path`. `fallback` is the location to use when the node has none
 // of its own: a value left empty ("key:") is reported at its key.
-std::shared_ptr<const YamlNode::Impl> make_impl(const YAML::Node& node,
-                                                std::shared_ptr<const std::string> file,
-                                                std::string path, const YAML::Mark& fallback) {
+std::shared_ptr<const YamlNode::Impl> make_impl(const YAML::Node& node, std::shared_ptr<const std::string> file, std::string path,
+                                                const YAML::Mark& fallback) {
   const YAML::Mark mark = (node.IsNull() || node.Mark().is_null()) ? fallback : node.Mark();
   auto impl = std::make_shared<YamlNode::Impl>();
   impl->node = node;
@@ -169,8 +166,7 @@ YamlNode YamlNode::parse(const std::string& text, const std::string& file) {
   if (documents.empty()) throw YamlError(file, 0, 0, "", "holds no YAML document (the file is empty)");
   if (documents.size() > 1) {
     throw YamlError(file, documents[1].Mark().line + 1, documents[1].Mark().column + 1, "",
-                    "holds " + std::to_string(documents.size()) +
-                        " YAML documents ('---'); one is expected");
+                    "holds " + std::to_string(documents.size()) + " YAML documents ('---'); one is expected");
   }
   YAML::Mark start;
   start.line = 0;
@@ -197,14 +193,12 @@ std::string YamlNode::kind() const {
   return n.Scalar();
 }
 
-void YamlNode::fail(const std::string& message) const {
-  throw YamlError(file(), line(), column(), path(), message);
-}
+void YamlNode::fail(const std::string& message) const { throw YamlError(file(), line(), column(), path(), message); }
 
 double YamlNode::as_number(const Bounds& bounds, std::string_view unit) const {
   const bool unbounded = !bounds.low && !bounds.high;
-  const std::string wanted = unbounded ? "a finite number" + (unit.empty() ? "" : " in " + std::string(unit))
-                                       : "a number " + bounds.describe(unit);
+  const std::string wanted =
+      unbounded ? "a finite number" + (unit.empty() ? "" : " in " + std::string(unit)) : "a number " + bounds.describe(unit);
   const YAML::Node& n = impl_->node;
   if (!n.IsScalar() || !is_plain_or_numeric(n)) fail("must be " + wanted + ", got " + kind());
   std::string_view text = n.Scalar();
@@ -323,8 +317,7 @@ void YamlMap::fail_missing(std::string_view key, const std::string& wanted) cons
 
 void YamlMap::fail(std::string_view key, const std::string& message) {
   if (const std::optional<YamlNode> n = find(key)) n->fail(message);
-  throw YamlError(node_.file(), node_.line(), node_.column(), child_path(node_.path(), key),
-                  message + " (default)");
+  throw YamlError(node_.file(), node_.line(), node_.column(), child_path(node_.path(), key), message + " (default)");
 }
 
 YamlNode YamlMap::required(std::string_view key) {
@@ -371,9 +364,7 @@ std::string YamlMap::string(std::string_view key) {
   return n->as_string();
 }
 
-std::string YamlMap::string_or(std::string_view key, const std::string& fallback) {
-  return optional_string(key).value_or(fallback);
-}
+std::string YamlMap::string_or(std::string_view key, const std::string& fallback) { return optional_string(key).value_or(fallback); }
 
 std::optional<std::string> YamlMap::optional_string(std::string_view key) {
   const std::optional<YamlNode> n = find(key);

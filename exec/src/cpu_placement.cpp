@@ -37,8 +37,8 @@ void run_on_cpus(const std::vector<int>& cpus, const std::string& option) {
     bool ok = false;
     for (int a : allowed) ok = ok || a == c;
     if (!ok) {
-      throw std::runtime_error(option + ": CPU " + std::to_string(c) + " is not available (this process may use CPUs " +
-                               allowed_text + ")");
+      throw std::runtime_error(option + ": CPU " + std::to_string(c) + " is not available (this process may use CPUs " + allowed_text +
+                               ")");
     }
     CPU_SET(c, &set);
   }

@@ -88,7 +88,10 @@ void init(const std::string& node, const Options& options) {
 
 std::string console_level_name() {
   const auto level = static_cast<spdlog::level::level_enum>(g_console_level.load());
-  return level == spdlog::level::err ? "error" : level == spdlog::level::warn ? "warn" : std::string(spdlog::level::to_string_view(level).data(), spdlog::level::to_string_view(level).size());
+  return level == spdlog::level::err ? "error"
+         : level == spdlog::level::warn
+             ? "warn"
+             : std::string(spdlog::level::to_string_view(level).data(), spdlog::level::to_string_view(level).size());
 }
 
 void set_sim_time(std::int64_t tick, std::int64_t time_ns) {

@@ -50,12 +50,18 @@ std::string scheduling_of_this_thread() {
   sched_param p{};
   sched_getparam(0, &p);
   switch (policy) {
-    case SCHED_FIFO: return "SCHED_FIFO " + std::to_string(p.sched_priority);
-    case SCHED_RR: return "SCHED_RR " + std::to_string(p.sched_priority);
-    case SCHED_OTHER: return "SCHED_OTHER";
-    case SCHED_BATCH: return "SCHED_BATCH";
-    case SCHED_IDLE: return "SCHED_IDLE";
-    default: return "policy " + std::to_string(policy);
+    case SCHED_FIFO:
+      return "SCHED_FIFO " + std::to_string(p.sched_priority);
+    case SCHED_RR:
+      return "SCHED_RR " + std::to_string(p.sched_priority);
+    case SCHED_OTHER:
+      return "SCHED_OTHER";
+    case SCHED_BATCH:
+      return "SCHED_BATCH";
+    case SCHED_IDLE:
+      return "SCHED_IDLE";
+    default:
+      return "policy " + std::to_string(policy);
   }
 }
 

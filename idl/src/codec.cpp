@@ -180,8 +180,12 @@ core::Maneuver from_msg(const tecs_msg_ManeuverRequest& r) {
   core::Maneuver m;
   m.start_s = r.start_s;
   switch (r.target) {
-    case tecs_msg_TARGET_DISTANCE: m.target_distance_m = r.target_distance_m; break;
-    case tecs_msg_TARGET_G_LEVEL: m.target_g_level = r.target_g_level; break;
+    case tecs_msg_TARGET_DISTANCE:
+      m.target_distance_m = r.target_distance_m;
+      break;
+    case tecs_msg_TARGET_G_LEVEL:
+      m.target_g_level = r.target_g_level;
+      break;
     default:
       throw std::invalid_argument("tecs/ManeuverRequest " + std::to_string(r.request_id) + ": target " +
                                   std::to_string(static_cast<int>(r.target)) + " is neither TARGET_DISTANCE nor TARGET_G_LEVEL");

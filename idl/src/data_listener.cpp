@@ -6,8 +6,7 @@
 
 namespace tecs::dds {
 
-DataListener::DataListener(dds_entity_t reader, std::function<void()> on_data,
-                           std::function<void(const std::string&)> on_error)
+DataListener::DataListener(dds_entity_t reader, std::function<void()> on_data, std::function<void(const std::string&)> on_error)
     : reader_(reader), on_data_(std::move(on_data)), on_error_(std::move(on_error)) {
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_data_available(listener, &DataListener::invoke);

@@ -61,8 +61,7 @@ QosPtr security_qos(const ParticipantSecurity& s) {
 
 }  // namespace
 
-Domain::Domain(std::uint32_t domain_id, const std::string& config_xml, std::string partition,
-               std::optional<ParticipantSecurity> security)
+Domain::Domain(std::uint32_t domain_id, const std::string& config_xml, std::string partition, std::optional<ParticipantSecurity> security)
     : id_(domain_id), partition_(std::move(partition)), security_(std::move(security)) {
   const dds_entity_t d = dds_create_domain(domain_id, config_xml.c_str());
   if (d < 0 && d != DDS_RETCODE_PRECONDITION_NOT_MET) {
@@ -70,8 +69,8 @@ Domain::Domain(std::uint32_t domain_id, const std::string& config_xml, std::stri
   }
   if (d > 0) domain_ = Entity(d);
   if (!security_) {
-    participant_ = Entity(check(dds_create_participant(domain_id, nullptr, nullptr),
-                                "dds_create_participant on domain " + std::to_string(domain_id)));
+    participant_ =
+        Entity(check(dds_create_participant(domain_id, nullptr, nullptr), "dds_create_participant on domain " + std::to_string(domain_id)));
     return;
   }
   const QosPtr qos = security_qos(*security_);

@@ -27,8 +27,7 @@ Entity create_subscriber(const Domain& domain) {
   return Entity(check(dds_create_subscriber(domain.participant(), qos.get(), nullptr), "dds_create_subscriber"));
 }
 
-WaitSet::WaitSet(const Domain& domain)
-    : waitset_(check(dds_create_waitset(domain.participant()), "dds_create_waitset")) {}
+WaitSet::WaitSet(const Domain& domain) : waitset_(check(dds_create_waitset(domain.participant()), "dds_create_waitset")) {}
 
 void WaitSet::attach(dds_entity_t reader) {
   const dds_entity_t cond = check(dds_create_readcondition(reader, DDS_ANY_STATE), "dds_create_readcondition");

@@ -18,12 +18,14 @@ bool plain_name(const std::string& s) {
 }  // namespace
 
 std::string host_config_xml(const HostNetwork& n) {
-  if (!plain_name(n.interface)) throw std::invalid_argument("the host's interface '" + n.interface + "' is not an interface name or address");
+  if (!plain_name(n.interface))
+    throw std::invalid_argument("the host's interface '" + n.interface + "' is not an interface name or address");
   if (n.peers.empty()) throw std::invalid_argument("no peers: name every host's address (this one's too)");
   for (const auto& p : n.peers) {
     if (!plain_name(p)) throw std::invalid_argument("peer '" + p + "' is not an address or host name");
   }
-  const bool address = std::all_of(n.interface.begin(), n.interface.end(), [](char c) { return (c >= '0' && c <= '9') || c == '.' || c == ':'; });
+  const bool address =
+      std::all_of(n.interface.begin(), n.interface.end(), [](char c) { return (c >= '0' && c <= '9') || c == '.' || c == ':'; });
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n"
        "<!-- TECS Cyclone DDS configuration for one host of a multi-host run (tecs config, tecs launch --hosts;\n"

@@ -9,8 +9,7 @@ Qos::Qos(QosProfile profile, Endpoint end) : qos_(dds_create_qos()) {
     case QosProfile::guidance:
       dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
       dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST,
-                       end == Endpoint::writer ? kWriterHistoryDepth
-                                               : (profile == QosProfile::command ? 1 : kTickReaderDepth));
+                       end == Endpoint::writer ? kWriterHistoryDepth : (profile == QosProfile::command ? 1 : kTickReaderDepth));
       // Sensors and guidance: a node that joins a run (a controller swapped in, a standby, a
       // respawned node) gets the writer's recent history, and with it the tick the plant waits on.
       dds_qset_durability(qos_, profile == QosProfile::command ? DDS_DURABILITY_VOLATILE : DDS_DURABILITY_TRANSIENT_LOCAL);

@@ -18,8 +18,8 @@ namespace {
 
 dds_entity_t create_raw_topic(const Domain& domain, const TopicInfo& t) {
   Qos qos(t.profile);
-  return domain.check_endpoint(dds_create_topic(domain.participant(), t.descriptor, t.name.c_str(), qos.get(), nullptr), "publish or subscribe to",
-                               t.name);
+  return domain.check_endpoint(dds_create_topic(domain.participant(), t.descriptor, t.name.c_str(), qos.get(), nullptr),
+                               "publish or subscribe to", t.name);
 }
 
 Entity create_in_partition(const Domain& domain, const std::string& partition, bool publisher) {
@@ -82,7 +82,8 @@ RawReader::RawReader(const Domain& domain, const TopicInfo& topic, RawHistory hi
     dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
     dds_qset_resource_limits(qos.get(), DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   }
-  reader_ = Entity(domain.check_endpoint(dds_create_reader(subscriber_.get(), topic_entity_, qos.get(), nullptr), "subscribe to", topic.name));
+  reader_ =
+      Entity(domain.check_endpoint(dds_create_reader(subscriber_.get(), topic_entity_, qos.get(), nullptr), "subscribe to", topic.name));
 }
 
 int RawReader::take(const std::function<void(std::span<const std::byte>, const dds_sample_info_t&)>& each) {

@@ -34,18 +34,22 @@ void ActuatorSet::begin_tick(const ActuatorCommands& commands, double t0_s, doub
     throw std::invalid_argument(os.str());
   };
   if (commands.reel_rate_m_per_s.size() != deployed_m_.size()) {
-    fail("reel command has " + std::to_string(commands.reel_rate_m_per_s.size()) + " rates for " +
-         std::to_string(deployed_m_.size()) + " segments");
+    fail("reel command has " + std::to_string(commands.reel_rate_m_per_s.size()) + " rates for " + std::to_string(deployed_m_.size()) +
+         " segments");
   }
   for (std::size_t j = 0; j < deployed_m_.size(); ++j) {
     const double rate = commands.reel_rate_m_per_s[j];
     if (!std::isfinite(rate)) fail("reel rate of segment " + std::to_string(j) + " is not finite");
-    if (reels_[j]) reels_[j]->begin_tick(rate, period_s);
-    else if (rate != 0.0) fail("segment " + std::to_string(j) + " has no reel but was commanded " + std::to_string(rate) + " m/s");
+    if (reels_[j])
+      reels_[j]->begin_tick(rate, period_s);
+    else if (rate != 0.0)
+      fail("segment " + std::to_string(j) + " has no reel but was commanded " + std::to_string(rate) + " m/s");
   }
   if (!std::isfinite(commands.crawler_rate_m_per_s)) fail("crawler rate is not finite");
-  if (crawler_) crawler_->begin_tick(commands.crawler_rate_m_per_s, period_s);
-  else if (commands.crawler_rate_m_per_s != 0.0) fail("there is no crawler but it was commanded to move");
+  if (crawler_)
+    crawler_->begin_tick(commands.crawler_rate_m_per_s, period_s);
+  else if (commands.crawler_rate_m_per_s != 0.0)
+    fail("there is no crawler but it was commanded to move");
   tick_start_s_ = t0_s;
   period_s_ = period_s;
 
@@ -56,8 +60,7 @@ void ActuatorSet::begin_tick(const ActuatorCommands& commands, double t0_s, doub
     if (crawler_body_ && j == *crawler_body_) lowest -= crawler_->max_displacement();
     if (lowest < kMinimumNaturalLength_m) {
       std::ostringstream os;
-      os << "segment " << j << " would reach a natural length of " << lowest << " m (end of travel is "
-         << kMinimumNaturalLength_m << " m)";
+      os << "segment " << j << " would reach a natural length of " << lowest << " m (end of travel is " << kMinimumNaturalLength_m << " m)";
       fail(os.str());
     }
   }

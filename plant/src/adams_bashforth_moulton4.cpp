@@ -2,8 +2,7 @@
 
 namespace tecs::plant {
 
-AdamsBashforthMoulton4::AdamsBashforthMoulton4(double step_s, std::size_t state_size)
-    : step_s_(step_s), starter_(step_s, state_size) {
+AdamsBashforthMoulton4::AdamsBashforthMoulton4(double step_s, std::size_t state_size) : step_s_(step_s), starter_(step_s, state_size) {
   const auto n = static_cast<Eigen::Index>(state_size);
   for (auto& f : f_) f.resize(n);
   predicted_.resize(n);

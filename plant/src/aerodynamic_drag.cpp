@@ -50,8 +50,8 @@ double AerodynamicDrag::density_at(std::size_t body, const ForceContext& c) cons
 
 bool AerodynamicDrag::needs_density(std::size_t i) const {
   const std::size_t n = bodies_.size();
-  return bodies_[i].drag_area_m2 > 0.0 || (!segments_.empty() && ((i > 0 && segments_[i - 1].drag_diameter_m > 0.0) ||
-                                                                  (i + 1 < n && segments_[i].drag_diameter_m > 0.0)));
+  return bodies_[i].drag_area_m2 > 0.0 ||
+         (!segments_.empty() && ((i > 0 && segments_[i - 1].drag_diameter_m > 0.0) || (i + 1 < n && segments_[i].drag_diameter_m > 0.0)));
 }
 
 void AerodynamicDrag::hold_environment(const ForceContext& c) {

@@ -62,9 +62,12 @@ double highest_link_mode_rad_per_s(const core::Segment& s) {
 
 double stable_omega_step(core::IntegratorSettings::Method method) {
   switch (method) {
-    case core::IntegratorSettings::Method::rk4: return kRk4StableOmegaStep;
-    case core::IntegratorSettings::Method::leapfrog: return kLeapfrogStableOmegaStep;
-    default: return 0.0;
+    case core::IntegratorSettings::Method::rk4:
+      return kRk4StableOmegaStep;
+    case core::IntegratorSettings::Method::leapfrog:
+      return kLeapfrogStableOmegaStep;
+    default:
+      return 0.0;
   }
 }
 
@@ -78,10 +81,8 @@ void check_bead_step(const core::Scenario& sc) {
     if (omega * integrator.step_s <= bound) continue;
     std::ostringstream os;
     os << "segment " << s.name << ": " << s.beads << " beads make links whose highest longitudinal mode is " << omega
-       << " rad/s (2 sqrt(EA/mu) / link length); "
-       << (integrator.method == core::IntegratorSettings::Method::rk4 ? "RK4" : "the leapfrog")
-       << " is stable on it for simulation.integrator.step_s <= " << bound / omega << " s, the scenario has "
-       << integrator.step_s << " s";
+       << " rad/s (2 sqrt(EA/mu) / link length); " << (integrator.method == core::IntegratorSettings::Method::rk4 ? "RK4" : "the leapfrog")
+       << " is stable on it for simulation.integrator.step_s <= " << bound / omega << " s, the scenario has " << integrator.step_s << " s";
     throw std::invalid_argument(os.str());
   }
 }

@@ -39,14 +39,11 @@ ChainModel::ChainModel(std::vector<ChainBody> bodies, std::vector<ChainSegment> 
   velocities_scratch_.resize(bodies_.size());
 }
 
-void ChainModel::add_external_force(std::unique_ptr<ExternalForce> force) {
-  external_forces_.push_back(std::move(force));
-}
+void ChainModel::add_external_force(std::unique_ptr<ExternalForce> force) { external_forces_.push_back(std::move(force)); }
 
 void ChainModel::set_segment_heating(std::unique_ptr<SegmentHeating> heating) { heating_ = std::move(heating); }
 
-Eigen::VectorXd ChainModel::make_state(std::span<const Eigen::Vector3d> positions_m,
-                                       std::span<const Eigen::Vector3d> velocities_m_per_s,
+Eigen::VectorXd ChainModel::make_state(std::span<const Eigen::Vector3d> positions_m, std::span<const Eigen::Vector3d> velocities_m_per_s,
                                        std::span<const double> temperatures_K) const {
   const std::size_t n = bodies_.size();
   if (positions_m.size() != n || velocities_m_per_s.size() != n || temperatures_K.size() != segments_.size()) {
@@ -84,8 +81,7 @@ void ChainModel::evaluate(double t_s, const Eigen::VectorXd& x, ChainEvaluation&
     const double length_m = d.norm();
     const Eigen::Vector3d u = d / length_m;
     const double length_rate = u.dot(velocities_scratch_[j + 1] - velocities_scratch_[j]);
-    const double tension_N =
-        tether_tension(length_m, length_rate, natural_m, natural_rate, seg.axial_stiffness_N, seg.kelvin_voigt_time_s);
+    const double tension_N = tether_tension(length_m, length_rate, natural_m, natural_rate, seg.axial_stiffness_N, seg.kelvin_voigt_time_s);
     out.length_m[j] = length_m;
     out.length_rate_m_per_s[j] = length_rate;
     out.natural_length_m[j] = natural_m;

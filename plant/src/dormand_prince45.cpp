@@ -14,21 +14,18 @@ constexpr double a21 = 1.0 / 5;
 constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
 constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
 constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
-constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
-                 a65 = -5103.0 / 18656;
+constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176, a65 = -5103.0 / 18656;
 constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784, b6 = 11.0 / 84;
 // Differences between the 5th- and 4th-order weights.
-constexpr double e1 = b1 - 5179.0 / 57600, e3 = b3 - 7571.0 / 16695, e4 = b4 - 393.0 / 640,
-                 e5 = b5 - (-92097.0 / 339200), e6 = b6 - 187.0 / 2100, e7 = -1.0 / 40;
+constexpr double e1 = b1 - 5179.0 / 57600, e3 = b3 - 7571.0 / 16695, e4 = b4 - 393.0 / 640, e5 = b5 - (-92097.0 / 339200),
+                 e6 = b6 - 187.0 / 2100, e7 = -1.0 / 40;
 // Dense output weights d_i of the continuous extension (Hairer, Nørsett and Wanner, II.6).
-constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
-                 d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
-                 d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0, d4 = -10690763975.0 / 1880347072.0,
+                 d5 = 701980252875.0 / 199316789632.0, d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
 constexpr double kMinStepFraction = 1e-12;  // of the interval: below this the problem is not integrable
 }  // namespace
 
-DormandPrince45::DormandPrince45(double initial_step_s, double relative_tolerance, double absolute_tolerance,
-                                 std::size_t state_size)
+DormandPrince45::DormandPrince45(double initial_step_s, double relative_tolerance, double absolute_tolerance, std::size_t state_size)
     : step_s_(initial_step_s), rtol_(relative_tolerance), atol_(absolute_tolerance) {
   const auto n = static_cast<Eigen::Index>(state_size);
   for (auto& k : k_) k.resize(n);
@@ -59,9 +56,7 @@ double DormandPrince45::attempt(const OdeSystem& system, double t, double h, con
   return std::sqrt(sum / static_cast<double>(x.size()));
 }
 
-double DormandPrince45::step_factor(double error) {
-  return std::clamp(0.9 * std::pow(std::max(error, 1e-10), -0.2), 0.2, 5.0);
-}
+double DormandPrince45::step_factor(double error) { return std::clamp(0.9 * std::pow(std::max(error, 1e-10), -0.2), 0.2, 5.0); }
 
 void DormandPrince45::count_accepted(double h) {
   ++stats_.accepted_steps;
@@ -96,8 +91,10 @@ void DormandPrince45::advance(const OdeSystem& system, double t0_s, double t1_s,
     x.swap(x5_);
     k_[0].swap(k_[6]);
     count_accepted(h);
-    if (!last) step_s_ = h * step_factor(error);
-    else step_s_ = std::max(step_s_, h * step_factor(error));  // a short last step must not shrink the next
+    if (!last)
+      step_s_ = h * step_factor(error);
+    else
+      step_s_ = std::max(step_s_, h * step_factor(error));  // a short last step must not shrink the next
   }
   have_fsal_ = true;
   fsal_t_s_ = t1_s;

@@ -15,11 +15,9 @@ double greenwich_mean_sidereal_angle_rad(double days_since_j2000) {
   return rad < 0.0 ? rad + 2.0 * core::kPi : rad;
 }
 
-Eigen::Vector3d eci_from_earth_fixed(double radius_m, double latitude_rad, double longitude_rad,
-                                     double sidereal_angle_rad) {
+Eigen::Vector3d eci_from_earth_fixed(double radius_m, double latitude_rad, double longitude_rad, double sidereal_angle_rad) {
   const double ra = longitude_rad + sidereal_angle_rad;
-  return radius_m * Eigen::Vector3d(std::cos(latitude_rad) * std::cos(ra), std::cos(latitude_rad) * std::sin(ra),
-                                    std::sin(latitude_rad));
+  return radius_m * Eigen::Vector3d(std::cos(latitude_rad) * std::cos(ra), std::cos(latitude_rad) * std::sin(ra), std::sin(latitude_rad));
 }
 
 Eigen::Vector3d corotating_air_velocity(const Eigen::Vector3d& position_m) {

@@ -52,8 +52,7 @@ Illumination illumination(ShadowModel model, const Eigen::Vector3d& r, const Eig
   if (c <= a - b) return {1.0 - (b * b) / (a * a), ShadowRegion::penumbra};  // annular (a far point)
   const double x = (c * c + a * a - b * b) / (2.0 * c);
   const double y = std::sqrt(std::max(0.0, a * a - x * x));
-  const double overlap = a * a * std::acos(std::clamp(x / a, -1.0, 1.0)) +
-                         b * b * std::acos(std::clamp((c - x) / b, -1.0, 1.0)) - c * y;
+  const double overlap = a * a * std::acos(std::clamp(x / a, -1.0, 1.0)) + b * b * std::acos(std::clamp((c - x) / b, -1.0, 1.0)) - c * y;
   return {std::clamp(1.0 - overlap / (core::kPi * a * a), 0.0, 1.0), ShadowRegion::penumbra};
 }
 

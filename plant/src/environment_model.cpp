@@ -8,8 +8,7 @@
 namespace tecs::plant {
 
 EnvironmentModel::EnvironmentModel(const core::Scenario& sc)
-    : settings_(sc.environment),
-      atmosphere_(SpaceWeather{sc.environment.f107_sfu, sc.environment.f107_mean_sfu, sc.environment.kp}) {
+    : settings_(sc.environment), atmosphere_(SpaceWeather{sc.environment.f107_sfu, sc.environment.f107_mean_sfu, sc.environment.kp}) {
   if (sc.orbit.epoch_utc) {
     epoch_days_ = julian_date_from_iso8601(*sc.orbit.epoch_utc) - kJulianDateJ2000;
   } else if (sc.orbit.sun_ecliptic_longitude_rad) {

@@ -13,8 +13,8 @@ std::int64_t whole_steps(double t0_s, double t1_s, double step_s) {
   const double count = (t1_s - t0_s) / step_s;
   const auto n = static_cast<std::int64_t>(std::llround(count));
   if (n < 1 || std::abs(count - static_cast<double>(n)) > 1e-6) {
-    throw std::invalid_argument("integrator: interval " + std::to_string(t1_s - t0_s) +
-                                " s is not a whole number of steps of " + std::to_string(step_s) + " s");
+    throw std::invalid_argument("integrator: interval " + std::to_string(t1_s - t0_s) + " s is not a whole number of steps of " +
+                                std::to_string(step_s) + " s");
   }
   return n;
 }

@@ -19,13 +19,13 @@ inline constexpr double kAvogadro = 6.022045e23;     //!< [1/mol]
 inline constexpr double kEarthRadius_km = 6356.766;  //!< Jacchia's Earth radius R_a [km]
 inline constexpr double kG0 = 9.80665;               //!< [m/s^2]; with km and g/mol, M g0 / (R* T) is in 1/km
 
-inline constexpr double kZ1_km = 90.0;               //!< lower boundary
-inline constexpr double kZ2_km = 100.0;              //!< top of the mixed region
-inline constexpr double kZx_km = 125.0;              //!< inflection point of the temperature profile
-inline constexpr double kT1_K = 183.0;               //!< temperature at 90 km
-inline constexpr double kRho1_g_cm3 = 3.46e-9;       //!< density at 90 km
-inline constexpr double kM1_g_mol = 28.82678;        //!< mean molecular mass at 90 km
-inline constexpr double kM0_g_mol = 28.96;           //!< mean molecular mass at sea level
+inline constexpr double kZ1_km = 90.0;                               //!< lower boundary
+inline constexpr double kZ2_km = 100.0;                              //!< top of the mixed region
+inline constexpr double kZx_km = 125.0;                              //!< inflection point of the temperature profile
+inline constexpr double kT1_K = 183.0;                               //!< temperature at 90 km
+inline constexpr double kRho1_g_cm3 = 3.46e-9;                       //!< density at 90 km
+inline constexpr double kM1_g_mol = 28.82678;                        //!< mean molecular mass at 90 km
+inline constexpr double kM0_g_mol = 28.96;                           //!< mean molecular mass at sea level
 inline constexpr double kZxMinusZ1Pow4 = 35.0 * 35.0 * 35.0 * 35.0;  //!< (zx - z1)^4 [km^4]
 
 //! C(z), ascending powers of z [km]: T(z) = Tx + (Tx - T1) C(z) / 35^4 below 125 km;
@@ -33,17 +33,15 @@ inline constexpr double kZxMinusZ1Pow4 = 35.0 * 35.0 * 35.0 * 35.0;  //!< (zx - 
 inline constexpr std::array<double, 5> kTemperaturePolynomial = {-89284375.0, 3542400.0, -52687.5, 340.5, -0.8};
 
 //! Mean molecular mass M(z) [g/mol] of the mixed region, 90-100 km, ascending powers of z [km].
-inline constexpr std::array<double, 7> kMolecularMassPolynomial = {
-    -435093.363387, 28275.5646391, -765.33466108, 11.043387545, -0.08958790995, 0.00038737586, -0.000000697444};
+inline constexpr std::array<double, 7> kMolecularMassPolynomial = {-435093.363387, 28275.5646391, -765.33466108,  11.043387545,
+                                                                   -0.08958790995, 0.00038737586, -0.000000697444};
 
 //! rho(100 km) / M0 [mol/cm^3] as a polynomial of T_inf [K] (Roberts' fit).
-inline constexpr std::array<double, 7> kDensity100Polynomial = {0.1985549e-10, -0.1833490e-14, 0.1711735e-17,
-                                                                -0.1021474e-20, 0.3727894e-24, -0.7734110e-28,
-                                                                0.7026942e-32};
+inline constexpr std::array<double, 7> kDensity100Polynomial = {0.1985549e-10, -0.1833490e-14, 0.1711735e-17, -0.1021474e-20,
+                                                                0.3727894e-24, -0.7734110e-28, 0.7026942e-32};
 
 //! l(T_inf) [km] of the temperature profile above 125 km.
-inline constexpr std::array<double, 5> kProfileLPolynomial = {0.1031445e5, 0.2341230e1, 0.1579202e-2, -0.1252487e-5,
-                                                              0.2462708e-9};
+inline constexpr std::array<double, 5> kProfileLPolynomial = {0.1031445e5, 0.2341230e1, 0.1579202e-2, -0.1252487e-5, 0.2462708e-9};
 
 //! Temperature at the inflection point: Tx = a + b T_inf + c exp(d T_inf) (Jacchia 1971).
 inline constexpr double kTxA = 371.6678, kTxB = 0.0518806, kTxC = -294.3505, kTxD = -0.00216222;

@@ -88,8 +88,7 @@ double mixed_region_density_g_cm3(double z, double tx) {
   const double k = kG0 * kRa * kRa * kZxMinusZ1Pow4 / (kGasConstant * (tx - kT1_K) * kC4);
   const double integral = hydrostatic_integral(kMolecularMassPolynomial, temperature_roots_km(tx), kZ1_km, z);
   const double molecular_mass = polynomial(kMolecularMassPolynomial, z);
-  return kRho1_g_cm3 * (molecular_mass / kM1_g_mol) * (kT1_K / temperature_below_125_km_K(z, tx)) *
-         std::exp(-k * integral);
+  return kRho1_g_cm3 * (molecular_mass / kM1_g_mol) * (kT1_K / temperature_below_125_km_K(z, tx)) * std::exp(-k * integral);
 }
 
 double diffusion_region_density_g_cm3(double z, double tx, double tinf) {
@@ -101,8 +100,7 @@ double diffusion_region_density_g_cm3(double z, double tx, double tinf) {
   double density = 0.0;
   for (std::size_t i = 0; i < kConstituents; ++i) {
     const double m = kMolecularMass_g_mol[i];
-    density += moles_100 * kFraction100[i] * m * std::pow(t100_over_t, 1.0 + kThermalDiffusion[i]) *
-               std::exp(-m * k * integral);
+    density += moles_100 * kFraction100[i] * m * std::pow(t100_over_t, 1.0 + kThermalDiffusion[i]) * std::exp(-m * k * integral);
   }
   return density;
 }

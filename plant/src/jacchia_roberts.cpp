@@ -62,8 +62,7 @@ double density_above_125_km_g_cm3(double z, double tinf, const AtmospherePoint& 
   for (std::size_t i = 0; i < kConstituents; ++i) {
     const double m = kMolecularMass_g_mol[i];
     const double g = m * gamma;
-    double log_n = kLn10 * polynomial(kLogDensity125Polynomial[i], tinf) + (1.0 + kThermalDiffusion[i] + g) * ln_tx_over_t +
-                   g * ln_decay;
+    double log_n = kLn10 * polynomial(kLogDensity125Polynomial[i], tinf) + (1.0 + kThermalDiffusion[i] + g) * ln_tx_over_t + g * ln_decay;
     if (i == kHe) log_n += kLn10 * helium_log10;
     density += m * std::exp(log_n);
   }

@@ -24,10 +24,10 @@ void Leapfrog::advance(const OdeSystem& system, double t0_s, double t1_s, Eigen:
     x.segment(p, p) += (0.5 * h) * derivative_.segment(p, p);  // kick
     others_start_ = x.tail(others);
     others_rate_ = derivative_.tail(others);
-    x.tail(others) += h * others_rate_;                          // Heun's predictor
-    x.head(p) += h * x.segment(p, p);                            // drift
+    x.tail(others) += h * others_rate_;  // Heun's predictor
+    x.head(p) += h * x.segment(p, p);    // drift
     system.derivative(t, x, derivative_);
-    x.segment(p, p) += (0.5 * h) * derivative_.segment(p, p);  // kick
+    x.segment(p, p) += (0.5 * h) * derivative_.segment(p, p);                                // kick
     x.tail(others) = others_start_ + (0.5 * h) * (others_rate_ + derivative_.tail(others));  // Heun's corrector
     ++stats_.derivative_evaluations;
     ++stats_.accepted_steps;

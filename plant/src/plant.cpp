@@ -46,8 +46,8 @@ std::unique_ptr<ChainModel> make_chain_model(const core::Scenario& sc, std::shar
   for (const auto& b : sc.bodies) bodies.push_back({b.name, b.mass_kg});
   std::vector<ChainSegment> segments;
   for (const auto& s : sc.segments) {
-    segments.push_back({s.name, axial_stiffness(s.material), s.material.thermal_expansion_per_K,
-                        s.material.reference_temperature_K, s.kelvin_voigt_time_s});
+    segments.push_back({s.name, axial_stiffness(s.material), s.material.thermal_expansion_per_K, s.material.reference_temperature_K,
+                        s.kelvin_voigt_time_s});
   }
   auto model = std::make_unique<ChainModel>(std::move(bodies), std::move(segments), sc.environment.j2);
   if (sc.environment.drag || sc.environment.tether_drag) model->add_external_force(drag_force(sc, env));
@@ -83,8 +83,10 @@ void Plant::hold_environment() {
 
 void Plant::watch_terminator(double t_s) {
   const Eigen::Vector3d cm = center_of_mass_m(state_);
-  if (cm.dot(environment_->sun(t_s).direction) >= 0.0) terminator_.advance_sunward(t_s);
-  else terminator_.advance(t_s, environment_->shadow_margins(cm, t_s));
+  if (cm.dot(environment_->sun(t_s).direction) >= 0.0)
+    terminator_.advance_sunward(t_s);
+  else
+    terminator_.advance(t_s, environment_->shadow_margins(cm, t_s));
 }
 
 Eigen::Vector3d Plant::center_of_mass_m(const Eigen::VectorXd& x) const {
@@ -98,9 +100,7 @@ Eigen::Vector3d Plant::center_of_mass_m(const Eigen::VectorXd& x) const {
   return sum / mass;
 }
 
-double Plant::time_s() const {
-  return static_cast<double>(time_ns()) / static_cast<double>(core::kNanosecondsPerSecond);
-}
+double Plant::time_s() const { return static_cast<double>(time_ns()) / static_cast<double>(core::kNanosecondsPerSecond); }
 
 void Plant::set_state(const Eigen::VectorXd& state) {
   if (state.size() != state_.size()) throw std::invalid_argument("Plant::set_state: wrong state size");
@@ -114,8 +114,8 @@ void Plant::set_state(const Eigen::VectorXd& state) {
 void Plant::check_finite(const Eigen::VectorXd& x) const {
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i])) {
-      throw std::runtime_error("tick " + std::to_string(tick_) + ": the plant state is no longer finite (element " +
-                               std::to_string(i) + "); the integrator step is too large for these dynamics");
+      throw std::runtime_error("tick " + std::to_string(tick_) + ": the plant state is no longer finite (element " + std::to_string(i) +
+                               "); the integrator step is too large for these dynamics");
     }
   }
 }
@@ -126,8 +126,7 @@ void Plant::step() {
     integrator_->reset();
   }
   const double t0 = time_s();
-  const double t1 = static_cast<double>((tick_ + 1) * timing_.control_period_ns) /
-                    static_cast<double>(core::kNanosecondsPerSecond);
+  const double t1 = static_cast<double>((tick_ + 1) * timing_.control_period_ns) / static_cast<double>(core::kNanosecondsPerSecond);
   actuators_->begin_tick(commands_, t0, t1 - t0, tick_);
   integrator_->advance(*model_, t0, t1, state_);
   actuators_->end_tick();
@@ -140,13 +139,15 @@ void Plant::step() {
 FreeStepper& Plant::start_free_run() {
   FreeStepper* stepper = integrator_->free_stepper();
   if (!stepper) {
-    throw std::logic_error("the " + integrator_->name() + " integrator steps only tick by tick; stepping across ticks "
+    throw std::logic_error("the " + integrator_->name() +
+                           " integrator steps only tick by tick; stepping across ticks "
                            "needs simulation.integrator.method: dopri45");
   }
   if (scenario_.environment.density_update == core::Environment::DensityUpdate::tick &&
       (scenario_.environment.drag || scenario_.environment.tether_drag)) {
-    throw std::logic_error("stepping across ticks needs environment.density_update: evaluation (the density is held "
-                           "for one tick under `tick`)");
+    throw std::logic_error(
+        "stepping across ticks needs environment.density_update: evaluation (the density is held "
+        "for one tick under `tick`)");
   }
   if (!actuators_->at_rest_under(commands_)) {
     throw std::logic_error("tick " + std::to_string(tick_) + ": the actuators move, so the plant cannot step across ticks");

@@ -11,8 +11,7 @@
 
 namespace tecs::plant {
 
-WireRadiation segment_radiation(const EnvironmentModel& env, const Eigen::Vector3d& lower, const Eigen::Vector3d& upper,
-                                double t_s) {
+WireRadiation segment_radiation(const EnvironmentModel& env, const Eigen::Vector3d& lower, const Eigen::Vector3d& upper, double t_s) {
   const Eigen::Vector3d mid = 0.5 * (lower + upper);
   const Eigen::Vector3d axis = (upper - lower).normalized();
   const double r = mid.norm();
@@ -29,15 +28,13 @@ WireRadiation segment_radiation(const EnvironmentModel& env, const Eigen::Vector
   return w;
 }
 
-RadiativeHeating::RadiativeHeating(std::shared_ptr<const EnvironmentModel> environment,
-                                   std::vector<WireThermalProperties> segments)
+RadiativeHeating::RadiativeHeating(std::shared_ptr<const EnvironmentModel> environment, std::vector<WireThermalProperties> segments)
     : environment_(std::move(environment)), segments_(std::move(segments)) {
   if (!environment_) throw std::invalid_argument("RadiativeHeating: no environment");
 }
 
 void RadiativeHeating::temperature_rates(const HeatingContext& c, std::span<double> rates) const {
-  if (rates.size() != segments_.size() || c.temperatures_K.size() != segments_.size() ||
-      c.positions_m.size() != segments_.size() + 1) {
+  if (rates.size() != segments_.size() || c.temperatures_K.size() != segments_.size() || c.positions_m.size() != segments_.size() + 1) {
     throw std::invalid_argument("RadiativeHeating: wrong segment count");
   }
   for (std::size_t j = 0; j < segments_.size(); ++j) {

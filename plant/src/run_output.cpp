@@ -14,8 +14,7 @@
 namespace tecs::plant {
 
 std::vector<std::string> timeseries_columns(const core::Scenario& sc) {
-  std::vector<std::string> c = {"time[s]", "tick", "cm.altitude[m]", "cm.illumination[-]", "libration.theta[rad]",
-                                 "libration.phi[rad]"};
+  std::vector<std::string> c = {"time[s]", "tick", "cm.altitude[m]", "cm.illumination[-]", "libration.theta[rad]", "libration.phi[rad]"};
   for (std::size_t i = 0; i < sc.bodies.size(); ++i) {
     const std::string& b = sc.bodies[i].name;
     for (const char* axis : {"x", "y", "z"}) c.push_back(b + ".cmrf_" + axis + "[m]");
@@ -40,8 +39,11 @@ std::vector<std::string> timeseries_columns(const core::Scenario& sc) {
 
 std::vector<double> timeseries_row(const Measurements& m) {
   std::vector<double> r = {static_cast<double>(m.time_ns) / static_cast<double>(core::kNanosecondsPerSecond),
-                           static_cast<double>(m.tick), m.center_of_mass_altitude_m, m.illumination_fraction,
-                           m.geometry.libration_in_plane_rad, m.geometry.libration_out_of_plane_rad};
+                           static_cast<double>(m.tick),
+                           m.center_of_mass_altitude_m,
+                           m.illumination_fraction,
+                           m.geometry.libration_in_plane_rad,
+                           m.geometry.libration_out_of_plane_rad};
   const std::size_t n = m.bodies.size();
   for (std::size_t i = 0; i < n; ++i) {
     const auto& b = m.bodies[i];
@@ -53,8 +55,7 @@ std::vector<double> timeseries_row(const Measurements& m) {
     }
   }
   for (const auto& s : m.segments) {
-    r.insert(r.end(), {s.length_m, s.deployed_length_m, s.natural_length_m, s.tension_N, s.temperature_K,
-                       s.reel_rate_m_per_s});
+    r.insert(r.end(), {s.length_m, s.deployed_length_m, s.natural_length_m, s.tension_N, s.temperature_K, s.reel_rate_m_per_s});
   }
   r.push_back(m.crawler_travel_m);
   r.push_back(m.crawler_rate_m_per_s);
@@ -112,9 +113,8 @@ void RunOutput::finish(const Measurements& last, const IntegratorStats& stats, c
   init["iterations"] = eq.iterations;
   for (std::size_t i = 0; i < scenario_.bodies.size(); ++i) init["offset_from_cm_m"][scenario_.bodies[i].name] = eq.offsets_m[i];
   for (std::size_t k = 0; k < scenario_.segments.size(); ++k) {
-    init["segments"][scenario_.segments[k].name] = {{"stretched_length_m", eq.stretched_length_m[k]},
-                                                    {"deployed_length_m", eq.deployed_length_m[k]},
-                                                    {"tension_N", eq.tension_N[k]}};
+    init["segments"][scenario_.segments[k].name] = {
+        {"stretched_length_m", eq.stretched_length_m[k]}, {"deployed_length_m", eq.deployed_length_m[k]}, {"tension_N", eq.tension_N[k]}};
   }
   j["initial_equilibrium"] = init;
   json ext = json::object();

@@ -32,9 +32,7 @@ core::SensorFrame sense(const Measurements& m, std::size_t reference_body) {
   return f;
 }
 
-ActuatorCommands actuator_commands(const core::ActuatorCommand& c) {
-  return ActuatorCommands{c.reel_rate_m_per_s, c.crawler_rate_m_per_s};
-}
+ActuatorCommands actuator_commands(const core::ActuatorCommand& c) { return ActuatorCommands{c.reel_rate_m_per_s, c.crawler_rate_m_per_s}; }
 
 bool command_fits(const core::ActuatorCommand& c, const core::Scenario& sc, std::string* why) {
   auto refuse = [&](const std::string& what) {
@@ -42,15 +40,15 @@ bool command_fits(const core::ActuatorCommand& c, const core::Scenario& sc, std:
     return false;
   };
   if (c.reel_rate_m_per_s.size() != sc.segments.size()) {
-    return refuse("has " + std::to_string(c.reel_rate_m_per_s.size()) + " reel rates; the chain " +
-                  std::to_string(sc.segments.size()) + " segments");
+    return refuse("has " + std::to_string(c.reel_rate_m_per_s.size()) + " reel rates; the chain " + std::to_string(sc.segments.size()) +
+                  " segments");
   }
   for (std::size_t j = 0; j < c.reel_rate_m_per_s.size(); ++j) {
     const double r = c.reel_rate_m_per_s[j];
     if (!std::isfinite(r)) return refuse("reel_rate_m_per_s[" + std::to_string(j) + "] is not finite (" + std::to_string(r) + ")");
     if (!sc.segments[j].reel && r != 0.0) {
-      return refuse("reel_rate_m_per_s[" + std::to_string(j) + "] is " + std::to_string(r) + " m/s on segment " +
-                    sc.segments[j].name + ", which has no reel");
+      return refuse("reel_rate_m_per_s[" + std::to_string(j) + "] is " + std::to_string(r) + " m/s on segment " + sc.segments[j].name +
+                    ", which has no reel");
     }
   }
   if (!std::isfinite(c.crawler_rate_m_per_s)) {

@@ -28,8 +28,8 @@ EclipticSun ecliptic_sun(double n) {
   const double g = (357.528 + 0.9856003 * n) * kDegToRad;
   const double lambda_deg = mean_longitude_deg + 1.915 * std::sin(g) + 0.020 * std::sin(2.0 * g);
   const double rate_deg = 0.9856474 + 0.9856003 * kDegToRad * (1.915 * std::cos(g) + 0.040 * std::cos(2.0 * g));
-  return {lambda_deg * kDegToRad, 1.00014 - 0.01671 * std::cos(g) - 0.00014 * std::cos(2.0 * g),
-          (23.439 - 0.0000004 * n) * kDegToRad, rate_deg * kDegToRad};
+  return {lambda_deg * kDegToRad, 1.00014 - 0.01671 * std::cos(g) - 0.00014 * std::cos(2.0 * g), (23.439 - 0.0000004 * n) * kDegToRad,
+          rate_deg * kDegToRad};
 }
 }  // namespace
 

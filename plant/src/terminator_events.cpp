@@ -32,10 +32,14 @@ double located_zero(double t0, double m0, double t1, double m1, const std::funct
 
 std::string_view to_string(TerminatorCrossing c) {
   switch (c) {
-    case TerminatorCrossing::enter_penumbra: return "enter_penumbra";
-    case TerminatorCrossing::enter_umbra: return "enter_umbra";
-    case TerminatorCrossing::leave_umbra: return "leave_umbra";
-    case TerminatorCrossing::leave_penumbra: return "leave_penumbra";
+    case TerminatorCrossing::enter_penumbra:
+      return "enter_penumbra";
+    case TerminatorCrossing::enter_umbra:
+      return "enter_umbra";
+    case TerminatorCrossing::leave_umbra:
+      return "leave_umbra";
+    case TerminatorCrossing::leave_penumbra:
+      return "leave_penumbra";
   }
   return "unknown";
 }

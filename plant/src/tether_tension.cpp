@@ -2,8 +2,8 @@
 
 namespace tecs::plant {
 
-double tether_tension(double length_m, double length_rate_m_per_s, double natural_length_m,
-                      double natural_rate_m_per_s, double axial_stiffness_N, double kelvin_voigt_time_s) {
+double tether_tension(double length_m, double length_rate_m_per_s, double natural_length_m, double natural_rate_m_per_s,
+                      double axial_stiffness_N, double kelvin_voigt_time_s) {
   if (length_m <= natural_length_m) return 0.0;  // slack: no load, never compression
   const double strain = (length_m - natural_length_m) / natural_length_m;
   double tension_N = axial_stiffness_N * strain;

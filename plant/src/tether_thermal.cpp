@@ -21,10 +21,10 @@ WireHeatFlows wire_heat_flows(const WireThermalProperties& w, const WireRadiatio
   const double surface = 2.0 * kPi * r;  // per unit length [m]
   WireHeatFlows q;
   q.solar_W_per_m = 2.0 * r * w.solar_absorptivity * s.sunlit_fraction * s.solar_flux_W_per_m2 * s.sin_sun_to_axis;
-  q.albedo_W_per_m = surface * s.view_factor * w.solar_absorptivity * s.earth_albedo * s.solar_flux_W_per_m2 *
-                     std::max(0.0, s.cos_sun_zenith);
-  q.infrared_W_per_m = surface * s.view_factor * w.infrared_absorptivity * kStefanBoltzmann_W_per_m2K4 *
-                       fourth(s.earth_infrared_temperature_K);
+  q.albedo_W_per_m =
+      surface * s.view_factor * w.solar_absorptivity * s.earth_albedo * s.solar_flux_W_per_m2 * std::max(0.0, s.cos_sun_zenith);
+  q.infrared_W_per_m =
+      surface * s.view_factor * w.infrared_absorptivity * kStefanBoltzmann_W_per_m2K4 * fourth(s.earth_infrared_temperature_K);
   q.emitted_W_per_m = surface * w.emissivity * kStefanBoltzmann_W_per_m2K4 * fourth(temperature_K);
   return q;
 }

@@ -29,8 +29,7 @@ struct Table {
       const double rho = kRhoMin + (0.5 * kPi - kRhoMin) * i / (kRhoNodes - 1);
       for (int k = 0; k < kPsiNodes; ++k) {
         const double psi = 0.5 * kPi * k / (kPsiNodes - 1);
-        f[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)] =
-            wire_view_factor_by_quadrature(rho, psi) / (1.0 - std::cos(rho));
+        f[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)] = wire_view_factor_by_quadrature(rho, psi) / (1.0 - std::cos(rho));
       }
     }
   }
@@ -80,8 +79,7 @@ double wire_view_factor(double rho, double cos_axis_to_nadir) {
   const auto& r0 = t.f[static_cast<std::size_t>(i)];
   const auto& r1 = t.f[static_cast<std::size_t>(i + 1)];
   const auto ku = static_cast<std::size_t>(k);
-  const double per_solid_angle =
-      (1.0 - fx) * ((1.0 - fy) * r0[ku] + fy * r0[ku + 1]) + fx * ((1.0 - fy) * r1[ku] + fy * r1[ku + 1]);
+  const double per_solid_angle = (1.0 - fx) * ((1.0 - fy) * r0[ku] + fy * r0[ku + 1]) + fx * ((1.0 - fy) * r1[ku] + fy * r1[ku + 1]);
   return per_solid_angle * (1.0 - std::cos(rho));
 }
 

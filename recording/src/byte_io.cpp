@@ -30,9 +30,7 @@ std::size_t ByteWriter::begin_record(Opcode op) {
   return at;
 }
 
-void ByteWriter::end_record(std::size_t started_at) {
-  patch_u64(started_at + 1, size() - started_at - kRecordPrefixBytes);
-}
+void ByteWriter::end_record(std::size_t started_at) { patch_u64(started_at + 1, size() - started_at - kRecordPrefixBytes); }
 
 void ByteWriter::patch_u32(std::size_t at, std::uint32_t v) {
   for (std::size_t i = 0; i < 4; ++i) out_[at + i] = static_cast<std::byte>((v >> (8 * i)) & 0xFFu);
@@ -60,8 +58,8 @@ std::uint64_t load_u64(const std::byte* p) {
 
 const std::byte* ByteReader::need(std::uint64_t n, const char* field) {
   if (n > remaining()) {
-    throw FormatError(pos_, std::string(field) + " needs " + std::to_string(n) + " bytes, only " +
-                                std::to_string(remaining()) + " remain in the record");
+    throw FormatError(
+        pos_, std::string(field) + " needs " + std::to_string(n) + " bytes, only " + std::to_string(remaining()) + " remain in the record");
   }
   const std::byte* p = in_.data() + pos_;
   pos_ += n;

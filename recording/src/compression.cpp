@@ -77,8 +77,7 @@ std::string check_size(std::string_view compression, std::span<const std::byte> 
     if (info.contentSize != 0 && info.contentSize != size) return size_mismatch("lz4 frame", info.contentSize, size);
     // LZ4 cannot expand data more than 255 times.
     if (info.contentSize == 0 && size > 255 * static_cast<std::uint64_t>(in.size()) + 64) {
-      return "lz4 frame of " + std::to_string(in.size()) + " bytes cannot hold the " + std::to_string(size) +
-             " bytes the chunk says";
+      return "lz4 frame of " + std::to_string(in.size()) + " bytes cannot hold the " + std::to_string(size) + " bytes the chunk says";
     }
     return {};
   }
@@ -100,8 +99,7 @@ std::string lz4_decompress(std::span<const std::byte> in, std::span<std::byte> o
   while (true) {
     std::size_t in_n = in.size() - in_pos;
     std::size_t out_n = out.size() - out_pos;
-    const std::size_t hint =
-        LZ4F_decompress(dctx, out.data() + out_pos, &out_n, in.data() + in_pos, &in_n, nullptr);
+    const std::size_t hint = LZ4F_decompress(dctx, out.data() + out_pos, &out_n, in.data() + in_pos, &in_n, nullptr);
     if (LZ4F_isError(hint)) {
       err = std::string("lz4: ") + LZ4F_getErrorName(hint);
       break;
@@ -125,11 +123,10 @@ std::string lz4_decompress(std::span<const std::byte> in, std::span<std::byte> o
 
 }  // namespace
 
-std::string decompress(std::string_view compression, std::span<const std::byte> in, std::uint64_t size,
-                       std::uint64_t max_size, std::vector<std::byte>& out) {
+std::string decompress(std::string_view compression, std::span<const std::byte> in, std::uint64_t size, std::uint64_t max_size,
+                       std::vector<std::byte>& out) {
   if (size > max_size) {
-    return "chunk declares " + std::to_string(size) + " uncompressed bytes, more than the reader's limit of " +
-           std::to_string(max_size);
+    return "chunk declares " + std::to_string(size) + " uncompressed bytes, more than the reader's limit of " + std::to_string(max_size);
   }
   if (std::string err = check_size(compression, in, size); !err.empty()) return err;
   out.resize(static_cast<std::size_t>(size));

@@ -35,7 +35,7 @@ class Compressor {
 //! frame declares (or could hold) before anything is allocated, and against `max_size`, so a
 //! corrupted size cannot make us allocate without bound. Returns "" on success, else what
 //! went wrong.
-std::string decompress(std::string_view compression, std::span<const std::byte> in, std::uint64_t size,
-                       std::uint64_t max_size, std::vector<std::byte>& out);
+std::string decompress(std::string_view compression, std::span<const std::byte> in, std::uint64_t size, std::uint64_t max_size,
+                       std::vector<std::byte>& out);
 
 }  // namespace tecs::recording::detail

@@ -33,10 +33,9 @@ void Crc32::update(std::span<const std::byte> bytes) {
   std::size_t i = 0;
   const std::size_t n = bytes.size();
   for (; i + 8 <= n; i += 8) {
-    const std::uint32_t lo = c ^ (byte_at(bytes, i) | byte_at(bytes, i + 1) << 8 | byte_at(bytes, i + 2) << 16 |
-                                  byte_at(bytes, i + 3) << 24);
-    const std::uint32_t hi =
-        byte_at(bytes, i + 4) | byte_at(bytes, i + 5) << 8 | byte_at(bytes, i + 6) << 16 | byte_at(bytes, i + 7) << 24;
+    const std::uint32_t lo =
+        c ^ (byte_at(bytes, i) | byte_at(bytes, i + 1) << 8 | byte_at(bytes, i + 2) << 16 | byte_at(bytes, i + 3) << 24);
+    const std::uint32_t hi = byte_at(bytes, i + 4) | byte_at(bytes, i + 5) << 8 | byte_at(bytes, i + 6) << 16 | byte_at(bytes, i + 7) << 24;
     c = kTables[7][lo & 0xFFu] ^ kTables[6][(lo >> 8) & 0xFFu] ^ kTables[5][(lo >> 16) & 0xFFu] ^ kTables[4][lo >> 24] ^
         kTables[3][hi & 0xFFu] ^ kTables[2][(hi >> 8) & 0xFFu] ^ kTables[1][(hi >> 16) & 0xFFu] ^ kTables[0][hi >> 24];
   }

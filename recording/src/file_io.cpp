@@ -76,15 +76,13 @@ void InputFile::read(std::uint64_t offset, std::uint64_t n, std::vector<std::byt
   out.resize(static_cast<std::size_t>(n));
   std::size_t done = 0;
   while (done < n) {
-    const ssize_t got = ::pread(fd_, out.data() + done, static_cast<std::size_t>(n) - done,
-                                static_cast<off_t>(offset + done));
+    const ssize_t got = ::pread(fd_, out.data() + done, static_cast<std::size_t>(n) - done, static_cast<off_t>(offset + done));
     if (got < 0) {
       if (errno == EINTR) continue;
       fail(path_, "read");
     }
     if (got == 0) {
-      throw RecordingError(path_.string() + ": file shrank while being read (at byte " +
-                           std::to_string(offset + done) + ")");
+      throw RecordingError(path_.string() + ": file shrank while being read (at byte " + std::to_string(offset + done) + ")");
     }
     done += static_cast<std::size_t>(got);
   }

@@ -66,8 +66,8 @@ std::optional<Issue> McapReader::Impl::frame(std::uint64_t offset, std::uint64_t
   if (out.opcode == 0) return issue(offset, "invalid opcode 0x00 where a record should start");
   const std::uint64_t room = limit - offset - kRecordPrefixBytes;
   if (out.content_length > room) {
-    return issue(offset, record_name(out.opcode) + " declares " + std::to_string(out.content_length) +
-                             " content bytes, but only " + std::to_string(room) + " remain" +
+    return issue(offset, record_name(out.opcode) + " declares " + std::to_string(out.content_length) + " content bytes, but only " +
+                             std::to_string(room) + " remain" +
                              (limit == file.size() ? " in the file" : " before byte " + std::to_string(limit)));
   }
   return std::nullopt;
@@ -117,8 +117,7 @@ bool McapReader::Impl::read_summary() {
   const std::uint64_t size = file.size();
   const char* fallback = "; reading the data section by scanning";
   if (size < header_end + kTrailerBytes) {
-    note(issue(size, "file ends without a Footer record and closing magic (expected in its last 37 bytes)" +
-                         std::string(fallback)));
+    note(issue(size, "file ends without a Footer record and closing magic (expected in its last 37 bytes)" + std::string(fallback)));
     return false;
   }
   const std::uint64_t footer_at = size - kTrailerBytes;
@@ -133,24 +132,22 @@ bool McapReader::Impl::read_summary() {
   if (static_cast<std::uint8_t>(trailer[0]) != static_cast<std::uint8_t>(Opcode::footer) ||
       detail::load_u64(trailer.data() + 1) != kFooterContentBytes) {
     note(issue(footer_at, "expected the Footer record (op 0x02, 20 content bytes) before the closing magic, found op " +
-                              hex_bytes(trailer.first(1)) + " with " +
-                              std::to_string(detail::load_u64(trailer.data() + 1)) + " content bytes" + fallback));
+                              hex_bytes(trailer.first(1)) + " with " + std::to_string(detail::load_u64(trailer.data() + 1)) +
+                              " content bytes" + fallback));
     return false;
   }
   const detail::Footer footer = detail::parse_footer(trailer.subspan(kRecordPrefixBytes, kFooterContentBytes));
   if (footer.summary_start == 0) return false;  // a file without summary: scanned, not a problem
   if (footer.summary_start < header_end || footer.summary_start > footer_at) {
     note(issue(footer_at + kRecordPrefixBytes, "Footer.summary_start " + std::to_string(footer.summary_start) +
-                                                   " lies outside the file's records [" + std::to_string(header_end) +
-                                                   ", " + std::to_string(footer_at) + "]" + fallback));
+                                                   " lies outside the file's records [" + std::to_string(header_end) + ", " +
+                                                   std::to_string(footer_at) + "]" + fallback));
     return false;
   }
-  if (footer.summary_offset_start != 0 &&
-      (footer.summary_offset_start < footer.summary_start || footer.summary_offset_start > footer_at)) {
-    note(issue(footer_at + kRecordPrefixBytes + 8,
-               "Footer.summary_offset_start " + std::to_string(footer.summary_offset_start) +
-                   " lies outside the summary [" + std::to_string(footer.summary_start) + ", " +
-                   std::to_string(footer_at) + "]" + fallback));
+  if (footer.summary_offset_start != 0 && (footer.summary_offset_start < footer.summary_start || footer.summary_offset_start > footer_at)) {
+    note(issue(footer_at + kRecordPrefixBytes + 8, "Footer.summary_offset_start " + std::to_string(footer.summary_offset_start) +
+                                                       " lies outside the summary [" + std::to_string(footer.summary_start) + ", " +
+                                                       std::to_string(footer_at) + "]" + fallback));
     return false;
   }
   // The summary, the summary offsets and the footer up to its summary_crc.
@@ -161,8 +158,7 @@ bool McapReader::Impl::read_summary() {
     const std::uint32_t got = crc32(s);
     if (got != footer.summary_crc) {
       note(issue(footer.summary_start, "summary CRC mismatch: the footer says " + hex32(footer.summary_crc) +
-                                           ", the bytes from summary_start to the footer's summary_crc give " +
-                                           hex32(got) + fallback));
+                                           ", the bytes from summary_start to the footer's summary_crc give " + hex32(got) + fallback));
       return false;
     }
   }
@@ -179,8 +175,7 @@ bool McapReader::Impl::read_summary() {
       note(*i);
       return false;
     }
-    const auto content =
-        std::span<const std::byte>(s).subspan(pos - footer.summary_start + kRecordPrefixBytes, r.content_length);
+    const auto content = std::span<const std::byte>(s).subspan(pos - footer.summary_start + kRecordPrefixBytes, r.content_length);
     try {
       switch (static_cast<Opcode>(r.opcode)) {
         case Opcode::schema: {
@@ -193,22 +188,23 @@ bool McapReader::Impl::read_summary() {
           found_channels.emplace(c.id, std::move(c));
           break;
         }
-        case Opcode::statistics: found_stats = detail::parse_statistics(content); break;
+        case Opcode::statistics:
+          found_stats = detail::parse_statistics(content);
+          break;
         case Opcode::chunk_index: {
           detail::ChunkIndex ci = detail::parse_chunk_index(content);
-          if (ci.chunk_start_offset < header_end || ci.chunk_length < kRecordPrefixBytes ||
-              ci.chunk_start_offset > footer.summary_start ||
+          if (ci.chunk_start_offset < header_end || ci.chunk_length < kRecordPrefixBytes || ci.chunk_start_offset > footer.summary_start ||
               ci.chunk_length > footer.summary_start - ci.chunk_start_offset) {
             note(issue(pos, "Chunk Index points at bytes [" + std::to_string(ci.chunk_start_offset) + ", +" +
-                                std::to_string(ci.chunk_length) + "), outside the data section [" +
-                                std::to_string(header_end) + ", " + std::to_string(footer.summary_start) + ")" +
-                                fallback));
+                                std::to_string(ci.chunk_length) + "), outside the data section [" + std::to_string(header_end) + ", " +
+                                std::to_string(footer.summary_start) + ")" + fallback));
             return false;
           }
           indexes.push_back(std::move(ci));
           break;
         }
-        default: break;  // attachment/metadata indexes and future records: not needed here
+        default:
+          break;  // attachment/metadata indexes and future records: not needed here
       }
     } catch (const FormatError& e) {
       note(issue(pos + kRecordPrefixBytes + e.offset(), record_name(r.opcode) + " in the summary: " + e.what() + fallback));
@@ -222,14 +218,13 @@ bool McapReader::Impl::read_summary() {
   if (indexes.empty() && !(statistics && statistics->message_count == 0)) {
     return false;  // a summary without chunk indexes: the messages are found by scanning
   }
-  std::sort(indexes.begin(), indexes.end(),
-            [](const auto& a, const auto& b) { return a.chunk_start_offset < b.chunk_start_offset; });
+  std::sort(indexes.begin(), indexes.end(), [](const auto& a, const auto& b) { return a.chunk_start_offset < b.chunk_start_offset; });
   for (const auto& ci : indexes) {
-    ChunkInfo info{ci.chunk_start_offset, ci.chunk_length, ci.message_start_time, ci.message_end_time, ci.compression,
-                   ci.compressed_size,    ci.uncompressed_size, {}};
+    ChunkInfo info{ci.chunk_start_offset, ci.chunk_length,    ci.message_start_time, ci.message_end_time,
+                   ci.compression,        ci.compressed_size, ci.uncompressed_size,  {}};
     for (const auto& [id, off] : ci.message_index_offsets) info.channel_ids.push_back(id);
-    blocks.push_back(DataBlock{static_cast<std::uint8_t>(Opcode::chunk), info.offset, info.length,
-                               info.message_start_time_ns, info.message_end_time_ns, info.channel_ids});
+    blocks.push_back(DataBlock{static_cast<std::uint8_t>(Opcode::chunk), info.offset, info.length, info.message_start_time_ns,
+                               info.message_end_time_ns, info.channel_ids});
     chunks.push_back(std::move(info));
   }
   used_summary = true;
@@ -247,8 +242,9 @@ void McapReader::Impl::scan_data() {
   };
   while (true) {
     if (pos == size) {
-      stop(issue(pos, "file ends after the last complete record: expected more records, then the Data End record "
-                      "(op 0x0f) and the footer (a recording cut short: everything before this is readable)"));
+      stop(issue(pos,
+                 "file ends after the last complete record: expected more records, then the Data End record "
+                 "(op 0x0f) and the footer (a recording cut short: everything before this is readable)"));
       return;
     }
     RecordSpan r;
@@ -271,8 +267,8 @@ void McapReader::Impl::scan_data() {
         case Opcode::chunk: {
           file.read(content_at, std::min<std::uint64_t>(r.content_length, 4096), b);
           const detail::ChunkHeader h = detail::parse_chunk_header(b, r.content_length);
-          chunks.push_back(ChunkInfo{pos, r.end() - pos, h.message_start_time, h.message_end_time, h.compression,
-                                     h.compressed_size, h.uncompressed_size, {}});
+          chunks.push_back(ChunkInfo{
+              pos, r.end() - pos, h.message_start_time, h.message_end_time, h.compression, h.compressed_size, h.uncompressed_size, {}});
           blocks.push_back(DataBlock{r.opcode, pos, r.end() - pos, h.message_start_time, h.message_end_time, {}});
           break;
         }
@@ -286,7 +282,8 @@ void McapReader::Impl::scan_data() {
         case Opcode::footer:  // a file without Data End (older writers): the data ends here too
           data_complete = true;
           return;
-        default: break;  // message indexes, attachments, metadata, unknown records: skipped
+        default:
+          break;  // message indexes, attachments, metadata, unknown records: skipped
       }
     } catch (const FormatError& e) {
       stop(issue(content_at + e.offset(), record_name(r.opcode) + ": " + e.what()));
@@ -334,9 +331,7 @@ class Selection {
     }
     return decided_[id] == 1;
   }
-  bool time(std::uint64_t t) const {
-    return t >= filter_.start_time_ns && (!filter_.end_time_ns || t < *filter_.end_time_ns);
-  }
+  bool time(std::uint64_t t) const { return t >= filter_.start_time_ns && (!filter_.end_time_ns || t < *filter_.end_time_ns); }
   //! Whether a block may hold a wanted message (false only when sure it holds none).
   bool block(const DataBlock& b) {
     if (b.end_time < filter_.start_time_ns) return false;
@@ -372,10 +367,8 @@ struct BlockLoader {
     const std::uint8_t op = static_cast<std::uint8_t>(out.record[0]);
     const std::uint64_t len = detail::load_u64(out.record.data() + 1);
     if (op != blk.opcode || len != blk.length - kRecordPrefixBytes) {
-      return r.issue(blk.offset, "expected a " + record_name(blk.opcode) + " of " +
-                                     std::to_string(blk.length - kRecordPrefixBytes) +
-                                     " content bytes here (as the index says), found " + record_name(op) + " of " +
-                                     std::to_string(len));
+      return r.issue(blk.offset, "expected a " + record_name(blk.opcode) + " of " + std::to_string(blk.length - kRecordPrefixBytes) +
+                                     " content bytes here (as the index says), found " + record_name(op) + " of " + std::to_string(len));
     }
     const auto content = std::span<const std::byte>(out.record).subspan(kRecordPrefixBytes);
     if (op == static_cast<std::uint8_t>(Opcode::message)) {
@@ -399,14 +392,14 @@ struct BlockLoader {
       return r.issue(blk.offset + kRecordPrefixBytes + e.offset(), std::string("Chunk record: ") + e.what());
     }
     const std::uint64_t records_at = blk.offset + kRecordPrefixBytes + h.records_at;
-    const std::string err = detail::decompress(h.compression, content.subspan(h.records_at, h.compressed_size),
-                                               h.uncompressed_size, kMaxChunkBytes, out.uncompressed);
+    const std::string err = detail::decompress(h.compression, content.subspan(h.records_at, h.compressed_size), h.uncompressed_size,
+                                               kMaxChunkBytes, out.uncompressed);
     if (!err.empty()) return r.issue(records_at, "Chunk records: " + err);
     if (h.uncompressed_crc != 0) {
       const std::uint32_t got = crc32(out.uncompressed);
       if (got != h.uncompressed_crc) {
-        return r.issue(blk.offset, "Chunk CRC mismatch: the record says " + hex32(h.uncompressed_crc) +
-                                       ", its uncompressed records give " + hex32(got));
+        return r.issue(blk.offset, "Chunk CRC mismatch: the record says " + hex32(h.uncompressed_crc) + ", its uncompressed records give " +
+                                       hex32(got));
       }
     }
     out.base = out.uncompressed.data();
@@ -426,15 +419,14 @@ struct BlockLoader {
     };
     while (pos < recs.size()) {
       if (recs.size() - pos < kRecordPrefixBytes) {
-        return r.issue(chunk_at, where(pos) + "expected a 9-byte record prefix, only " +
-                                     std::to_string(recs.size() - pos) + " bytes remain");
+        return r.issue(chunk_at,
+                       where(pos) + "expected a 9-byte record prefix, only " + std::to_string(recs.size() - pos) + " bytes remain");
       }
       const std::uint8_t op = static_cast<std::uint8_t>(recs[pos]);
       const std::uint64_t len = detail::load_u64(recs.data() + pos + 1);
       if (len > recs.size() - pos - kRecordPrefixBytes) {
-        return r.issue(chunk_at, where(pos) + record_name(op) + " declares " + std::to_string(len) +
-                                     " content bytes, only " + std::to_string(recs.size() - pos - kRecordPrefixBytes) +
-                                     " remain in the chunk");
+        return r.issue(chunk_at, where(pos) + record_name(op) + " declares " + std::to_string(len) + " content bytes, only " +
+                                     std::to_string(recs.size() - pos - kRecordPrefixBytes) + " remain in the chunk");
       }
       const auto content = recs.subspan(pos + kRecordPrefixBytes, len);
       try {
@@ -449,9 +441,14 @@ struct BlockLoader {
             }
             break;
           }
-          case Opcode::schema: r.add_schema(detail::parse_schema(content), chunk_at); break;
-          case Opcode::channel: r.add_channel(detail::parse_channel(content), chunk_at); break;
-          default: break;
+          case Opcode::schema:
+            r.add_schema(detail::parse_schema(content), chunk_at);
+            break;
+          case Opcode::channel:
+            r.add_channel(detail::parse_channel(content), chunk_at);
+            break;
+          default:
+            break;
         }
       } catch (const FormatError& e) {
         return r.issue(chunk_at, where(pos + kRecordPrefixBytes + e.offset()) + record_name(op) + ": " + e.what());
@@ -482,8 +479,7 @@ Message MessageView::to_message() const {
   return Message{channel.id, sequence, log_time_ns, publish_time_ns, Bytes(data.begin(), data.end())};
 }
 
-std::optional<Issue> McapReader::for_each_message(const MessageFilter& filter,
-                                                  const std::function<void(const MessageView&)>& fn) {
+std::optional<Issue> McapReader::for_each_message(const MessageFilter& filter, const std::function<void(const MessageView&)>& fn) {
   Impl& m = *impl_;
   Selection sel(filter, m.channels);
   BlockLoader loader{m, sel};
@@ -497,8 +493,7 @@ std::optional<Issue> McapReader::for_each_message(const MessageFilter& filter,
       const auto s = m.schemas.find(ch->schema_id);
       sc = s == m.schemas.end() ? nullptr : &s->second;
     }
-    fn(MessageView{*ch, sc, ref.sequence, ref.log_time, ref.publish_time,
-                   std::span<const std::byte>(b.base + ref.data_at, ref.data_size)});
+    fn(MessageView{*ch, sc, ref.sequence, ref.log_time, ref.publish_time, std::span<const std::byte>(b.base + ref.data_at, ref.data_size)});
   };
   auto failed = [&](Issue i) -> std::optional<Issue> {
     m.note(i);
@@ -521,9 +516,7 @@ std::optional<Issue> McapReader::for_each_message(const MessageFilter& filter,
 
   // Log-time order: blocks by start time; a block is loaded once no message still waiting is
   // older than its start, and the loaded blocks are merged message by message.
-  std::stable_sort(todo.begin(), todo.end(), [](const DataBlock* a, const DataBlock* b) {
-    return a->start_time < b->start_time;
-  });
+  std::stable_sort(todo.begin(), todo.end(), [](const DataBlock* a, const DataBlock* b) { return a->start_time < b->start_time; });
   std::list<LoadedBlock> loaded;
   using Cursor = std::list<LoadedBlock>::iterator;
   auto later = [](const Cursor& a, const Cursor& b) {

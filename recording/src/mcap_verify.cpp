@@ -52,8 +52,8 @@ class Verifier {
         if (op == Opcode::data_end) {
           const std::uint32_t stored = detail::parse_data_end(content);
           if (stored != 0 && stored != crc.value()) {
-            return r_.issue(pos, "data section CRC mismatch: Data End says " + hex32(stored) + ", bytes [0, " +
-                                     std::to_string(pos) + ") give " + hex32(crc.value()));
+            return r_.issue(pos, "data section CRC mismatch: Data End says " + hex32(stored) + ", bytes [0, " + std::to_string(pos) +
+                                     ") give " + hex32(crc.value()));
           }
           found_.data_end = pos;
           found_.data_end_end = rec.end();
@@ -93,11 +93,17 @@ class Verifier {
           case Opcode::statistics:
           case Opcode::metadata_index:
           case Opcode::summary_offset:
-            return r_.issue(pos, record_name(rec.opcode) + " in the data section, where the spec does not allow it "
-                                                           "(expected the Data End record before the summary)");
-          case Opcode::attachment: ++found_.stats.attachment_count; break;
-          case Opcode::metadata: ++found_.stats.metadata_count; break;
-          default: break;
+            return r_.issue(pos, record_name(rec.opcode) +
+                                     " in the data section, where the spec does not allow it "
+                                     "(expected the Data End record before the summary)");
+          case Opcode::attachment:
+            ++found_.stats.attachment_count;
+            break;
+          case Opcode::metadata:
+            ++found_.stats.metadata_count;
+            break;
+          default:
+            break;
         }
       } catch (const FormatError& e) {
         return r_.issue(pos + kRecordPrefixBytes + e.offset(), record_name(rec.opcode) + ": " + e.what());
@@ -109,8 +115,7 @@ class Verifier {
 
   std::optional<Issue> count_message(const detail::MessageHeader& m, std::uint64_t at, const std::string& where) {
     if (!found_.channels.contains(m.channel_id)) {
-      return r_.issue(at, where + "Message on channel " + std::to_string(m.channel_id) +
-                              ", which no earlier Channel record defines");
+      return r_.issue(at, where + "Message on channel " + std::to_string(m.channel_id) + ", which no earlier Channel record defines");
     }
     Statistics& s = found_.stats;
     if (s.message_count == 0) {
@@ -126,12 +131,12 @@ class Verifier {
 
   std::optional<Issue> chunk(const RecordSpan& rec, std::span<const std::byte> content, std::vector<std::byte>& out) {
     const detail::ChunkHeader h = detail::parse_chunk_header(content, content.size());
-    const std::string err = detail::decompress(h.compression, content.subspan(h.records_at, h.compressed_size),
-                                               h.uncompressed_size, kMaxChunkBytes, out);
+    const std::string err =
+        detail::decompress(h.compression, content.subspan(h.records_at, h.compressed_size), h.uncompressed_size, kMaxChunkBytes, out);
     if (!err.empty()) return r_.issue(rec.offset + kRecordPrefixBytes + h.records_at, "Chunk records: " + err);
     if (h.uncompressed_crc != 0 && crc32(out) != h.uncompressed_crc) {
-      return r_.issue(rec.offset, "Chunk CRC mismatch: the record says " + hex32(h.uncompressed_crc) +
-                                      ", its uncompressed records give " + hex32(crc32(out)));
+      return r_.issue(rec.offset, "Chunk CRC mismatch: the record says " + hex32(h.uncompressed_crc) + ", its uncompressed records give " +
+                                      hex32(crc32(out)));
     }
     detail::ChunkIndex ci;
     ci.chunk_start_offset = rec.offset;
@@ -151,8 +156,8 @@ class Verifier {
       const auto op = static_cast<std::uint8_t>(recs[p]);
       const std::uint64_t len = detail::load_u64(recs.data() + p + 1);
       if (len > recs.size() - p - kRecordPrefixBytes) {
-        return r_.issue(rec.offset, where(p) + record_name(op) + " declares " + std::to_string(len) +
-                                        " content bytes, more than the chunk holds");
+        return r_.issue(rec.offset,
+                        where(p) + record_name(op) + " declares " + std::to_string(len) + " content bytes, more than the chunk holds");
       }
       const auto c = recs.subspan(p + kRecordPrefixBytes, len);
       try {
@@ -176,8 +181,9 @@ class Verifier {
             break;
           }
           default:
-            return r_.issue(rec.offset, where(p) + record_name(op) + " inside a chunk (only Schema, Channel and "
-                                                                     "Message records belong there)");
+            return r_.issue(rec.offset, where(p) + record_name(op) +
+                                            " inside a chunk (only Schema, Channel and "
+                                            "Message records belong there)");
         }
       } catch (const FormatError& e) {
         return r_.issue(rec.offset, where(p + kRecordPrefixBytes + e.offset()) + record_name(op) + ": " + e.what());
@@ -186,8 +192,8 @@ class Verifier {
     }
     if (h.message_start_time != (any ? lo : 0) || h.message_end_time != (any ? hi : 0)) {
       return r_.issue(rec.offset, "Chunk says its messages span [" + std::to_string(h.message_start_time) + ", " +
-                                      std::to_string(h.message_end_time) + "] ns, they span [" + std::to_string(lo) +
-                                      ", " + std::to_string(hi) + "]");
+                                      std::to_string(h.message_end_time) + "] ns, they span [" + std::to_string(lo) + ", " +
+                                      std::to_string(hi) + "]");
     }
     ci.message_start_time = h.message_start_time;
     ci.message_end_time = h.message_end_time;
@@ -198,10 +204,9 @@ class Verifier {
 
   //! A Message Index must follow its chunk (or another index of it) and point at messages of
   //! its channel with its log times.
-  std::optional<Issue> message_index(const RecordSpan& rec, std::span<const std::byte> content,
-                                     const std::vector<std::byte>& recs) {
-    if (found_.chunks.empty() || (last_op_ != static_cast<std::uint8_t>(Opcode::chunk) &&
-                                  last_op_ != static_cast<std::uint8_t>(Opcode::message_index))) {
+  std::optional<Issue> message_index(const RecordSpan& rec, std::span<const std::byte> content, const std::vector<std::byte>& recs) {
+    if (found_.chunks.empty() ||
+        (last_op_ != static_cast<std::uint8_t>(Opcode::chunk) && last_op_ != static_cast<std::uint8_t>(Opcode::message_index))) {
       return r_.issue(rec.offset, "Message Index not directly after a Chunk or another Message Index");
     }
     const detail::MessageIndex mi = detail::parse_message_index(content);
@@ -214,8 +219,8 @@ class Verifier {
       const auto m = detail::parse_message_header(std::span<const std::byte>(recs).subspan(off + kRecordPrefixBytes));
       if (m.channel_id != mi.channel_id || m.log_time != t) {
         return r_.issue(rec.offset, "Message Index entry (" + std::to_string(t) + " ns, offset " + std::to_string(off) +
-                                        ") does not match the message there (channel " + std::to_string(m.channel_id) +
-                                        ", " + std::to_string(m.log_time) + " ns)");
+                                        ") does not match the message there (channel " + std::to_string(m.channel_id) + ", " +
+                                        std::to_string(m.log_time) + " ns)");
       }
     }
     auto& ci = found_.chunks.back();
@@ -226,8 +231,8 @@ class Verifier {
 
   std::optional<Issue> summary() {
     if (size_ < found_.data_end_end + kTrailerBytes) {
-      return r_.issue(found_.data_end_end, "expected the footer and closing magic after the data section; the file ends at byte " +
-                                               std::to_string(size_));
+      return r_.issue(found_.data_end_end,
+                      "expected the footer and closing magic after the data section; the file ends at byte " + std::to_string(size_));
     }
     const std::uint64_t footer_at = size_ - kTrailerBytes;
     std::vector<std::byte> t;
@@ -244,27 +249,25 @@ class Verifier {
     const std::uint64_t footer_fields = footer_at + kRecordPrefixBytes;
     if (f.summary_start == 0) {
       if (f.summary_offset_start != 0 || found_.data_end_end != footer_at) {
-        return r_.issue(footer_fields, "Footer says there is no summary, but bytes [" + std::to_string(found_.data_end_end) +
-                                           ", " + std::to_string(footer_at) + ") lie between Data End and the footer");
+        return r_.issue(footer_fields, "Footer says there is no summary, but bytes [" + std::to_string(found_.data_end_end) + ", " +
+                                           std::to_string(footer_at) + ") lie between Data End and the footer");
       }
       return std::nullopt;
     }
     if (f.summary_start != found_.data_end_end) {
       return r_.issue(footer_fields, "Footer.summary_start is " + std::to_string(f.summary_start) +
-                                         ", the summary starts after Data End at byte " +
-                                         std::to_string(found_.data_end_end));
+                                         ", the summary starts after Data End at byte " + std::to_string(found_.data_end_end));
     }
     const std::uint64_t summary_end = f.summary_offset_start != 0 ? f.summary_offset_start : footer_at;
     if (summary_end < f.summary_start || summary_end > footer_at) {
-      return r_.issue(footer_fields + 8, "Footer.summary_offset_start " + std::to_string(f.summary_offset_start) +
-                                             " lies outside [" + std::to_string(f.summary_start) + ", " +
-                                             std::to_string(footer_at) + "]");
+      return r_.issue(footer_fields + 8, "Footer.summary_offset_start " + std::to_string(f.summary_offset_start) + " lies outside [" +
+                                             std::to_string(f.summary_start) + ", " + std::to_string(footer_at) + "]");
     }
     std::vector<std::byte> s;
     r_.file.read(f.summary_start, footer_fields + 16 - f.summary_start, s);
     if (f.summary_crc != 0 && crc32(s) != f.summary_crc) {
-      return r_.issue(f.summary_start, "summary CRC mismatch: the footer says " + hex32(f.summary_crc) +
-                                           ", the summary gives " + hex32(crc32(s)));
+      return r_.issue(f.summary_start,
+                      "summary CRC mismatch: the footer says " + hex32(f.summary_crc) + ", the summary gives " + hex32(crc32(s)));
     }
     // The summary's records, grouped by opcode: (opcode, start, length) of each run.
     std::vector<detail::SummaryOffset> groups;
@@ -282,8 +285,9 @@ class Verifier {
       } else {
         for (const auto& g : groups) {
           if (g.group_opcode == rec.opcode) {
-            return r_.issue(pos, record_name(rec.opcode) + " in the summary apart from the others of its opcode "
-                                                           "(the spec asks for them grouped)");
+            return r_.issue(pos, record_name(rec.opcode) +
+                                     " in the summary apart from the others of its opcode "
+                                     "(the spec asks for them grouped)");
           }
         }
         groups.push_back({rec.opcode, pos, rec.end() - pos});
@@ -300,13 +304,16 @@ class Verifier {
             channels.emplace(c.id, std::move(c));
             break;
           }
-          case Opcode::chunk_index: indexes.push_back(detail::parse_chunk_index(content)); break;
+          case Opcode::chunk_index:
+            indexes.push_back(detail::parse_chunk_index(content));
+            break;
           case Opcode::statistics:
             if (stats) return r_.issue(pos, "a second Statistics record in the summary");
             stats = detail::parse_statistics(content);
             break;
           case Opcode::attachment_index:
-          case Opcode::metadata_index: break;
+          case Opcode::metadata_index:
+            break;
           default:
             return r_.issue(pos, record_name(rec.opcode) + " in the summary, where the spec does not allow it");
         }
@@ -319,8 +326,7 @@ class Verifier {
     return cross_check(f.summary_start, schemas, channels, indexes, stats);
   }
 
-  std::optional<Issue> summary_offsets(const detail::Footer& f, std::uint64_t footer_at,
-                                       const std::vector<detail::SummaryOffset>& groups) {
+  std::optional<Issue> summary_offsets(const detail::Footer& f, std::uint64_t footer_at, const std::vector<detail::SummaryOffset>& groups) {
     if (f.summary_offset_start == 0) return std::nullopt;
     std::vector<std::byte> b;
     for (std::uint64_t pos = f.summary_offset_start; pos < footer_at;) {
@@ -334,9 +340,8 @@ class Verifier {
         const detail::SummaryOffset so = detail::parse_summary_offset(b);
         const auto g = std::ranges::find_if(groups, [&](const auto& x) { return x.group_opcode == so.group_opcode; });
         if (g == groups.end() || g->group_start != so.group_start || g->group_length != so.group_length) {
-          return r_.issue(pos, "Summary Offset for " + record_name(so.group_opcode) + " says [" +
-                                   std::to_string(so.group_start) + ", +" + std::to_string(so.group_length) +
-                                   "), which is not where the summary holds that group");
+          return r_.issue(pos, "Summary Offset for " + record_name(so.group_opcode) + " says [" + std::to_string(so.group_start) + ", +" +
+                                   std::to_string(so.group_length) + "), which is not where the summary holds that group");
         }
       } catch (const FormatError& e) {
         return r_.issue(pos + kRecordPrefixBytes + e.offset(), std::string("Summary Offset: ") + e.what());
@@ -347,8 +352,8 @@ class Verifier {
   }
 
   std::optional<Issue> cross_check(std::uint64_t at, const std::map<std::uint16_t, Schema>& schemas,
-                                   const std::map<std::uint16_t, Channel>& channels,
-                                   const std::vector<detail::ChunkIndex>& indexes, const std::optional<Statistics>& stats) {
+                                   const std::map<std::uint16_t, Channel>& channels, const std::vector<detail::ChunkIndex>& indexes,
+                                   const std::optional<Statistics>& stats) {
     for (const auto& [id, s] : schemas) {
       const auto it = found_.schemas.find(id);
       if (it == found_.schemas.end() || !(it->second == s)) {
@@ -370,9 +375,8 @@ class Verifier {
         const auto& a = indexes[k];
         const auto& b = found_.chunks[k];
         if (a.chunk_start_offset != b.chunk_start_offset || a.chunk_length != b.chunk_length ||
-            a.message_start_time != b.message_start_time || a.message_end_time != b.message_end_time ||
-            a.compression != b.compression || a.compressed_size != b.compressed_size ||
-            a.uncompressed_size != b.uncompressed_size ||
+            a.message_start_time != b.message_start_time || a.message_end_time != b.message_end_time || a.compression != b.compression ||
+            a.compressed_size != b.compressed_size || a.uncompressed_size != b.uncompressed_size ||
             (!a.message_index_offsets.empty() &&
              (a.message_index_offsets != b.message_index_offsets || a.message_index_length != b.message_index_length))) {
           return r_.issue(at, "Chunk Index " + std::to_string(k) + " does not describe the chunk at byte " +
@@ -386,10 +390,9 @@ class Verifier {
       want.channel_count = static_cast<std::uint32_t>(found_.channels.size());
       if (stats->channel_message_counts.empty()) want.channel_message_counts.clear();
       if (!(*stats == want)) {
-        return r_.issue(at, "Statistics (" + std::to_string(stats->message_count) + " messages, " +
-                                std::to_string(stats->chunk_count) + " chunks) do not match the data section (" +
-                                std::to_string(want.message_count) + " messages, " + std::to_string(want.chunk_count) +
-                                " chunks, or other counts or times)");
+        return r_.issue(at, "Statistics (" + std::to_string(stats->message_count) + " messages, " + std::to_string(stats->chunk_count) +
+                                " chunks) do not match the data section (" + std::to_string(want.message_count) + " messages, " +
+                                std::to_string(want.chunk_count) + " chunks, or other counts or times)");
       }
     }
     return std::nullopt;

@@ -67,11 +67,10 @@ struct McapWriter::Impl {
     writer_stats.file_bytes = file_pos;
   }
 
-  void write_message(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time,
-                     std::uint64_t publish_time, std::span<const std::byte> data) {
+  void write_message(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time, std::uint64_t publish_time,
+                     std::span<const std::byte> data) {
     if (channel_id == 0 || channel_id > channels.size()) {
-      throw std::invalid_argument(path.string() + ": write on channel " + std::to_string(channel_id) +
-                                  ", which was not added");
+      throw std::invalid_argument(path.string() + ": write on channel " + std::to_string(channel_id) + ", which was not added");
     }
     const std::uint64_t offset = chunk_records.size();
     ByteWriter w(chunk_records);
@@ -224,8 +223,7 @@ std::uint16_t McapWriter::add_schema(std::string_view name, std::string_view enc
   if (m.schemas.size() >= std::numeric_limits<std::uint16_t>::max()) {
     throw std::invalid_argument(m.path.string() + ": too many schemas (MCAP ids are 16-bit)");
   }
-  Schema s{static_cast<std::uint16_t>(m.schemas.size() + 1), std::string(name), std::string(encoding),
-           Bytes(data.begin(), data.end())};
+  Schema s{static_cast<std::uint16_t>(m.schemas.size() + 1), std::string(name), std::string(encoding), Bytes(data.begin(), data.end())};
   m.out.clear();
   ByteWriter w(m.out);
   detail::write_schema(w, s);
@@ -240,8 +238,8 @@ std::uint16_t McapWriter::add_channel(std::string_view topic, std::string_view m
   const std::lock_guard lock(m.mutex);
   if (!m.open) throw std::logic_error(m.path.string() + ": add_channel after close");
   if (schema_id > m.schemas.size()) {
-    throw std::invalid_argument(m.path.string() + ": channel \"" + std::string(topic) + "\" names schema " +
-                                std::to_string(schema_id) + ", which was not added");
+    throw std::invalid_argument(m.path.string() + ": channel \"" + std::string(topic) + "\" names schema " + std::to_string(schema_id) +
+                                ", which was not added");
   }
   for (const auto& c : m.channels) {
     if (c.topic == topic && c.message_encoding == message_encoding && c.schema_id == schema_id && c.metadata == metadata) {
@@ -251,8 +249,7 @@ std::uint16_t McapWriter::add_channel(std::string_view topic, std::string_view m
   if (m.channels.size() >= std::numeric_limits<std::uint16_t>::max()) {
     throw std::invalid_argument(m.path.string() + ": too many channels (MCAP ids are 16-bit)");
   }
-  Channel c{static_cast<std::uint16_t>(m.channels.size() + 1), schema_id, std::string(topic),
-            std::string(message_encoding), metadata};
+  Channel c{static_cast<std::uint16_t>(m.channels.size() + 1), schema_id, std::string(topic), std::string(message_encoding), metadata};
   m.out.clear();
   ByteWriter w(m.out);
   detail::write_channel(w, c);
@@ -262,8 +259,8 @@ std::uint16_t McapWriter::add_channel(std::string_view topic, std::string_view m
   return m.channels.back().id;
 }
 
-void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
-                       std::uint64_t publish_time_ns, std::span<const std::byte> data) {
+void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
+                       std::span<const std::byte> data) {
   const std::lock_guard lock(impl_->mutex);
   if (!impl_->open) throw std::logic_error(impl_->path.string() + ": write after close");
   impl_->write_message(channel_id, sequence, log_time_ns, publish_time_ns, data);

@@ -46,8 +46,7 @@ void write_message(ByteWriter& w, const MessageHeader& m, std::span<const std::b
   w.raw(data);
 }
 
-void write_message_index(ByteWriter& w, std::uint16_t channel_id,
-                         std::span<const std::pair<std::uint64_t, std::uint64_t>> entries) {
+void write_message_index(ByteWriter& w, std::uint16_t channel_id, std::span<const std::pair<std::uint64_t, std::uint64_t>> entries) {
   const auto at = w.begin_record(Opcode::message_index);
   w.u16(channel_id);
   w.u32(static_cast<std::uint32_t>(entries.size() * 16));
@@ -167,9 +166,8 @@ ChunkHeader parse_chunk_header(std::span<const std::byte> prefix, std::uint64_t 
   c.compressed_size = r.u64("Chunk.records length");
   c.records_at = r.pos();
   if (c.compressed_size > content_length - c.records_at) {
-    throw FormatError(c.records_at - 8, "Chunk.records declares " + std::to_string(c.compressed_size) +
-                                            " bytes, only " + std::to_string(content_length - c.records_at) +
-                                            " remain in the record");
+    throw FormatError(c.records_at - 8, "Chunk.records declares " + std::to_string(c.compressed_size) + " bytes, only " +
+                                            std::to_string(content_length - c.records_at) + " remain in the record");
   }
   return c;
 }
@@ -198,8 +196,8 @@ std::map<std::uint16_t, std::uint64_t> parse_u16_u64_map(ByteReader& r, const ch
   const std::uint64_t base = r.pos();
   ByteReader entries(r.sized32(field));
   if (entries.remaining() % 10 != 0) {
-    throw FormatError(base, std::string(field) + " is " + std::to_string(entries.remaining()) +
-                                " bytes, not a whole number of (uint16, uint64) entries");
+    throw FormatError(
+        base, std::string(field) + " is " + std::to_string(entries.remaining()) + " bytes, not a whole number of (uint16, uint64) entries");
   }
   std::map<std::uint16_t, std::uint64_t> m;
   while (entries.remaining() > 0) {

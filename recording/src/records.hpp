@@ -72,8 +72,7 @@ void write_footer(ByteWriter& w, const Footer& f);
 void write_schema(ByteWriter& w, const Schema& s);
 void write_channel(ByteWriter& w, const Channel& c);
 void write_message(ByteWriter& w, const MessageHeader& m, std::span<const std::byte> data);
-void write_message_index(ByteWriter& w, std::uint16_t channel_id,
-                         std::span<const std::pair<std::uint64_t, std::uint64_t>> entries);
+void write_message_index(ByteWriter& w, std::uint16_t channel_id, std::span<const std::pair<std::uint64_t, std::uint64_t>> entries);
 void write_chunk_index(ByteWriter& w, const ChunkIndex& c);
 void write_statistics(ByteWriter& w, const Statistics& s);
 void write_summary_offset(ByteWriter& w, const SummaryOffset& s);

@@ -35,7 +35,8 @@ void check_signed_by(X509* cert, const fs::path& cert_file, X509* ca, const fs::
   X509* bad = X509_STORE_CTX_get_current_cert(ctx.get());
   const fs::path& bad_file = (bad && X509_cmp(bad, ca) == 0) ? ca_file : cert_file;
   if (e == X509_V_ERR_CERT_HAS_EXPIRED) {
-    throw SecurityError(whose(node) + "certificate " + bad_file.string() + " expired on " + time_text(X509_get0_notAfter(bad ? bad : cert)));
+    throw SecurityError(whose(node) + "certificate " + bad_file.string() + " expired on " +
+                        time_text(X509_get0_notAfter(bad ? bad : cert)));
   }
   if (e == X509_V_ERR_CERT_NOT_YET_VALID) {
     throw SecurityError(whose(node) + "certificate " + bad_file.string() + " is not valid before " +
@@ -63,14 +64,14 @@ std::map<std::string, std::string> subject_attributes(const std::string& subject
 // The signed permissions hold a grant for the certificate's subject that is valid now.
 void check_grant(const std::string& permissions_text, const fs::path& file, const std::string& subject, const std::string& node) {
   const std::vector<GrantValidity> grants = grant_validities(permissions_text);
-  const auto mine = std::find_if(grants.begin(), grants.end(), [&](const GrantValidity& g) {
-    return subject_attributes(g.subject_name) == subject_attributes(subject);
-  });
+  const auto mine = std::find_if(grants.begin(), grants.end(),
+                                 [&](const GrantValidity& g) { return subject_attributes(g.subject_name) == subject_attributes(subject); });
   if (mine == grants.end()) {
     throw SecurityError(whose(node) + "permissions " + file.string() + " hold no grant for the certificate's subject " + subject);
   }
   const std::string now = grant_time(static_cast<std::int64_t>(std::time(nullptr)));
-  if (now < mine->not_before) throw SecurityError(whose(node) + "permissions " + file.string() + " are not valid before " + mine->not_before);
+  if (now < mine->not_before)
+    throw SecurityError(whose(node) + "permissions " + file.string() + " are not valid before " + mine->not_before);
   if (now > mine->not_after) throw SecurityError(whose(node) + "permissions " + file.string() + " expired on " + mine->not_after);
 }
 
@@ -100,8 +101,8 @@ dds::ParticipantSecurity node_credentials(const fs::path& dir, const std::string
   if (!fs::is_directory(k.node_dir(node))) {
     std::string known;
     for (const std::string& n : keystore_nodes(k.dir)) known += (known.empty() ? "" : ", ") + n;
-    throw SecurityError("the keystore " + k.dir.string() + " holds no identity " + node + " (it holds: " + (known.empty() ? "none" : known) +
-                        "; tecs security add-node " + node + " --keystore " + dir.string() + ")");
+    throw SecurityError("the keystore " + k.dir.string() + " holds no identity " + node + " (it holds: " +
+                        (known.empty() ? "none" : known) + "; tecs security add-node " + node + " --keystore " + dir.string() + ")");
   }
   try {
     const CertPtr identity_ca = read_certificate(k.identity_ca());
@@ -114,8 +115,8 @@ dds::ParticipantSecurity node_credentials(const fs::path& dir, const std::string
     }
     const CertPtr permissions_ca = read_certificate(k.permissions_ca());
     smime_verified_text(k.governance(), read_file(k.governance()), permissions_ca.get(), k.permissions_ca());
-    const std::string permissions = smime_verified_text(k.permissions(node), read_file(k.permissions(node)), permissions_ca.get(),
-                                                        k.permissions_ca());
+    const std::string permissions =
+        smime_verified_text(k.permissions(node), read_file(k.permissions(node)), permissions_ca.get(), k.permissions_ca());
     check_grant(permissions, k.permissions(node), subject_name(cert.get()), node);
   } catch (const SecurityError& e) {
     const std::string what = e.what();

@@ -44,7 +44,8 @@ void add_extension(X509* cert, X509* issuer, int nid, const char* value) {
   X509V3_set_ctx_nodb(&ctx);
   X509V3_set_ctx(&ctx, issuer, cert, nullptr, nullptr, 0);
   X509_EXTENSION* ext = X509V3_EXT_conf_nid(nullptr, &ctx, nid, value);
-  if (!ext || X509_add_ext(cert, ext, -1) != 1) throw SecurityError(std::string("cannot add a certificate extension ") + value + ": " + openssl_errors());
+  if (!ext || X509_add_ext(cert, ext, -1) != 1)
+    throw SecurityError(std::string("cannot add a certificate extension ") + value + ": " + openssl_errors());
   X509_EXTENSION_free(ext);
 }
 
@@ -65,9 +66,11 @@ CertPtr issue(EVP_PKEY* key, const std::string& cn, X509* issuer, EVP_PKEY* issu
   X509_set_issuer_name(cert.get(), X509_get_subject_name(signer));
   add_extension(cert.get(), signer, NID_basic_constraints, ca ? "critical,CA:TRUE" : "critical,CA:FALSE");
   // A CA signs certificates, and (the permissions CA) S/MIME documents: digitalSignature too.
-  add_extension(cert.get(), signer, NID_key_usage, ca ? "critical,digitalSignature,keyCertSign,cRLSign" : "critical,digitalSignature,keyAgreement");
+  add_extension(cert.get(), signer, NID_key_usage,
+                ca ? "critical,digitalSignature,keyCertSign,cRLSign" : "critical,digitalSignature,keyAgreement");
   add_extension(cert.get(), signer, NID_subject_key_identifier, "hash");
-  if (X509_sign(cert.get(), issuer_key ? issuer_key : key, EVP_sha256()) == 0) throw SecurityError("cannot sign a certificate: " + openssl_errors());
+  if (X509_sign(cert.get(), issuer_key ? issuer_key : key, EVP_sha256()) == 0)
+    throw SecurityError("cannot sign a certificate: " + openssl_errors());
   return cert;
 }
 
@@ -100,7 +103,7 @@ const std::vector<std::string>& tecs_topics() {
 const std::vector<NodeGrant>& tecs_node_grants() {
   static const std::vector<NodeGrant> grants = [] {
     const std::vector<std::string> all = tecs_topics();
-    const std::vector<std::string> plant_writes = {"tecs/SegmentTelemetry", "tecs/AccelSample",     "tecs/NavSample",
+    const std::vector<std::string> plant_writes = {"tecs/SegmentTelemetry", "tecs/AccelSample",      "tecs/NavSample",
                                                    "tecs/SensorFrame",      "tecs/ControlAuthority", "tecs/RunControl",
                                                    "tecs/RateGroupHealth",  "tecs/NodeStatus",       "tecs/Scenario"};
     const std::vector<std::string> run_state = {"tecs/RunControl", "tecs/Scenario", "tecs/ControlAuthority"};
@@ -111,9 +114,11 @@ const std::vector<NodeGrant>& tecs_node_grants() {
     return std::vector<NodeGrant>{
         // The plant records its own run (docs/recording.md): it reads every topic.
         {"plant", plant_writes, all},
-        {"reel-controller", {"tecs/ActuatorCommand", "tecs/RateGroupHealth", "tecs/NodeStatus"},
+        {"reel-controller",
+         {"tecs/ActuatorCommand", "tecs/RateGroupHealth", "tecs/NodeStatus"},
          with({"tecs/SensorFrame", "tecs/Guidance", "tecs/NodeStatus"}, run_state)},
-        {"crawler", {"tecs/Guidance", "tecs/RateGroupHealth", "tecs/NodeStatus"},
+        {"crawler",
+         {"tecs/Guidance", "tecs/RateGroupHealth", "tecs/NodeStatus"},
          with({"tecs/SensorFrame", "tecs/ManeuverRequest", "tecs/NodeStatus"}, run_state)},
         {"recorder", {}, all},
         {"bridge", {}, all},
@@ -130,7 +135,8 @@ void init_keystore(const fs::path& dir, const Validity& asked) {
   const Validity v = fixed(asked);
   const KeystoreLayout k{dir};
   if (fs::exists(k.identity_ca()) || fs::exists(k.permissions_ca())) {
-    throw SecurityError(dir.string() + " already holds a keystore (" + k.identity_ca().string() + "); add nodes with tecs security add-node");
+    throw SecurityError(dir.string() + " already holds a keystore (" + k.identity_ca().string() +
+                        "); add nodes with tecs security add-node");
   }
   make_ca(k.identity_ca(), k.identity_ca_key(), "TECS Identity CA", v);
   make_ca(k.permissions_ca(), k.permissions_ca_key(), "TECS Permissions CA", v);

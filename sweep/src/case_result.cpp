@@ -98,11 +98,11 @@ CaseResult case_result_from_json(const nlohmann::json& j, const std::string& sou
       at = f.name;
       const nlohmann::json& v = j.at(f.name);
       if (const auto* o = std::get_if<OptionalField>(&f.member)) {
-        if (!v.is_null()) r.**o = v.get<double>();
+        if (!v.is_null()) r.** o = v.get<double>();
       } else if (const auto* c = std::get_if<CountField>(&f.member)) {
-        r.**c = v.get<std::int64_t>();
+        r.** c = v.get<std::int64_t>();
       } else if (const auto* b = std::get_if<FlagField>(&f.member)) {
-        r.**b = v.get<bool>();
+        r.** b = v.get<bool>();
       } else {
         r.*std::get<PlainField>(f.member) = v.get<double>();
       }

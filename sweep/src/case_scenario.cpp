@@ -20,7 +20,8 @@ YAML::Node element_of(YAML::Node list, const KeyStep& step, const std::string& w
   if (step.index) {
     if (*step.index >= list.size()) {
       throw SettingError(where + "[" + std::to_string(*step.index) + "]: the base scenario's " + where + " has " +
-                         std::to_string(list.size()) + " elements", true);
+                             std::to_string(list.size()) + " elements",
+                         true);
     }
     return list[*step.index];
   }
@@ -33,7 +34,8 @@ YAML::Node element_of(YAML::Node list, const KeyStep& step, const std::string& w
     names += (names.empty() ? "" : ", ") + name.Scalar();
   }
   throw SettingError(where + "[" + *step.element + "]: no element of " + where + " is named " + *step.element +
-                     (names.empty() ? "" : " (there are " + names + ")"), true);
+                         (names.empty() ? "" : " (there are " + names + ")"),
+                     true);
 }
 
 void write_setting(YAML::Node root, const Setting& s) {
@@ -54,8 +56,8 @@ void write_setting(YAML::Node root, const Setting& s) {
     }
     if (i + 1 == steps.size()) {
       if (child.IsDefined() && (child.IsMap() || child.IsSequence())) {
-        throw SettingError(s.key + ": the base scenario's " + where + " is a " + (child.IsMap() ? "map" : "list") +
-                           ", not a single value", true);
+        throw SettingError(s.key + ": the base scenario's " + where + " is a " + (child.IsMap() ? "map" : "list") + ", not a single value",
+                           true);
       }
       child = s.value;
     }
@@ -125,8 +127,7 @@ void check_axes(const SweepFile& sweep, const BaseScenario& base) {
         }
       } catch (const SettingError& e) {
         const Place& p = e.key_fault() ? axis.key_place : place;
-        throw core::YamlError(p.file, p.line, p.column, p.key,
-                              axis.key + " = " + value + " on " + base.path() + ": " + e.what());
+        throw core::YamlError(p.file, p.line, p.column, p.key, axis.key + " = " + value + " on " + base.path() + ": " + e.what());
       }
     }
   }

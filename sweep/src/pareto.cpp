@@ -9,9 +9,8 @@ namespace tecs::sweep {
 std::vector<std::size_t> pareto_front(const std::vector<FigurePair>& p) {
   std::vector<std::size_t> order(p.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return p[a].x != p[b].x ? p[a].x < p[b].x : p[a].y < p[b].y;
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return p[a].x != p[b].x ? p[a].x < p[b].x : p[a].y < p[b].y; });
   // In increasing x (then y), a point is on the front when its y is below every y before it,
   // or when it equals the last point kept.
   std::vector<std::size_t> front;

@@ -52,7 +52,7 @@ const std::vector<Output>& outputs() {
 struct AxisScale {
   std::vector<std::string> categories;  //!< empty: numeric
   std::map<std::string, double> position;
-  bool log = false;                     //!< positive numbers spanning more than a decade
+  bool log = false;  //!< positive numbers spanning more than a decade
   double x(const std::string& value) const { return categories.empty() ? *as_number(value) : position.at(value); }
 };
 
@@ -138,8 +138,8 @@ analysis::Figure axis_figure(const SweepReportOptions& opt, const fs::path& out,
     std::vector<const std::vector<double>*> cols;
     for (const auto& col : series[i].columns) cols.push_back(&col);
     analysis::write_data_file(out / files.back(),
-                              "sweep " + key + ": completed cases" + (series[i].label.empty() ? "" : " with " + series[i].label),
-                              names, cols);
+                              "sweep " + key + ": completed cases" + (series[i].label.empty() ? "" : " with " + series[i].label), names,
+                              cols);
   }
   std::ostringstream s;
   s << analysis::gnuplot_preamble(kMadeBy, stem + ".png", 1400, 1000) << "set termoption noenhanced\nset multiplot layout 2,2 title "
@@ -166,8 +166,8 @@ analysis::Figure axis_figure(const SweepReportOptions& opt, const fs::path& out,
   analysis::plot_figure(opt.gnuplot, script, out / (stem + ".png"));
   return {"Sweep figure " + std::to_string(axis + 1), stem + ".png",
           "crawl time, the Station's peak |a|, final distance error and peak crawl speed against " + key +
-              (series.size() > 1 ? ", one line per value of the other keys" : "") + " (every completed case; data " +
-              files.front() + (files.size() > 1 ? " ..." : "") + ")",
+              (series.size() > 1 ? ", one line per value of the other keys" : "") + " (every completed case; data " + files.front() +
+              (files.size() > 1 ? " ..." : "") + ")",
           script, files};
 }
 
@@ -188,16 +188,19 @@ analysis::Figure pareto_figure(const SweepReportOptions& opt, const fs::path& ou
   std::ostringstream s;
   s << analysis::gnuplot_preamble(kMadeBy, "pareto.png", 1100, 750)
     << "set title \"Crawl time against the Station's peak acceleration: the Pareto front\"\n"
-    << "set termoption noenhanced\nset xlabel \"crawl time [s]\"\nset ylabel \"Station peak |a| [g]\"\nset format y \"%.2e\"\nset key top right\n"
+    << "set termoption noenhanced\nset xlabel \"crawl time [s]\"\nset ylabel \"Station peak |a| [g]\"\nset format y \"%.2e\"\nset key top "
+       "right\n"
     << "plot \"pareto_cases.dat\" using 1:2 with points pt 7 ps 1.1 lc rgb \"#9aa9c8\" title \"cases\", "
     << "\"pareto_front.dat\" using 1:2 with linespoints pt 7 ps 1.4 lw 2 lc rgb \"#d95f02\" title \"Pareto front\", "
     << "\"pareto_front.dat\" using 1:2:(sprintf(\"%d\", $3)) with labels offset 1.2,0.8 font \",9\" notitle\n";
   write_file_atomically(out / "pareto.gp", s.str());
   analysis::plot_figure(opt.gnuplot, out / "pareto.gp", out / "pareto.png");
-  return {"Sweep figure 0", "pareto.png",
+  return {"Sweep figure 0",
+          "pareto.png",
           "the Station's peak |a| against the crawl time for every completed case (grey), the Pareto front joined (orange) "
           "and labelled with its case numbers",
-          out / "pareto.gp", {"pareto_cases.dat", "pareto_front.dat"}};
+          out / "pareto.gp",
+          {"pareto_cases.dat", "pareto_front.dat"}};
 }
 
 std::vector<std::string> inputs_of(const CaseResult& r) {
@@ -217,13 +220,15 @@ std::vector<analysis::Block> document(const nlohmann::json& sweep, const Collect
                           (sweep.contains("seed") ? ", seed " + std::to_string(sweep.at("seed").get<std::uint64_t>()) : ""),
                       std::to_string(c.cases.size()) + " cases: " + std::to_string(c.completed) + " completed, " +
                           std::to_string(c.not_completed) + " failed or refused, " + std::to_string(c.missing) + " missing"}));
-  doc.push_back(para("Figures of merit (docs/sweeps.md): the crawl time is from the first sample with the crawler's rate above "
-                     "0.1 % of its peak to the last above 1 % (as `tecs analyze`); the Station's peak |a| is the largest "
-                     "magnitude of its accelerometer reading over the run; the final distance error is the Station–elevator "
-                     "distance at the end less the maneuver's target."));
+  doc.push_back(
+      para("Figures of merit (docs/sweeps.md): the crawl time is from the first sample with the crawler's rate above "
+           "0.1 % of its peak to the last above 1 % (as `tecs analyze`); the Station's peak |a| is the largest "
+           "magnitude of its accelerometer reading over the run; the final distance error is the Station–elevator "
+           "distance at the end less the maneuver's target."));
   std::vector<std::string> header = {"case"};
   for (const auto& k : c.keys) header.push_back(k);
-  for (const char* h : {"crawl time [s]", "Station peak |a| [g]", "final distance error [m]", "peak crawl speed [m/s]"}) header.emplace_back(h);
+  for (const char* h : {"crawl time [s]", "Station peak |a| [g]", "final distance error [m]", "peak crawl speed [m/s]"})
+    header.emplace_back(h);
   std::vector<std::vector<std::string>> rows;
   for (const CaseResult* r : front) {
     std::vector<std::string> row = {std::to_string(r->index)};

@@ -34,8 +34,8 @@ CaseResult run_one(const SweepFile& sweep, const SweepCase& c, const BaseScenari
 }
 }  // namespace
 
-SweepProgress run_sweep(const SweepFile& sweep, const std::vector<SweepCase>& cases, const BaseScenario& base,
-                        const SweepFolder& folder, const SweepRunOptions& opt) {
+SweepProgress run_sweep(const SweepFile& sweep, const std::vector<SweepCase>& cases, const BaseScenario& base, const SweepFolder& folder,
+                        const SweepRunOptions& opt) {
   const std::size_t end = std::min(opt.end, cases.size());
   std::vector<const SweepCase*> to_run;
   SweepProgress progress;

@@ -100,7 +100,8 @@ void write_synthetic_run(const fs::path& dir, bool with_elevator_long) {
   csv << "\n";
   for (int i = 0; i < 64; ++i) {
     const double s = 1e-7 * std::sin(0.3 * i);
-    csv << 10 * i << ",0," << "0,0,0," << s << "," << s << "," << 3e-6 + s << ",0,0,-1000," << s << "," << s;
+    csv << 10 * i << ",0,"
+        << "0,0,0," << s << "," << s << "," << 3e-6 + s << ",0,0,-1000," << s << "," << s;
     if (with_elevator_long) csv << "," << 3.8e-3 + s;
     csv << "\n";
   }
@@ -139,8 +140,7 @@ TEST(TecsAnalyze, HelpSaysWhatItDoesWithAnExample) {
   EXPECT_EQ(run_tecs("analyze --help", dir / "help.log"), 0);
   const std::string help = read_text(dir / "help.log");
   EXPECT_NE(help.find("amplitude spectra"), std::string::npos) << help;
-  EXPECT_NE(help.find("Example: tecs run scenarios/station_keeping.yaml --out out/sk && tecs analyze out/sk"), std::string::npos)
-      << help;
+  EXPECT_NE(help.find("Example: tecs run scenarios/station_keeping.yaml --out out/sk && tecs analyze out/sk"), std::string::npos) << help;
 }
 
 }  // namespace

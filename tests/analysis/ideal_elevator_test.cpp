@@ -13,8 +13,8 @@
 namespace tecs::analysis {
 namespace {
 
-constexpr double kAccel = 1e-3;   // the elevator's acceleration up the tether [m/s^2]
-constexpr double kStart = 1000.0; // its height above the CM at t = 0 [m]
+constexpr double kAccel = 1e-3;    // the elevator's acceleration up the tether [m/s^2]
+constexpr double kStart = 1000.0;  // its height above the CM at t = 0 [m]
 
 double elevator_height(double t) { return kStart + 0.5 * kAccel * t * t; }
 
@@ -42,8 +42,15 @@ RunData climbing_run(bool with_scenario) {
     t[i] = 10.0 * static_cast<double>(i);
     elevator[i] = -elevator_height(t[i]);  // CMRF z is toward the Earth
   }
-  run.column_names = {"time[s]", "lower_platform.cmrf_z[m]", "station.cmrf_x[m]", "station.cmrf_y[m]", "station.cmrf_z[m]",
-                      "elevator.cmrf_x[m]", "elevator.cmrf_y[m]", "elevator.cmrf_z[m]", "upper_platform.cmrf_z[m]"};
+  run.column_names = {"time[s]",
+                      "lower_platform.cmrf_z[m]",
+                      "station.cmrf_x[m]",
+                      "station.cmrf_y[m]",
+                      "station.cmrf_z[m]",
+                      "elevator.cmrf_x[m]",
+                      "elevator.cmrf_y[m]",
+                      "elevator.cmrf_z[m]",
+                      "upper_platform.cmrf_z[m]"};
   run.columns = {t, lower, zero, zero, zero, zero, zero, elevator, top};
   return run;
 }

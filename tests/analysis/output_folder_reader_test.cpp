@@ -60,18 +60,17 @@ TEST(OutputFolderReader, MissingOrMisunitedColumnsAreNamed) {
 
 TEST(OutputFolderReader, MalformedLinesNameFileLineAndColumn) {
   RunData a;
-  EXPECT_NE(error_of([&] { parse_timeseries_csv(kHeader + "0,1,0\n1,x,0\n", "t.csv", a); })
-                .find("t.csv:3: column 2 (station.sf_front[m/s^2]): \"x\" is not a number"),
+  EXPECT_NE(error_of([&] {
+              parse_timeseries_csv(kHeader + "0,1,0\n1,x,0\n", "t.csv", a);
+            }).find("t.csv:3: column 2 (station.sf_front[m/s^2]): \"x\" is not a number"),
             std::string::npos);
   RunData b;
   EXPECT_NE(error_of([&] { parse_timeseries_csv(kHeader + "0,1\n", "t.csv", b); }).find("t.csv:2: 2 values, the header has 3"),
             std::string::npos);
   RunData c;
-  EXPECT_NE(error_of([&] { parse_timeseries_csv(kHeader + "0,nan,0\n", "t.csv", c); }).find("t.csv:2: column 2"),
-            std::string::npos);
+  EXPECT_NE(error_of([&] { parse_timeseries_csv(kHeader + "0,nan,0\n", "t.csv", c); }).find("t.csv:2: column 2"), std::string::npos);
   RunData d;
-  EXPECT_NE(error_of([&] { parse_timeseries_csv("time[s],a,a\n0,1,2\n", "t.csv", d); }).find("\"a\" appears twice"),
-            std::string::npos);
+  EXPECT_NE(error_of([&] { parse_timeseries_csv("time[s],a,a\n0,1,2\n", "t.csv", d); }).find("\"a\" appears twice"), std::string::npos);
 }
 
 // A run stopped while writing leaves a last line without its newline: it is dropped, with a note.

@@ -35,9 +35,7 @@ std::string sci(double v) {
   return b;
 }
 
-core::Scenario shipped_station_keeping() {
-  return core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml");
-}
+core::Scenario shipped_station_keeping() { return core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml"); }
 
 Analysis run_and_analyze(const core::Scenario& sc, const std::string& name) {
   const auto dir = testing::fresh_test_dir("paper_amplitudes_" + name);

@@ -28,9 +28,7 @@ std::vector<double> signal(std::size_t n, double dt, double dc, const std::vecto
 }
 
 // The bin nearest f.
-SpectralLine at(const AmplitudeSpectrum& s, double f) {
-  return strongest_line(s, f - 0.5 * s.bin_width_Hz, f + 0.5 * s.bin_width_Hz);
-}
+SpectralLine at(const AmplitudeSpectrum& s, double f) { return strongest_line(s, f - 0.5 * s.bin_width_Hz, f + 0.5 * s.bin_width_Hz); }
 
 // Sines on bins read their amplitude exactly: the periodic Hann window's transform vanishes at
 // every whole-bin offset but ±1, so lines 10+ bins apart do not leak into one another; the

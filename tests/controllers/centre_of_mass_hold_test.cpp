@@ -31,7 +31,8 @@ TEST(CentreOfMassHold, MeasuresTheStationsHeightAboveTheCmAlongTheChain) {
   f.bodies[0].position_m = -1.0 * up;
   f.bodies[2].position_m = 3.0 * up;
   EXPECT_NEAR(station_height_above_centre_of_mass(f, chain), -0.5, 1e-15);
-  const Eigen::Matrix3d tilt = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  const Eigen::Matrix3d tilt =
+      (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX())).toRotationMatrix();
   for (auto& b : f.bodies) b.position_m = tilt * b.position_m;
   EXPECT_NEAR(station_height_above_centre_of_mass(f, chain), -0.5, 1e-15);
 }

@@ -48,7 +48,7 @@ TEST(LongitudinalDamper, TheLoopHasNinetyPercentOfCriticalDamping) {
   const double ea = 61575.0, l_ref = 10500.0, mu = 9683.5, dt = 0.1, h = 1e-3;
   const double k = ea / l_ref;
   LongitudinalDamper d;
-  double x = 1.0, v = 0.0;  // segment length minus rest length [m], its rate [m/s]
+  double x = 1.0, v = 0.0;        // segment length minus rest length [m], its rate [m/s]
   double paid = 0.0, rate = 0.0;  // the reel's d and its rate
   double min_x = x;
   for (int tick = 0; tick < 20000; ++tick) {

@@ -28,7 +28,6 @@ TEST(StretchCorrection, PaperCrawlTravelsLessThanTheDistanceGained) {
   EXPECT_NEAR(c.distance_after_m, 5000.0, 1e-6);
   EXPECT_NEAR(c.natural_travel_m, 3962.0, 1.0);
   EXPECT_LT(c.iterations, 10);
-
 }
 
 // The same natural travel from a model of this test's own, not the library's solver: the chain

@@ -94,8 +94,7 @@ void expect_refused(const std::string& text, int line, const std::string& key, c
   EXPECT_GE(e.column(), 1) << what;
   EXPECT_EQ(e.key(), key) << what;
   EXPECT_NE(e.message().find(words), std::string::npos) << "message lacks '" << words << "': " << what;
-  const std::string head = "test.yaml:" + std::to_string(line) + ":" + std::to_string(e.column()) + ": " +
-                           (key.empty() ? "" : key + ": ");
+  const std::string head = "test.yaml:" + std::to_string(line) + ":" + std::to_string(e.column()) + ": " + (key.empty() ? "" : key + ": ");
   EXPECT_EQ(what.rfind(head, 0), 0u) << "what() should start '" << head << "': " << what;
 }
 
@@ -122,8 +121,8 @@ TEST(ScenarioLoader, BaseScenarioIsAccepted) {
 TEST(ScenarioLoader, MessageNamesFileLineColumnKeyUnitAndRange) {
   const std::string text = with(kBase, "mass_kg: 306000", "mass_kg: -5");
   const ScenarioError e = error_of(text);
-  EXPECT_EQ(std::string(e.what()), "test.yaml:" + std::to_string(line_of(text, "mass_kg: -5")) +
-                                       ":14: bodies[1].mass_kg: must be > 0 kg, got -5");
+  EXPECT_EQ(std::string(e.what()),
+            "test.yaml:" + std::to_string(line_of(text, "mass_kg: -5")) + ":14: bodies[1].mass_kg: must be > 0 kg, got -5");
   EXPECT_EQ(e.column(), 14);
 }
 
@@ -154,15 +153,13 @@ TEST(ScenarioLoader, EmptyFileIsRefused) {
 }
 
 TEST(ScenarioLoader, SeveralDocumentsAreRefused) {
-  expect_refused(kBase + "---\nname: second\n", line_of(kBase + "---\nname: second\n", "name: second"), "",
-                 "2 YAML documents");
+  expect_refused(kBase + "---\nname: second\n", line_of(kBase + "---\nname: second\n", "name: second"), "", "2 YAML documents");
 }
 
 // ---- unknown, missing and duplicate keys ----------------------------------------------------
 
 TEST(ScenarioLoader, UnknownTopLevelKeySuggestsTheClosest) {
-  expect_line_refused("orbit:\n", "enviroment: {j2: true}\norbit:\n", "enviroment",
-                      "unknown key; did you mean 'environment'?");
+  expect_line_refused("orbit:\n", "enviroment: {j2: true}\norbit:\n", "enviroment", "unknown key; did you mean 'environment'?");
 }
 
 TEST(ScenarioLoader, UnknownNestedKeySuggestsTheClosest) {
@@ -170,8 +167,8 @@ TEST(ScenarioLoader, UnknownNestedKeySuggestsTheClosest) {
                       "unknown key; did you mean 'mass_kg'?", "mass: 5");
   expect_line_refused("integrator: {method: rk4, step_s: 0.1}", "integrator: {method: rk4, step_s: 0.1, stepsize: 1}",
                       "simulation.integrator.stepsize", "unknown key");
-  expect_line_refused("reel: {at: upper_platform}", "reel: {at: upper_platform, max_rate: 1}",
-                      "segments[2].reel.max_rate", "did you mean 'max_rate_m_s'?");
+  expect_line_refused("reel: {at: upper_platform}", "reel: {at: upper_platform, max_rate: 1}", "segments[2].reel.max_rate",
+                      "did you mean 'max_rate_m_s'?");
 }
 
 TEST(ScenarioLoader, UnknownKeyListsTheAcceptedOnes) {
@@ -182,8 +179,7 @@ TEST(ScenarioLoader, UnknownKeyListsTheAcceptedOnes) {
 
 TEST(ScenarioLoader, MissingRequiredValueIsNamedAtItsMap) {
   const std::string no_mass = with(kBase, "    mass_kg: 306000\n", "");
-  expect_refused(no_mass, line_of(no_mass, "  - name: station") , "bodies[1].mass_kg",
-                 "missing required key; expected a number > 0 kg");
+  expect_refused(no_mass, line_of(no_mass, "  - name: station"), "bodies[1].mass_kg", "missing required key; expected a number > 0 kg");
   const std::string no_altitude = with(kBase, "  altitude_km: 450\n", "");
   expect_refused(no_altitude, line_of(no_altitude, "inclination_deg"), "orbit.altitude_km",
                  "missing required key; expected a number >= 100 km");
@@ -198,24 +194,20 @@ TEST(ScenarioLoader, MissingKeyPointsAtAMisspellingOfIt) {
   const std::string text = with(kBase, "mass_kg: 306000", "mass_kh: 306000");
   const ScenarioError e = error_of(text);
   EXPECT_EQ(e.key(), "bodies[1].mass_kg");
-  EXPECT_NE(e.message().find("is 'mass_kh' on line " + std::to_string(line_of(text, "mass_kh")) + " a misspelling"),
-            std::string::npos)
+  EXPECT_NE(e.message().find("is 'mass_kh' on line " + std::to_string(line_of(text, "mass_kh")) + " a misspelling"), std::string::npos)
       << e.what();
 }
 
 TEST(ScenarioLoader, DuplicateKeyIsRefused) {
   expect_line_refused("  inclination_deg: 28.5\n", "  inclination_deg: 28.5\n  altitude_km: 500\n", "orbit.altitude_km",
-                      "duplicate key (first given at line " + std::to_string(line_of(kBase, "altitude_km")) + ")",
-                      "altitude_km: 500");
+                      "duplicate key (first given at line " + std::to_string(line_of(kBase, "altitude_km")) + ")", "altitude_km: 500");
 }
 
 // ---- wrong types and non-finite numbers -----------------------------------------------------
 
 TEST(ScenarioLoader, WrongTypeIsRefused) {
-  expect_line_refused("mass_kg: 306000", "mass_kg: \"306000\"", "bodies[1].mass_kg",
-                      "must be a number > 0 kg, got the string \"306000\"");
-  expect_line_refused("mass_kg: 306000", "mass_kg: {value: 306000}", "bodies[1].mass_kg",
-                      "must be a number > 0 kg, got a map");
+  expect_line_refused("mass_kg: 306000", "mass_kg: \"306000\"", "bodies[1].mass_kg", "must be a number > 0 kg, got the string \"306000\"");
+  expect_line_refused("mass_kg: 306000", "mass_kg: {value: 306000}", "bodies[1].mass_kg", "must be a number > 0 kg, got a map");
   expect_line_refused("mass_kg: 306000", "mass_kg: [306000]", "bodies[1].mass_kg", "got a list");
   expect_line_refused("altitude_km: 450", "altitude_km: high", "orbit.altitude_km", "must be a number >= 100 km, got high");
   expect_line_refused("name: station", "name: [station]", "bodies[1].name", "must be a text value, got a list");
@@ -224,8 +216,7 @@ TEST(ScenarioLoader, WrongTypeIsRefused) {
 }
 
 TEST(ScenarioLoader, WrongTypeOfASectionIsRefused) {
-  expect_line_refused("  altitude_km: 450\n  inclination_deg: 28.5\n", " [450, 28.5]\n", "orbit",
-                      "must be a map of keys, got a list");
+  expect_line_refused("  altitude_km: 450\n  inclination_deg: 28.5\n", " [450, 28.5]\n", "orbit", "must be a map of keys, got a list");
   const std::string text = with(kBase, "bodies:\n", "bodies: {station: 1}\nunused:\n");
   expect_refused(text, 2, "bodies", "must be a list, got a map");
 }
@@ -248,15 +239,12 @@ TEST(ScenarioLoader, InfinityIsRefused) {
 TEST(ScenarioLoader, MassMustBePositive) {
   expect_line_refused("mass_kg: 306000", "mass_kg: 0", "bodies[1].mass_kg", "must be > 0 kg, got 0");
   expect_line_refused("mass_kg: 5000", "mass_kg: -5", "bodies[2].mass_kg", "must be > 0 kg, got -5");
-  expect_line_refused("frontal_area_m2: 2700", "frontal_area_m2: -1", "bodies[1].frontal_area_m2",
-                      "must be >= 0 m^2, got -1");
+  expect_line_refused("frontal_area_m2: 2700", "frontal_area_m2: -1", "bodies[1].frontal_area_m2", "must be >= 0 m^2, got -1");
 }
 
 TEST(ScenarioLoader, LengthMustBePositive) {
-  expect_line_refused("natural_length_m: 1000", "natural_length_m: 0", "segments[1].natural_length_m",
-                      "must be > 0 m, got 0");
-  expect_line_refused("natural_length_m: 9000", "stretched_length_m: -9000", "segments[2].stretched_length_m",
-                      "must be > 0 m, got -9000");
+  expect_line_refused("natural_length_m: 1000", "natural_length_m: 0", "segments[1].natural_length_m", "must be > 0 m, got 0");
+  expect_line_refused("natural_length_m: 9000", "stretched_length_m: -9000", "segments[2].stretched_length_m", "must be > 0 m, got -9000");
 }
 
 TEST(ScenarioLoader, DiameterMustBePositive) {
@@ -267,10 +255,8 @@ TEST(ScenarioLoader, DiameterMustBePositive) {
 }
 
 TEST(ScenarioLoader, InclinationMustBeWithin0And180Degrees) {
-  expect_line_refused("inclination_deg: 28.5", "inclination_deg: 181", "orbit.inclination_deg",
-                      "must be in [0, 180] deg, got 181");
-  expect_line_refused("inclination_deg: 28.5", "inclination_deg: -0.5", "orbit.inclination_deg",
-                      "must be in [0, 180] deg, got -0.5");
+  expect_line_refused("inclination_deg: 28.5", "inclination_deg: 181", "orbit.inclination_deg", "must be in [0, 180] deg, got 181");
+  expect_line_refused("inclination_deg: 28.5", "inclination_deg: -0.5", "orbit.inclination_deg", "must be in [0, 180] deg, got -0.5");
   EXPECT_NO_THROW(parse_scenario(with(kBase, "inclination_deg: 28.5", "inclination_deg: 180"), "test.yaml"));
 }
 
@@ -280,14 +266,12 @@ TEST(ScenarioLoader, AltitudeMustBeAtLeast100Km) {
 }
 
 TEST(ScenarioLoader, OtherRangesAreChecked) {
-  expect_line_refused("  altitude_km: 450\n", "  altitude_km: 450\n  sun_ecliptic_longitude_deg: 360\n",
-                      "orbit.sun_ecliptic_longitude_deg", "must be in [0, 360) deg, got 360", "sun_ecliptic");
+  expect_line_refused("  altitude_km: 450\n", "  altitude_km: 450\n  sun_ecliptic_longitude_deg: 360\n", "orbit.sun_ecliptic_longitude_deg",
+                      "must be in [0, 360) deg, got 360", "sun_ecliptic");
   expect_line_refused("orbit:\n", "initial: {libration_in_plane_deg: 91}\norbit:\n", "initial.libration_in_plane_deg",
                       "must be in [-90, 90] deg, got 91");
-  expect_line_refused("orbit:\n", "initial: {tether_temperature_K: 0}\norbit:\n", "initial.tether_temperature_K",
-                      "must be > 0 K, got 0");
-  expect_line_refused("orbit:\n", "control: {damping_ratio: 0}\norbit:\n", "control.damping_ratio",
-                      "must be in (0, 2], got 0");
+  expect_line_refused("orbit:\n", "initial: {tether_temperature_K: 0}\norbit:\n", "initial.tether_temperature_K", "must be > 0 K, got 0");
+  expect_line_refused("orbit:\n", "control: {damping_ratio: 0}\norbit:\n", "control.damping_ratio", "must be in (0, 2], got 0");
   expect_line_refused("  start_s: 10\n", "  start_s: 10\n  gamma: 0.5\n", "maneuver.gamma", "must be >= 1, got 0.5", "gamma");
   expect_line_refused("  start_s: 10\n", "  start_s: -1\n", "maneuver.start_s", "must be >= 0 s, got -1");
   expect_line_refused("  start_s: 10\n", "  start_s: 100\n", "maneuver.start_s", "must be < simulation.duration_s (100 s)");
@@ -298,8 +282,7 @@ TEST(ScenarioLoader, OtherRangesAreChecked) {
 TEST(ScenarioLoader, SegmentMustJoinConsecutiveBodies) {
   expect_line_refused("between: [station, elevator]", "between: [station, upper_platform]", "segments[1].between",
                       "must be [station, elevator]: segments[1] joins bodies[1] and bodies[2]");
-  expect_line_refused("between: [station, elevator]", "between: [elevator, station]", "segments[1].between",
-                      "got [elevator, station]");
+  expect_line_refused("between: [station, elevator]", "between: [elevator, station]", "segments[1].between", "got [elevator, station]");
   expect_line_refused("between: [station, elevator]", "between: [station]", "segments[1].between",
                       "must be a list of 2 body names [lower, upper], got a list of 1");
 }
@@ -320,14 +303,13 @@ TEST(ScenarioLoader, OneSegmentBetweenEachPairOfBodies) {
 
 TEST(ScenarioLoader, NamesMustBeUnique) {
   const std::string text = with(kBase, "name: upper_platform", "name: lower_platform");
-  expect_refused(text, line_of(kBase, "name: upper_platform"), "bodies[3].name",
-                 "duplicate body name 'lower_platform' (also bodies[0])");
+  expect_refused(text, line_of(kBase, "name: upper_platform"), "bodies[3].name", "duplicate body name 'lower_platform' (also bodies[0])");
 }
 
 TEST(ScenarioLoader, ExactlyOneOfNaturalAndStretchedLength) {
   expect_line_refused("    natural_length_m: 1000\n", "    natural_length_m: 1000\n    stretched_length_m: 1006\n",
-                      "segments[1].stretched_length_m",
-                      "give exactly one of natural_length_m and stretched_length_m, not both", "stretched_length_m: 1006");
+                      "segments[1].stretched_length_m", "give exactly one of natural_length_m and stretched_length_m, not both",
+                      "stretched_length_m: 1006");
   const std::string neither = with(kBase, "    natural_length_m: 1000\n", "");
   expect_refused(neither, line_of(neither, "  - name: upper_inner"), "segments[1]",
                  "needs exactly one of natural_length_m and stretched_length_m (> 0 m), got neither");
@@ -339,8 +321,7 @@ TEST(ScenarioLoader, UnknownBodyNamesAreRefused) {
                       "upper_platform)");
   expect_line_refused("orbit:\n", "initial:\n  velocity_offsets_m_s:\n    elevatr: [0, 0.1, 0]\norbit:\n",
                       "initial.velocity_offsets_m_s.elevatr", "unknown body 'elevatr'; did you mean 'elevator'?", "elevatr:");
-  expect_line_refused("between: [station, elevator]", "between: [station, lift]", "segments[1].between[1]",
-                      "unknown body 'lift'");
+  expect_line_refused("between: [station, elevator]", "between: [station, lift]", "segments[1].between[1]", "unknown body 'lift'");
 }
 
 TEST(ScenarioLoader, ReelMustBeAtAnEndOfItsSegment) {
@@ -349,9 +330,8 @@ TEST(ScenarioLoader, ReelMustBeAtAnEndOfItsSegment) {
 }
 
 TEST(ScenarioLoader, UnknownMaterialIsRefused) {
-  expect_line_refused("    natural_length_m: 1000\n", "    natural_length_m: 1000\n    material: kevlr\n",
-                      "segments[1].material", "unknown material 'kevlr'; did you mean 'kevlar'? (materials: kevlar)",
-                      "material: kevlr");
+  expect_line_refused("    natural_length_m: 1000\n", "    natural_length_m: 1000\n    material: kevlr\n", "segments[1].material",
+                      "unknown material 'kevlr'; did you mean 'kevlar'? (materials: kevlar)", "material: kevlr");
 }
 
 TEST(ScenarioLoader, VelocityOffsetMustBeThreeNumbers) {
@@ -380,10 +360,8 @@ TEST(ScenarioLoader, DefaultIntegratorStepIsCheckedToo) {
 }
 
 TEST(ScenarioLoader, ControlRateMustBeWithin1And1000Hz) {
-  expect_line_refused("control_rate_Hz: 10", "control_rate_Hz: 0.5", "simulation.control_rate_Hz",
-                      "must be in [1, 1000] Hz, got 0.5");
-  expect_line_refused("control_rate_Hz: 10", "control_rate_Hz: 2000", "simulation.control_rate_Hz",
-                      "must be in [1, 1000] Hz, got 2000");
+  expect_line_refused("control_rate_Hz: 10", "control_rate_Hz: 0.5", "simulation.control_rate_Hz", "must be in [1, 1000] Hz, got 0.5");
+  expect_line_refused("control_rate_Hz: 10", "control_rate_Hz: 2000", "simulation.control_rate_Hz", "must be in [1, 1000] Hz, got 2000");
 }
 
 TEST(ScenarioLoader, ControlPeriodMustBeAWholeNumberOfNanoseconds) {
@@ -394,8 +372,7 @@ TEST(ScenarioLoader, ControlPeriodMustBeAWholeNumberOfNanoseconds) {
 TEST(ScenarioLoader, OutputIntervalMustBeAWholeMultipleOfTheControlPeriod) {
   expect_line_refused("output_interval_s: 1", "output_interval_s: 0.15", "simulation.output_interval_s",
                       "must be a whole multiple of the control period (0.1 s at 10 Hz), got 0.15 s");
-  expect_line_refused("output_interval_s: 1", "output_interval_s: 0.05", "simulation.output_interval_s",
-                      "got 0.05 s");
+  expect_line_refused("output_interval_s: 1", "output_interval_s: 0.05", "simulation.output_interval_s", "got 0.05 s");
 }
 
 TEST(ScenarioLoader, DurationMustBeAWholeMultipleOfTheControlPeriod) {
@@ -406,9 +383,8 @@ TEST(ScenarioLoader, DurationMustBeAWholeMultipleOfTheControlPeriod) {
 // ---- maneuver and crawler -------------------------------------------------------------------
 
 TEST(ScenarioLoader, ManeuverTakesExactlyOneTarget) {
-  expect_line_refused("  target_distance_m: 5000\n", "  target_distance_m: 5000\n  target_g_level: 1e-3\n",
-                      "maneuver.target_g_level", "give exactly one of target_distance_m and target_g_level, not both",
-                      "target_g_level");
+  expect_line_refused("  target_distance_m: 5000\n", "  target_distance_m: 5000\n  target_g_level: 1e-3\n", "maneuver.target_g_level",
+                      "give exactly one of target_distance_m and target_g_level, not both", "target_g_level");
   const std::string neither = with(kBase, "  target_distance_m: 5000\n", "");
   expect_refused(neither, line_of(neither, "start_s: 10"), "maneuver",
                  "needs exactly one of target_distance_m (> 0 m) and target_g_level (> 0 g), got neither");
@@ -422,16 +398,15 @@ TEST(ScenarioLoader, ChiMustBeStrictlyBetween0And1) {
 }
 
 TEST(ScenarioLoader, AlphaMustBePositive) {
-  expect_line_refused("  start_s: 10\n", "  start_s: 10\n  alpha_per_s: 0\n", "maneuver.alpha_per_s",
-                      "must be > 0 1/s, got 0", "alpha_per_s");
-  expect_line_refused("  start_s: 10\n", "  start_s: 10\n  alpha_per_s: -1e-3\n", "maneuver.alpha_per_s",
-                      "must be > 0 1/s, got -1e-3", "alpha_per_s");
+  expect_line_refused("  start_s: 10\n", "  start_s: 10\n  alpha_per_s: 0\n", "maneuver.alpha_per_s", "must be > 0 1/s, got 0",
+                      "alpha_per_s");
+  expect_line_refused("  start_s: 10\n", "  start_s: 10\n  alpha_per_s: -1e-3\n", "maneuver.alpha_per_s", "must be > 0 1/s, got -1e-3",
+                      "alpha_per_s");
 }
 
 TEST(ScenarioLoader, AtMostOneCrawler) {
-  expect_line_refused("    frontal_area_m2: 2700\n", "    frontal_area_m2: 2700\n    crawler: {max_speed_m_s: 1}\n",
-                      "bodies[2].crawler", "at most one body can have a crawler; 'station' (bodies[1]) has one already",
-                      "crawler: {max_speed_m_s: 2");
+  expect_line_refused("    frontal_area_m2: 2700\n", "    frontal_area_m2: 2700\n    crawler: {max_speed_m_s: 1}\n", "bodies[2].crawler",
+                      "at most one body can have a crawler; 'station' (bodies[1]) has one already", "crawler: {max_speed_m_s: 2");
 }
 
 TEST(ScenarioLoader, CrawlerMustBeOnAnInnerBody) {
@@ -461,10 +436,8 @@ TEST(ScenarioLoader, EpochMustBeIso8601Utc) {
 }
 
 TEST(ScenarioLoader, EpochAndSunLongitudeAreExclusive) {
-  expect_line_refused("  altitude_km: 450\n",
-                      "  altitude_km: 450\n  epoch_utc: 2017-01-01T00:00:00Z\n  sun_ecliptic_longitude_deg: 90\n",
-                      "orbit.sun_ecliptic_longitude_deg", "give at most one of epoch_utc and sun_ecliptic_longitude_deg",
-                      "sun_ecliptic");
+  expect_line_refused("  altitude_km: 450\n", "  altitude_km: 450\n  epoch_utc: 2017-01-01T00:00:00Z\n  sun_ecliptic_longitude_deg: 90\n",
+                      "orbit.sun_ecliptic_longitude_deg", "give at most one of epoch_utc and sun_ecliptic_longitude_deg", "sun_ecliptic");
 }
 
 TEST(ScenarioLoader, UnknownChoiceListsTheAcceptedNames) {
@@ -547,10 +520,9 @@ TEST(ScenarioLoader, EnvironmentKeysAndDefaults) {
 // ---- accepted values: defaults and units ----------------------------------------------------
 
 TEST(ScenarioLoader, Table1DefaultsApplyWhenMaterialKeysAreOmitted) {
-  const std::string materials =
-      "materials:\n  kevlar: {diameter_m: 3.0e-3}\n  spectra: {youngs_modulus_Pa: 1.1e11}\nbodies:\n";
-  const std::string text = with(with(kBase, "bodies:\n", materials), "    natural_length_m: 9000\n",
-                                "    natural_length_m: 9000\n    material: spectra\n");
+  const std::string materials = "materials:\n  kevlar: {diameter_m: 3.0e-3}\n  spectra: {youngs_modulus_Pa: 1.1e11}\nbodies:\n";
+  const std::string text =
+      with(with(kBase, "bodies:\n", materials), "    natural_length_m: 9000\n", "    natural_length_m: 9000\n    material: spectra\n");
   const Scenario s = parse_scenario(text, "test.yaml");
   const TetherMaterial table1;
   const TetherMaterial& kevlar = s.segments[0].material;
@@ -629,7 +601,8 @@ TEST(ScenarioLoader, CentreOfMassKeys) {
   const Scenario plain = parse_scenario(kBase, "test.yaml");
   EXPECT_FALSE(plain.initial.centre_of_mass_at_station);
   EXPECT_FALSE(plain.control.centre_of_mass_hold);
-  const std::string text = with(kBase, "simulation:\n", "initial: {centre_of_mass_at_station: true}\ncontrol:\n"
+  const std::string text = with(kBase, "simulation:\n",
+                                "initial: {centre_of_mass_at_station: true}\ncontrol:\n"
                                 "  centre_of_mass_hold: true\n  centre_of_mass_time_constant_s: 5000\nsimulation:\n");
   const Scenario held = parse_scenario(text, "test.yaml");
   EXPECT_TRUE(held.initial.centre_of_mass_at_station);
@@ -657,7 +630,7 @@ TEST(ScenarioLoader, BeadsKey) {
 void expect_paper_system(const Scenario& s) {
   ASSERT_EQ(s.bodies.size(), 4u);
   const char* names[] = {"lower_platform", "station", "elevator", "upper_platform"};
-  const double masses_kg[] = {10e3, 306e3, 5e3, 10e3};           // Description of the System
+  const double masses_kg[] = {10e3, 306e3, 5e3, 10e3};  // Description of the System
   const double areas_m2[] = {10.0, 2.7e3, 10.0, 10.0};
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(s.bodies[i].name, names[i]);
@@ -705,7 +678,7 @@ void expect_paper_system(const Scenario& s) {
   EXPECT_EQ(s.control.reel_controller, "paper");
   EXPECT_TRUE(s.control.longitudinal_damping);
   EXPECT_TRUE(s.control.in_plane_damping);
-  EXPECT_EQ(s.control.damping_ratio, 0.9);  // "90% of the critical value"
+  EXPECT_EQ(s.control.damping_ratio, 0.9);           // "90% of the critical value"
   EXPECT_TRUE(s.initial.centre_of_mass_at_station);  // "maintain the system CM at the SML"
   EXPECT_TRUE(s.control.centre_of_mass_hold);
   EXPECT_EQ(s.control.centre_of_mass_time_constant_s, 1e4);

@@ -21,9 +21,8 @@ nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(read_
 
 // `tecs run` of the scenario with these extra options into dir/NAME; its time series.
 std::string in_process(const fs::path& dir, const fs::path& scenario, const std::string& name, const std::string& options = "") {
-  EXPECT_EQ(run_logged(kTecs + " run " + scenario.string() + " --quiet " + options + " --out " + (dir / name).string(),
-                       dir / (name + ".log")),
-            0)
+  EXPECT_EQ(
+      run_logged(kTecs + " run " + scenario.string() + " --quiet " + options + " --out " + (dir / name).string(), dir / (name + ".log")), 0)
       << read_text(dir / (name + ".log"));
   return read_text(dir / name / "timeseries.csv");
 }
@@ -48,8 +47,7 @@ TEST(Handover, ScheduledSwapsAreBitIdenticalToTheInProcessTwin) {
   const std::string swaps = "--swap 10500:passive --swap 11500:reel-controller";
   const std::string twin = in_process(dir, scenario, "twin", swaps);
   const std::string unswapped = in_process(dir, scenario, "unswapped");
-  ASSERT_EQ(run_logged(kTecs + " launch " + scenario.string() + " " + swaps + " --out " + (dir / "stack").string(), dir / "launch.log"),
-            0)
+  ASSERT_EQ(run_logged(kTecs + " launch " + scenario.string() + " " + swaps + " --out " + (dir / "stack").string(), dir / "launch.log"), 0)
       << read_text(dir / "launch.log");
   EXPECT_TRUE(read_text(dir / "stack/timeseries.csv") == twin) << "the stack differs from its in-process twin";
   EXPECT_FALSE(twin == unswapped) << "the swaps changed nothing";
@@ -60,7 +58,8 @@ TEST(Handover, ScheduledSwapsAreBitIdenticalToTheInProcessTwin) {
   const auto launched = read_json(dir / "stack/launch.json");
   EXPECT_NE(launched["nodes"]["reel-controller-passive"]["command"].get<std::string>().find("--from-tick 10500"), std::string::npos);
   // The recording names every command's source; verify holds each controller against its own.
-  EXPECT_EQ(run_logged(kTecs + " verify " + (dir / "stack/recording.mcap").string() + " --controller passive --source "
+  EXPECT_EQ(run_logged(kTecs + " verify " + (dir / "stack/recording.mcap").string() +
+                           " --controller passive --source "
                            "reel-controller-passive",
                        dir / "verify.log", 60),
             0)
@@ -81,8 +80,8 @@ TEST(Handover, ALiveSwapAtNamedTicksIsBitIdenticalToItsTwin) {
   Background launcher(kTecs + " launch " + scenario.string() + " --no-record --out " + (dir / "stack").string(), dir / "launch.log");
   ASSERT_TRUE(eventually([&] { return fs::exists(dir / "stack/launch.json"); }, 30.0)) << read_text(dir / "launch.log");
   const auto launched = read_json(dir / "stack/launch.json");
-  const std::string run = " --domain " + std::to_string(launched["domain"].get<int>()) + " --partition " +
-                          launched["partition"].get<std::string>();
+  const std::string run =
+      " --domain " + std::to_string(launched["domain"].get<int>()) + " --partition " + launched["partition"].get<std::string>();
   Background to_passive(kTecs + " swap" + run + " --to passive --at-tick 150000 --timeout 120 --scenario " + scenario.string() + " --log " +
                             (dir / "passive.log").string(),
                         dir / "swap1.log");
@@ -163,9 +162,9 @@ TEST(Handover, AKilledStandbyLeavesTheRunAlone) {
 TEST(Handover, FailoverInRealTime) {
   const fs::path dir = fresh_dir("handover_failover_rt");
   const fs::path scenario = station_keeping_at_100_hz(dir, 6.0);
-  Background launcher(kTecs + " launch " + scenario.string() + " --mode realtime --standby reel-controller --no-record --out " +
-                          (dir / "stack").string(),
-                      dir / "launch.log");
+  Background launcher(
+      kTecs + " launch " + scenario.string() + " --mode realtime --standby reel-controller --no-record --out " + (dir / "stack").string(),
+      dir / "launch.log");
   const auto launched = running(dir, 150);
   ASSERT_EQ(kill(launched["nodes"]["reel-controller"]["pid"].get<pid_t>(), SIGKILL), 0);
   ASSERT_TRUE(launcher.wait_for(60.0)) << read_text(dir / "launch.log");
@@ -201,8 +200,9 @@ TEST(Handover, ASwapToAControllerThatNeverAnswersGoesBack) {
             std::string::npos)
       << read_text(dir / "launch.log");
   EXPECT_TRUE(read_text(dir / "stack/timeseries.csv") == twin);
-  EXPECT_EQ(without_ids(read_json(dir / "stack/launch.json")["handovers"]),
-            (nlohmann::json{handover(40000, "reel-controller", "ghost", "requested"), handover(40000, "ghost", "reel-controller", "reverted")}));
+  EXPECT_EQ(
+      without_ids(read_json(dir / "stack/launch.json")["handovers"]),
+      (nlohmann::json{handover(40000, "reel-controller", "ghost", "requested"), handover(40000, "ghost", "reel-controller", "reverted")}));
 }
 
 // --respawn: the reel controller and then the planner killed mid-crawl are started again; the
@@ -212,9 +212,9 @@ TEST(Handover, ASwapToAControllerThatNeverAnswersGoesBack) {
 TEST(Respawn, AControllerAndAPlannerKilledMidCrawlAreRestarted) {
   const fs::path dir = fresh_dir("respawn_crawl");
   const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 15000.0);
-  Background launcher(kTecs + " launch " + scenario.string() + " --respawn reel-controller --respawn crawler --no-record --out " +
-                          (dir / "stack").string(),
-                      dir / "launch.log");
+  Background launcher(
+      kTecs + " launch " + scenario.string() + " --respawn reel-controller --respawn crawler --no-record --out " + (dir / "stack").string(),
+      dir / "launch.log");
   auto launched = running(dir, 3000);  // the crawl started at 1000 s
   ASSERT_EQ(kill(launched["nodes"]["reel-controller"]["pid"].get<pid_t>(), SIGKILL), 0);
   launched = running(dir, 6000);

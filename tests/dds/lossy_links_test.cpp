@@ -51,7 +51,8 @@ TEST_F(LossyLinks, FiveAndTwentyPercentLossAreBitIdentical) {
   for (const std::string percent : {"5", "20"}) {
     const std::string name = "loss" + percent;
     ASSERT_EQ(across(name, "    drop_percent: " + percent + "\n"), 0) << read_text(dir / (name + ".log"));
-    EXPECT_TRUE(read_text(dir / "one" / "timeseries.csv") == read_text(dir / name / "timeseries.csv")) << percent << " % loss changed the run";
+    EXPECT_TRUE(read_text(dir / "one" / "timeseries.csv") == read_text(dir / name / "timeseries.csv"))
+        << percent << " % loss changed the run";
     const auto launch = read_json(dir / name / "launch.json");
     EXPECT_GT(launch["hosts"]["reels"]["dropped_datagrams"].get<std::uint64_t>(), 100u) << launch.dump(2);
     EXPECT_EQ(launch["hosts"]["station"]["dropped_datagrams"].get<std::uint64_t>(), 0u);
@@ -75,7 +76,8 @@ TEST_F(LossyLinks, ACutPastThePeerTimeoutEndsTheRunNamingPeerAndTick) {
   EXPECT_EQ(across("cut_long", "    cut: {after_s: 0.5, for_s: 8}\n", "--peer-timeout 3"), 1) << read_text(dir / "cut_long.log");
   const std::string log = read_text(dir / "cut_long.log");
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(log, m, std::regex("lost peer reel-controller: no tecs/ActuatorCommand for tick ([0-9]+) within 3 s"))) << log;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("lost peer reel-controller: no tecs/ActuatorCommand for tick ([0-9]+) within 3 s")))
+      << log;
   const std::string rows = read_text(dir / "cut_long" / "timeseries.csv");
   const std::string reference = read_text(dir / "one" / "timeseries.csv");
   ASSERT_GT(rows.size(), 1000u);

@@ -5,7 +5,6 @@
 // gone after the run, and a bad hosts file is refused naming file, line and key.
 #include <gtest/gtest.h>
 
-
 #include "multihost_helpers.hpp"
 
 namespace tecs::testing {
@@ -32,7 +31,8 @@ TEST(MultiHost, ThreeHostsInLockstepAreBitIdenticalToOneHost) {
   // The recording (in the plant, on its host) has every tick's command from the other host.
   EXPECT_NE(read_text(dir / "three" / "recording.json").find("\"lost\": 0"), std::string::npos);
   EXPECT_EQ(command_output("ip netns list").find("tecs-" + netns.substr(5, netns.find('-', 5) - 5) + "-"), std::string::npos)
-      << "the run's namespaces were left behind:\n" << command_output("ip netns list");
+      << "the run's namespaces were left behind:\n"
+      << command_output("ip netns list");
 }
 
 TEST(MultiHost, RealTimeAcrossHostsReportsItsPeriodErrorAndLateCommands) {
@@ -54,17 +54,26 @@ TEST(MultiHost, RealTimeAcrossHostsReportsItsPeriodErrorAndLateCommands) {
 TEST(MultiHost, ABadHostsFileIsRefusedNamingFileLineAndKey) {
   const fs::path dir = fresh_dir("multihost_bad");
   const fs::path bad = dir / "bad_hosts.yaml";
-  std::ofstream(bad) << "hosts:\n  - name: station\n    address: 10.77.0.1\n    nodes: [plant]\n  - name: reels\n    address: 10.77.0.300\n";
+  std::ofstream(bad)
+      << "hosts:\n  - name: station\n    address: 10.77.0.1\n    nodes: [plant]\n  - name: reels\n    address: 10.77.0.300\n";
   const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 1100.0);
-  EXPECT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --out " + (dir / "x").string() + " --hosts " + bad.string(), dir / "bad.log"), 1);
-  EXPECT_NE(read_text(dir / "bad.log").find(bad.string() + ":5:5: hosts[1].address: an IPv4 address"), std::string::npos) << read_text(dir / "bad.log");
+  EXPECT_EQ(
+      run_logged(kTecs + " launch " + scenario.string() + " --out " + (dir / "x").string() + " --hosts " + bad.string(), dir / "bad.log"),
+      1);
+  EXPECT_NE(read_text(dir / "bad.log").find(bad.string() + ":5:5: hosts[1].address: an IPv4 address"), std::string::npos)
+      << read_text(dir / "bad.log");
   std::ofstream(bad) << "hosts:\n  - name: station\n    address: 10.77.0.1\n    nodes: [plant, reel-controller]\n";
-  EXPECT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --out " + (dir / "x").string() + " --hosts " + bad.string(), dir / "bad2.log"), 1);
+  EXPECT_EQ(
+      run_logged(kTecs + " launch " + scenario.string() + " --out " + (dir / "x").string() + " --hosts " + bad.string(), dir / "bad2.log"),
+      1);
   EXPECT_NE(read_text(dir / "bad2.log").find("no host runs crawler"), std::string::npos) << read_text(dir / "bad2.log");
   // The text yaml-cpp 0.7 never returns on (docs/quality.md) is refused before it reads it, as in every YAML file.
   std::ofstream(bad) << ", b\n";
-  EXPECT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --out " + (dir / "x").string() + " --hosts " + bad.string(), dir / "bad3.log", 60), 1);
-  EXPECT_NE(read_text(dir / "bad3.log").find(bad.string() + ":1:1: ',' cannot begin a value"), std::string::npos) << read_text(dir / "bad3.log");
+  EXPECT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --out " + (dir / "x").string() + " --hosts " + bad.string(),
+                       dir / "bad3.log", 60),
+            1);
+  EXPECT_NE(read_text(dir / "bad3.log").find(bad.string() + ":1:1: ',' cannot begin a value"), std::string::npos)
+      << read_text(dir / "bad3.log");
 }
 
 TEST(MultiHost, TecsConfigWritesOneHostsConfiguration) {

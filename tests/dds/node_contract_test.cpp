@@ -82,9 +82,7 @@ struct TestPlanner {
   }
 };
 
-const nlohmann::json& node_report(const nlohmann::json& rate_group, const std::string& node) {
-  return rate_group.at("nodes").at(node);
-}
+const nlohmann::json& node_report(const nlohmann::json& rate_group, const std::string& node) { return rate_group.at("nodes").at(node); }
 
 // Lockstep, the paper's chain for 20 s (200 ticks): the guidance of tick 50 carries a NaN. The
 // reel controller refuses it, sends tick 49's command again for tick 50 (marked held), says so
@@ -96,18 +94,20 @@ TEST(NodeContract, BadGuidanceIsHeldNeverCommanded) {
                       dir / "launch.log");
   ASSERT_TRUE(eventually([&] { return fs::exists(dir / "stack/launch.json"); }, 30.0)) << read_text(dir / "launch.log");
   TestPlanner planner;
-  planner.run(read_json(dir / "stack/launch.json"), 3, 100'000'000,
-              [](core::Guidance& g) {
-                if (g.tick == 50) g.reel_feedforward_m_per_s[0] = std::nan("");
-                return true;
-              },
-              60.0);
+  planner.run(
+      read_json(dir / "stack/launch.json"), 3, 100'000'000,
+      [](core::Guidance& g) {
+        if (g.tick == 50) g.reel_feedforward_m_per_s[0] = std::nan("");
+        return true;
+      },
+      60.0);
   ASSERT_TRUE(launcher.wait_for(30.0)) << read_text(dir / "launch.log");
   ASSERT_EQ(launcher.exit_code(), 0) << read_text(dir / "launch.log");
 
   const std::string log = read_text(dir / "launch.log");
-  EXPECT_NE(log.find("reel-controller [tick 50, 5.000 s] tick 50: input refused: tick 50: guidance reel_feedforward_m_per_s[0] is not finite"),
-            std::string::npos)
+  EXPECT_NE(
+      log.find("reel-controller [tick 50, 5.000 s] tick 50: input refused: tick 50: guidance reel_feedforward_m_per_s[0] is not finite"),
+      std::string::npos)
       << log;
   const auto rg = read_json(dir / "stack/rate_group.json");
   const auto& controller = node_report(rg, "reel-controller");
@@ -144,12 +144,13 @@ TEST(NodeContract, MissingGuidanceInRealTimeIsHeldAtThatTick) {
     yaml.replace(at, from.size(), to);
   }
   std::ofstream(scenario) << yaml;
-  Background launcher(kTecs + " launch " + scenario.string() + " --mode realtime --without crawler --no-record --out " +
-                          (dir / "stack").string(),
-                      dir / "launch.log");
+  Background launcher(
+      kTecs + " launch " + scenario.string() + " --mode realtime --without crawler --no-record --out " + (dir / "stack").string(),
+      dir / "launch.log");
   ASSERT_TRUE(eventually([&] { return fs::exists(dir / "stack/launch.json"); }, 30.0)) << read_text(dir / "launch.log");
   TestPlanner planner;
-  planner.run(read_json(dir / "stack/launch.json"), 3, 10'000'000, [](core::Guidance& g) { return g.tick != 30; }, 60.0);
+  planner.run(
+      read_json(dir / "stack/launch.json"), 3, 10'000'000, [](core::Guidance& g) { return g.tick != 30; }, 60.0);
   ASSERT_TRUE(launcher.wait_for(30.0)) << read_text(dir / "launch.log");
   ASSERT_EQ(launcher.exit_code(), 0) << read_text(dir / "launch.log");
   const auto rg = read_json(dir / "stack/rate_group.json");

@@ -38,8 +38,8 @@ inline std::string read_text(const fs::path& p) {
 }
 
 //! A shipped scenario with its duration (and optionally other lines) replaced, written to dir.
-inline fs::path scenario_copy(const fs::path& dir, const std::string& shipped, double duration_s,
-                              const std::string& extra_from = "", const std::string& extra_to = "") {
+inline fs::path scenario_copy(const fs::path& dir, const std::string& shipped, double duration_s, const std::string& extra_from = "",
+                              const std::string& extra_to = "") {
   std::string yaml = read_text(fs::path(TECS_SOURCE_DIR) / "scenarios" / shipped);
   const auto at = yaml.find("duration_s:");
   yaml.replace(at, yaml.find('\n', at) - at, "duration_s: " + std::to_string(duration_s));

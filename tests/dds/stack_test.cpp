@@ -97,9 +97,9 @@ TEST(Stack, KillingTheControllerEndsTheRunNamingIt) {
 TEST(Stack, ThePlantNamesTheLostPeerAndTheTick) {
   const fs::path dir = fresh_dir("stack_lost_peer");
   const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 112300.0);
-  Background launcher(kTecs + " launch " + scenario.string() + " --without reel-controller --peer-timeout 60 --out " +
-                          (dir / "stack").string(),
-                      dir / "launch.log");
+  Background launcher(
+      kTecs + " launch " + scenario.string() + " --without reel-controller --peer-timeout 60 --out " + (dir / "stack").string(),
+      dir / "launch.log");
   ASSERT_TRUE(eventually([&] { return fs::exists(dir / "stack/launch.json"); }, 30.0));
   const auto record = read_json(dir / "stack/launch.json");
   {
@@ -111,7 +111,8 @@ TEST(Stack, ThePlantNamesTheLostPeerAndTheTick) {
     kill(controller.pid(), SIGKILL);
     controller.wait_for(5.0);
   }
-  EXPECT_TRUE(eventually([&] { return read_text(dir / "launch.log").find("waiting for the tecs/ActuatorCommand of tick") != std::string::npos; }, 10.0))
+  EXPECT_TRUE(eventually(
+      [&] { return read_text(dir / "launch.log").find("waiting for the tecs/ActuatorCommand of tick") != std::string::npos; }, 10.0))
       << read_text(dir / "launch.log");
 }
 
@@ -121,7 +122,8 @@ TEST(Stack, ThePlantNamesTheLostPeerAndTheTick) {
 TEST(Stack, RealTimeModeReportsItsPeriodAndJitter) {
   const fs::path dir = fresh_dir("stack_realtime");
   const fs::path scenario = station_keeping_at_100_hz(dir, 3.0);
-  ASSERT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --mode realtime --out " + (dir / "stack").string(), dir / "launch.log"), 0)
+  ASSERT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --mode realtime --out " + (dir / "stack").string(), dir / "launch.log"),
+            0)
       << read_text(dir / "launch.log");
   const auto rg = read_json(dir / "stack/rate_group.json");
   EXPECT_EQ(rg["mode"], "realtime");
@@ -177,14 +179,15 @@ TEST(Stack, RealTimeAtAFifoPriorityWithIdlePollers) {
   if (!may_use_sched_fifo()) GTEST_SKIP() << "this process may not use SCHED_FIFO (no CAP_SYS_NICE, RLIMIT_RTPRIO 0)";
   const fs::path dir = fresh_dir("stack_rt_priority");
   const fs::path scenario = station_keeping_at_100_hz(dir, 3.0);
-  Background launch(kTecs + " launch " + scenario.string() + " --mode realtime --no-record --rt-priority 3 --idle-poll --out " +
-                        (dir / "stack").string(),
-                    dir / "launch.log");
+  Background launch(
+      kTecs + " launch " + scenario.string() + " --mode realtime --no-record --rt-priority 3 --idle-poll --out " + (dir / "stack").string(),
+      dir / "launch.log");
   // The launcher's pollers, seen while it runs: one per CPU it may use, each on its own CPU.
   const std::vector<int> cpus = exec::available_cpus();
   std::vector<ThreadScheduling> pollers;
   ASSERT_TRUE(eventually([&] { return (pollers = threads_named(launch.pid(), "tecs-idle-poll")).size() == cpus.size(); }, 10.0))
-      << pollers.size() << " pollers for " << cpus.size() << " CPUs\n" << read_text(dir / "launch.log");
+      << pollers.size() << " pollers for " << cpus.size() << " CPUs\n"
+      << read_text(dir / "launch.log");
   std::vector<int> polled;
   for (const auto& p : pollers) {
     EXPECT_EQ(p.policy, SCHED_IDLE);
@@ -234,8 +237,8 @@ TEST(Stack, ANodeRefusedItsRealTimePriorityNamesTheOptionAndTheReason) {
   }
   const fs::path dir = fresh_dir("stack_rt_refused");
   const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 10.0);
-  const int status = run_logged("prlimit --rtprio=0:0 setpriv --bounding-set=-sys_nice " + (bin_dir() / "tecs-crawler").string() + " " + scenario.string() +
-                                    " --domain 3 --partition refused --rt-priority 7",
+  const int status = run_logged("prlimit --rtprio=0:0 setpriv --bounding-set=-sys_nice " + (bin_dir() / "tecs-crawler").string() + " " +
+                                    scenario.string() + " --domain 3 --partition refused --rt-priority 7",
                                 dir / "crawler.log", 30);
   EXPECT_NE(status, 0);
   const std::string log = read_text(dir / "crawler.log");
@@ -250,8 +253,7 @@ TEST(Stack, PinnedLockstepGivesTheSameResult) {
   const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 1050.0);
   ASSERT_EQ(run_logged(kTecs + " run " + scenario.string() + " --quiet --out " + (dir / "in_process").string(), dir / "run.log"), 0)
       << read_text(dir / "run.log");
-  ASSERT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --pin --no-record --out " + (dir / "stack").string(),
-                       dir / "launch.log"),
+  ASSERT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --pin --no-record --out " + (dir / "stack").string(), dir / "launch.log"),
             0)
       << read_text(dir / "launch.log");
   EXPECT_TRUE(read_text(dir / "in_process/timeseries.csv") == read_text(dir / "stack/timeseries.csv"));
@@ -284,9 +286,8 @@ TEST(Stack, APlantWithNoPeersRunsOpenLoop) {
   const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 600.0);
   ASSERT_EQ(run_logged(kTecs + " sim " + scenario.string() + " --quiet --out " + (dir / "sim").string(), dir / "sim.log"), 0)
       << read_text(dir / "sim.log");
-  ASSERT_EQ(run_logged((bin_dir() / "tecs-plant").string() + " " + scenario.string() + " --domain " +
-                           std::to_string(200 + getpid() % 20) + " --partition open-loop-" + std::to_string(getpid()) +
-                           " --no-reel-controller --out " + (dir / "plant").string(),
+  ASSERT_EQ(run_logged((bin_dir() / "tecs-plant").string() + " " + scenario.string() + " --domain " + std::to_string(200 + getpid() % 20) +
+                           " --partition open-loop-" + std::to_string(getpid()) + " --no-reel-controller --out " + (dir / "plant").string(),
                        dir / "plant.log", 60),
             0)
       << read_text(dir / "plant.log");
@@ -327,7 +328,8 @@ TEST(Stack, AStalledRecorderDoesNotStopTheLoopAndItsLossIsCounted) {
   const std::string log = read_text(dir / "launch.log");
   if (stopped_by == "the final tick") {
     // It saw the end: every tick is in the file or counted lost.
-    EXPECT_EQ(tick_topic["messages"].get<std::int64_t>() + tick_topic["lost"].get<std::int64_t>(), 40001) << stats.dump(2);  // and the final state
+    EXPECT_EQ(tick_topic["messages"].get<std::int64_t>() + tick_topic["lost"].get<std::int64_t>(), 40001)
+        << stats.dump(2);  // and the final state
     if (stats["lost"].get<std::int64_t>() > 0) {
       EXPECT_NE(launcher.exit_code(), 0);
       EXPECT_NE(log.find("node recorder"), std::string::npos) << log;

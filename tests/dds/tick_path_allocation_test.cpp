@@ -150,8 +150,10 @@ TEST(TickPathAllocation, ThePlannersTickAllocatesNothingButWhereAManeuverStarts)
       planner->update(frame.time_ns, kPeriod_ns, frame, out);
     });
     moved = moved || out.crawler_rate_m_per_s != 0.0;
-    if (out.tick == 10) at_start = n;  // the guidance of tick 10 starts the maneuver
-    else elsewhere += n;
+    if (out.tick == 10)
+      at_start = n;  // the guidance of tick 10 starts the maneuver
+    else
+      elsewhere += n;
   }
   EXPECT_TRUE(moved);
   EXPECT_EQ(out.phase, core::CrawlPhase::arrived);

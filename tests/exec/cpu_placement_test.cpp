@@ -62,8 +62,7 @@ TEST(RunOnCpus, RestrictsTheProcessAndNamesWhatIsAllowed) {
     exec::run_on_cpus({before.back() + 1}, "--cpus");
     ADD_FAILURE() << "CPU " << before.back() + 1 << " was accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("--cpus: CPU " + std::to_string(before.back() + 1) + " is not available"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("--cpus: CPU " + std::to_string(before.back() + 1) + " is not available"), std::string::npos)
         << e.what();
   }
   // Back to where the test started (the process may use all of them again).

@@ -109,7 +109,8 @@ TEST(DeadlineWait, UnderSchedFifoTheSpinLetsAThreadOfItsPriorityRun) {
         &shared);
   });
   while (!shared.spinning) std::this_thread::yield();
-  ASSERT_TRUE(run_fifo_on(shared.cpu, [](void* a) { static_cast<Shared*>(a)->stop = 1; }, &shared));
+  ASSERT_TRUE(run_fifo_on(
+      shared.cpu, [](void* a) { static_cast<Shared*>(a)->stop = 1; }, &shared));
   waiter.join();
   EXPECT_EQ(shared.stop, 1);
   EXPECT_LT(shared.returned, shared.deadline) << "the spin kept a thread of its own priority off the CPU until the deadline";

@@ -66,7 +66,8 @@ TEST(Log, EachLineCarriesWallTimeLevelNodeAndSimTime) {
   shutdown();
   const std::string text = read_all(file);
   // 2026-12-17 11:02:03.123 warn  reel-controller [tick 42, 4.200 s] tick 42: holding the last command
-  const std::regex line(R"(\d{4}-\d\d-\d\d \d\d:\d\d:\d\d\.\d{3} warning reel-controller \[tick 42, 4\.200 s\] tick 42: holding the last command)");
+  const std::regex line(
+      R"(\d{4}-\d\d-\d\d \d\d:\d\d:\d\d\.\d{3} warning reel-controller \[tick 42, 4\.200 s\] tick 42: holding the last command)");
   EXPECT_TRUE(std::regex_search(text, line)) << text;
   EXPECT_NE(text.find("info  reel-controller [tick -] before the run"), std::string::npos) << "the file takes info: " << text;
   EXPECT_NE(text.find("error reel-controller [tick -] after"), std::string::npos) << text;

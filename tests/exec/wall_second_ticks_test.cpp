@@ -87,9 +87,9 @@ TEST(WallSecondTicks, ADayOfRealTimeKeepsOnlyItsDistinctCounts) {
 // once when the next tick ends.
 TEST(WallSecondTicks, AnHourWithoutATickIsThreeThousandSixHundredEmptySeconds) {
   WallSecondTicks w(kStart);
-  w.tick_ended(kStart + 500'000'000);                     // 0.5 s: the first second holds 1 tick
-  w.tick_ended(kStart + 3'601'500'000'000);               // 3601.5 s
-  w.tick_ended(kStart + 3'602'000'000'000);               // closes [3601, 3602) with 1 tick
+  w.tick_ended(kStart + 500'000'000);        // 0.5 s: the first second holds 1 tick
+  w.tick_ended(kStart + 3'601'500'000'000);  // 3601.5 s
+  w.tick_ended(kStart + 3'602'000'000'000);  // closes [3601, 3602) with 1 tick
   const auto s = w.summary();
   EXPECT_EQ(s.seconds, 3'602u);  // [0,1) 1 tick, [1,3601) 3,600 empty, [3601,3602) 1 tick
   EXPECT_EQ(s.min, 0);

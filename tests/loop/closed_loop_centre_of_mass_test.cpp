@@ -60,8 +60,7 @@ double lower_tether_damping_ratio(bool hold, double tau_s) {
   sc.control.centre_of_mass_time_constant_s = tau_s;
   ClosedLoop loop(sc, "paper");
   const std::vector<double> samples = testing::release_lowest_body(loop, 1.0, 10);  // 1 m further from the Station
-  const double w = controllers::longitudinal_frequency(core::axial_stiffness(sc.segments[0].material), 10500.0,
-                                                       10e3 * 321e3 / 331e3);
+  const double w = controllers::longitudinal_frequency(core::axial_stiffness(sc.segments[0].material), 10500.0, 10e3 * 321e3 / 331e3);
   return testing::mode_nearest(samples, 1.0, w, 6).damping_ratio;
 }
 

@@ -14,12 +14,12 @@ namespace {
 
 struct CrawlRecord {
   double final_distance_m = 0.0;
-  double largest_station_sf_g = 0.0;    //!< on any SBRF axis
-  double largest_cm_offset_m = 0.0;     //!< CM from the Station
-  double largest_cm_height_m = 0.0;     //!< CM from the Station along the local vertical
-  double mean_front_sbrf = 0.0;         //!< elevator, over the cruise [m/s^2]
-  double mean_along_track_cmrf = 0.0;   //!< elevator, over the cruise [m/s^2]
-  double cruise_distance_rate = 0.0;    //!< d', measured over the cruise [m/s]
+  double largest_station_sf_g = 0.0;   //!< on any SBRF axis
+  double largest_cm_offset_m = 0.0;    //!< CM from the Station
+  double largest_cm_height_m = 0.0;    //!< CM from the Station along the local vertical
+  double mean_front_sbrf = 0.0;        //!< elevator, over the cruise [m/s^2]
+  double mean_along_track_cmrf = 0.0;  //!< elevator, over the cruise [m/s^2]
+  double cruise_distance_rate = 0.0;   //!< d', measured over the cruise [m/s]
   double orbit_rate = 0.0;
 };
 

@@ -44,8 +44,7 @@ TEST(AerodynamicDrag, StationAt450kmAgainstHandArithmetic) {
   const Eigen::Vector3d v = p.model().velocity(p.state(), 0);
   ASSERT_NEAR(r.normalized().x(), 1.0, 1e-12);
   const double speed = v.norm();
-  const double v_rel2 = speed * speed - 2.0 * speed * kOmegaE * kR * std::cos(sc.orbit.inclination_rad) +
-                        (kOmegaE * kR) * (kOmegaE * kR);
+  const double v_rel2 = speed * speed - 2.0 * speed * kOmegaE * kR * std::cos(sc.orbit.inclination_rad) + (kOmegaE * kR) * (kOmegaE * kR);
   EXPECT_NEAR(std::sqrt(v_rel2), 7206.0, 1.0);
   const double rho = p.environment().air_density_kg_per_m3(r, 0.0);
   EXPECT_GT(rho, 1e-12);
@@ -149,8 +148,8 @@ std::vector<Eigen::Vector3d> held_against_evaluated(core::IntegratorSettings::Me
 TEST(AerodynamicDrag, HoldingTheDensityOverATickIsInvisibleInThePapersFigures) {
   using Method = core::IntegratorSettings::Method;
   const std::vector<Watched> watched = {{"station", {1e-11, 1e-11, 3.6e-10}}, {"elevator", {1e-10, 1e-11, 1e-9}}};
-  for (const auto& [method, name] : std::vector<std::pair<Method, std::string>>{
-           {Method::rk4, "rk4"}, {Method::dopri45, "dopri45"}, {Method::abm4, "abm4"}}) {
+  for (const auto& [method, name] :
+       std::vector<std::pair<Method, std::string>>{{Method::rk4, "rk4"}, {Method::dopri45, "dopri45"}, {Method::abm4, "abm4"}}) {
     const std::vector<Eigen::Vector3d> worst = held_against_evaluated(method, watched);
     for (std::size_t w = 0; w < watched.size(); ++w) {
       const char* axis[] = {"front", "side", "longitudinal"};

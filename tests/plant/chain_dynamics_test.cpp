@@ -73,8 +73,7 @@ TEST_P(Libration, StiffDumbbellFrequencyMatchesLinearTheory) {
 }
 
 INSTANTIATE_TEST_SUITE_P(InAndOutOfPlane, Libration,
-                         ::testing::Values(LibrationCase{1.0, 0.0, std::sqrt(3.0), true},
-                                           LibrationCase{0.0, 1.0, 2.0, false}));
+                         ::testing::Values(LibrationCase{1.0, 0.0, std::sqrt(3.0), true}, LibrationCase{0.0, 1.0, 2.0, false}));
 
 // Elastic dumbbell along the local vertical, masses m_a = m_b, reduced mass mu_r, k = EA/l0.
 // Linearised in the orbiting frame (polar coordinates L, theta; Omega the orbit rate):
@@ -106,9 +105,8 @@ TEST(ChainDynamics, ElasticDumbbellLongitudinalFrequencyAndEquilibriumTension) {
     still.simulation.duration_s = 500.0;
     plant::Plant q(still);
     double worst = 0.0;
-    testing::run_plant(q, [&](const plant::Plant& pl) {
-      worst = std::max(worst, std::abs(pl.measure().segments[0].tension_N / eq.tension_N[0] - 1.0));
-    });
+    testing::run_plant(
+        q, [&](const plant::Plant& pl) { worst = std::max(worst, std::abs(pl.measure().segments[0].tension_N / eq.tension_N[0] - 1.0)); });
     EXPECT_LT(worst, 1e-6);
   }
 
@@ -159,7 +157,11 @@ TEST(ChainDynamics, J2NodalRegressionRate) {
     const double t = pl.time_s();
     const double raan = core::right_ascension_of_node(pl.model().position(pl.state(), 0), pl.model().velocity(pl.state(), 0));
     const double y = raan > kPi ? raan - 2.0 * kPi : raan;
-    st += t; sy += y; stt += t * t; sty += t * y; count += 1;
+    st += t;
+    sy += y;
+    stt += t * t;
+    sty += t * y;
+    count += 1;
   });
   const double slope = (count * sty - st * sy) / (count * stt - st * st);
   const double n = core::kepler_mean_motion(kRadius450_m);

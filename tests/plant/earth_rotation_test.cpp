@@ -17,10 +17,10 @@ double hours_to_rad(double h, double m, double s) { return (h + m / 60.0 + s / 3
 // four decimals; double arithmetic on d ~ -4650 days is good to ~1e-10 rad.
 TEST(EarthRotation, GreenwichMeanSiderealTimeOfMeeusExamples) {
   const double tol = hours_to_rad(0, 0, 1e-4);
-  EXPECT_NEAR(greenwich_mean_sidereal_angle_rad(julian_date(1987, 4, 10, 0, 0, 0.0) - kJulianDateJ2000),
-              hours_to_rad(13, 10, 46.3668), tol);
-  EXPECT_NEAR(greenwich_mean_sidereal_angle_rad(julian_date(1987, 4, 10, 19, 21, 0.0) - kJulianDateJ2000),
-              hours_to_rad(8, 34, 57.0896), tol);
+  EXPECT_NEAR(greenwich_mean_sidereal_angle_rad(julian_date(1987, 4, 10, 0, 0, 0.0) - kJulianDateJ2000), hours_to_rad(13, 10, 46.3668),
+              tol);
+  EXPECT_NEAR(greenwich_mean_sidereal_angle_rad(julian_date(1987, 4, 10, 19, 21, 0.0) - kJulianDateJ2000), hours_to_rad(8, 34, 57.0896),
+              tol);
 }
 
 // One sidereal day (of the WGS-84 rotation rate the drag model uses) later the angle is back:
@@ -29,8 +29,7 @@ TEST(EarthRotation, GreenwichMeanSiderealTimeOfMeeusExamples) {
 TEST(EarthRotation, SiderealAngleTurnsOncePerSiderealDay) {
   const double d0 = 6000.25;
   const double sidereal_day = 2.0 * core::kPi / core::kEarthRotationRate_rad_per_s / 86400.0;
-  EXPECT_NEAR(std::remainder(greenwich_mean_sidereal_angle_rad(d0 + sidereal_day) - greenwich_mean_sidereal_angle_rad(d0),
-                             2.0 * core::kPi),
+  EXPECT_NEAR(std::remainder(greenwich_mean_sidereal_angle_rad(d0 + sidereal_day) - greenwich_mean_sidereal_angle_rad(d0), 2.0 * core::kPi),
               0.0, 1e-6);
 }
 

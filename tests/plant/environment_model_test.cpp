@@ -74,8 +74,10 @@ TEST(EnvironmentModel, IlluminationUsesTheScenariosShadowModel) {
   // The cylinder has no penumbra: a kilometre inside its edge is umbra, a kilometre outside is
   // sunlit (the edge's own point is either); the cones put the same two points in penumbra, 1 km
   // being well inside the penumbra, about 20 km wide there (2 x 2400 km behind the limb x the Sun's 4.65 mrad).
-  const Eigen::Vector3d inside = r * Eigen::Vector3d(-std::cos(b), 0.0, 0.0) + Eigen::Vector3d(0.0, core::kEarthEquatorialRadius_m - 1e3, 0.0);
-  const Eigen::Vector3d outside = r * Eigen::Vector3d(-std::cos(b), 0.0, 0.0) + Eigen::Vector3d(0.0, core::kEarthEquatorialRadius_m + 1e3, 0.0);
+  const Eigen::Vector3d inside =
+      r * Eigen::Vector3d(-std::cos(b), 0.0, 0.0) + Eigen::Vector3d(0.0, core::kEarthEquatorialRadius_m - 1e3, 0.0);
+  const Eigen::Vector3d outside =
+      r * Eigen::Vector3d(-std::cos(b), 0.0, 0.0) + Eigen::Vector3d(0.0, core::kEarthEquatorialRadius_m + 1e3, 0.0);
   sc.environment.shadow_model = ShadowModel::cylindrical;
   const EnvironmentModel cylinder(sc);
   EXPECT_NE(cylinder.illumination(at_edge, 0.0).region, ShadowRegion::penumbra);

@@ -67,7 +67,7 @@ double simpson(const std::array<double, K>& n, double tx, double za, double z) {
 // that is a density error of 1e-6, far below the model's own.
 TEST(JacchiaLowerThermosphere, HydrostaticIntegralEqualsQuadrature) {
   const std::array<double, 1> one = {1.0};
-  const std::array<double, 7> molecular_mass = {-435093.363387, 28275.5646391, -765.33466108, 11.043387545,
+  const std::array<double, 7> molecular_mass = {-435093.363387, 28275.5646391, -765.33466108,  11.043387545,
                                                 -0.08958790995, 0.00038737586, -0.000000697444};
   for (double tx : {300.0, 380.0, 450.0}) {
     const auto roots = temperature_roots_km(tx);
@@ -84,9 +84,7 @@ TEST(JacchiaLowerThermosphere, HydrostaticIntegralEqualsQuadrature) {
 
 // At the lower boundary the mixed region gives Jacchia's 3.46e-9 g/cm^3, to the 1.7e-8 by
 // which the M(z) fit misses M1 = 28.82678 at 90 km.
-TEST(JacchiaLowerThermosphere, MixedRegionStartsAtRho1) {
-  EXPECT_NEAR(mixed_region_density_g_cm3(90.0, 380.0) / 3.46e-9, 1.0, 1e-7);
-}
+TEST(JacchiaLowerThermosphere, MixedRegionStartsAtRho1) { EXPECT_NEAR(mixed_region_density_g_cm3(90.0, 380.0) / 3.46e-9, 1.0, 1e-7); }
 
 }  // namespace
 }  // namespace tecs::plant::jacchia

@@ -50,27 +50,24 @@ TEST_P(GmatReference, DensityWithinOnePercent) {
   const double error_percent = 100.0 * (rho / r.density_kg_m3 - 1.0);
   RecordProperty("density_kg_m3", std::to_string(rho));
   RecordProperty("error_percent", std::to_string(error_percent));
-  std::printf("Kp %g, %g km: %.6g kg/m^3 (GMAT %.6g), error %+.4f %%\n", r.kp, r.height_km, rho, r.density_kg_m3,
-              error_percent);
+  std::printf("Kp %g, %g km: %.6g kg/m^3 (GMAT %.6g), error %+.4f %%\n", r.kp, r.height_km, rho, r.density_kg_m3, error_percent);
   EXPECT_NEAR(error_percent, 0.0, 1.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Kp149, GmatReference,
-                         ::testing::Values(Reference{1, 300, 9.08858e-12}, Reference{1, 700, 8.51674e-15},
-                                           Reference{4, 300, 1.30609e-11}, Reference{4, 700, 1.34785e-14},
-                                           Reference{9, 300, 3.52129e-11}, Reference{9, 700, 1.28622e-13}));
+                         ::testing::Values(Reference{1, 300, 9.08858e-12}, Reference{1, 700, 8.51674e-15}, Reference{4, 300, 1.30609e-11},
+                                           Reference{4, 700, 1.34785e-14}, Reference{9, 300, 3.52129e-11}, Reference{9, 700, 1.28622e-13}));
 
 // The same GMAT run at the other published heights: both sides of 125 km (the inflection
 // point, where Roberts' fits of the constituents at 125 km take over), the 100-125 km
 // diffusion region (Roberts' closed-form integral from his fit of rho(100 km)), and 1500 km
 // (hydrogen counts above 500 km).
 INSTANTIATE_TEST_SUITE_P(OtherHeights, GmatReference,
-                         ::testing::Values(Reference{4, 100.1, 6.8354e-7}, Reference{4, 110.5, 1.2124e-7},
-                                           Reference{4, 125, 1.60849e-8}, Reference{4, 125.1, 1.58997e-8},
-                                           Reference{4, 1500, 4.00464e-16}, Reference{1, 100.1, 6.28941e-7},
-                                           Reference{1, 110.5, 1.11456e-7}, Reference{1, 1500, 2.86915e-16},
-                                           Reference{9, 100.1, 9.75634e-7}, Reference{9, 110.5, 1.73699e-7},
-                                           Reference{9, 1500, 1.97775e-15}));
+                         ::testing::Values(Reference{4, 100.1, 6.8354e-7}, Reference{4, 110.5, 1.2124e-7}, Reference{4, 125, 1.60849e-8},
+                                           Reference{4, 125.1, 1.58997e-8}, Reference{4, 1500, 4.00464e-16},
+                                           Reference{1, 100.1, 6.28941e-7}, Reference{1, 110.5, 1.11456e-7},
+                                           Reference{1, 1500, 2.86915e-16}, Reference{9, 100.1, 9.75634e-7},
+                                           Reference{9, 110.5, 1.73699e-7}, Reference{9, 1500, 1.97775e-15}));
 
 // GMAT's published values at 92 and 100 km (3.88e-6 and 3.97e-6 kg/m^3 for Kp 4) are not
 // matched: they rise above the 90 km boundary value (3.46e-6 x corrections) and drop by a

@@ -39,8 +39,8 @@ TEST(Plant, EachModelSwitchesOnByItself) {
   const Outcome drag = outcome(chain_with(true, false, false));
   const Outcome tether = outcome(chain_with(false, true, false));
   const Outcome thermal = outcome(chain_with(false, false, true));
-  EXPECT_GT((drag.forces[1] - none.forces[1]).norm(), 0.1);           // ~0.3 N on the Station
-  EXPECT_GT((tether.forces[3] - none.forces[3]).norm(), 1e-5);        // upper platform, half of 9 km of wire
+  EXPECT_GT((drag.forces[1] - none.forces[1]).norm(), 0.1);     // ~0.3 N on the Station
+  EXPECT_GT((tether.forces[3] - none.forces[3]).norm(), 1e-5);  // upper platform, half of 9 km of wire
   EXPECT_EQ((thermal.forces[1] - none.forces[1]).norm(), 0.0);
   for (std::size_t j = 0; j < 3; ++j) {
     EXPECT_EQ(none.temperatures[j], 290.0);

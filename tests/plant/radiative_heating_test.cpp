@@ -65,8 +65,8 @@ TEST(RadiativeHeating, RatesAreEquationTwoForEachSegment) {
   const double t_hot[2] = {400.0, 360.0};
   double hot[2] = {0.0, 0.0};
   heating.temperature_rates({0.0, p, t_hot}, hot);
-  const double emission_K_per_s = 2.0 * std::numbers::pi * kevlar.radius_m * core::kStefanBoltzmann_W_per_m2K4 *
-                                  kevlar.emissivity * (std::pow(400.0, 4) - std::pow(250.0, 4)) / kevlar.heat_capacity_J_per_mK;
+  const double emission_K_per_s = 2.0 * std::numbers::pi * kevlar.radius_m * core::kStefanBoltzmann_W_per_m2K4 * kevlar.emissivity *
+                                  (std::pow(400.0, 4) - std::pow(250.0, 4)) / kevlar.heat_capacity_J_per_mK;
   EXPECT_NEAR(rates[0] - hot[0], emission_K_per_s, 1e-12 * std::abs(emission_K_per_s));
   EXPECT_NEAR(rates[1] - hot[1], 0.0, 1e-15);
   // The same wire (along y, broadside to the Sun) at the sub-solar point and behind the Earth:

@@ -116,8 +116,8 @@ TEST(TecsSim, RunsAShortScenarioAndRefusesABadOne) {
   yaml.replace(at, yaml.find('\n', at) - at, "duration_s: 60");
   std::ofstream(dir / "short.yaml") << yaml;
   const std::string tecs = std::string(TECS_BINARY_DIR) + "/bin/tecs";
-  EXPECT_EQ(run(tecs + " sim " + (dir / "short.yaml").string() + " --out " + (dir / "out").string() + " > " +
-                (dir / "log.txt").string() + " 2>&1"),
+  EXPECT_EQ(run(tecs + " sim " + (dir / "short.yaml").string() + " --out " + (dir / "out").string() + " > " + (dir / "log.txt").string() +
+                " 2>&1"),
             0)
       << read_file(dir / "log.txt");
   EXPECT_TRUE(fs::exists(dir / "out/timeseries.csv"));
@@ -137,7 +137,6 @@ TEST(TecsSim, RunsAShortScenarioAndRefusesABadOne) {
   EXPECT_NE(log.find("bodies[1].mass_kg"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(dir / "bad_out")) << "nothing may run on a refused scenario";
 }
-
 
 //! One column of a timeseries.csv, by its header name.
 std::vector<double> csv_column(const fs::path& csv, const std::string& name) {

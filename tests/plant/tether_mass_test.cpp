@@ -138,8 +138,7 @@ std::string method_name(const ::testing::TestParamInfo<core::IntegratorSettings:
   return method.param == core::IntegratorSettings::Method::rk4 ? "rk4" : "leapfrog";
 }
 INSTANTIATE_TEST_SUITE_P(Integrators, TetherModes,
-                         ::testing::Values(core::IntegratorSettings::Method::rk4, core::IntegratorSettings::Method::leapfrog),
-                         method_name);
+                         ::testing::Values(core::IntegratorSettings::Method::rk4, core::IntegratorSettings::Method::leapfrog), method_name);
 
 // A fixed step too long for the links is refused before anything runs, naming the segment,
 // its highest mode and the longest step: 10 beads on the 1 km upper_inner, 78.4 rad/s, need

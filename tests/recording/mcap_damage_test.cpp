@@ -36,8 +36,7 @@ Damaged read_damaged(const std::filesystem::path& path) {
 }
 
 //! The first n messages of `want`, exactly.
-void expect_prefix(const std::vector<Message>& got, const std::vector<Message>& want, std::size_t n,
-                   const std::string& where) {
+void expect_prefix(const std::vector<Message>& got, const std::vector<Message>& want, std::size_t n, const std::string& where) {
   ASSERT_EQ(got.size(), n) << where;
   for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(got[i], want[i]) << where << ", message " << i;
 }
@@ -137,8 +136,35 @@ TEST_F(Damage, CutInTheSummaryStillReadsEverything) {
 // Valid by the spec: Data End, then a Footer with no summary (summary_start = 0).
 TEST_F(Damage, FileWithoutSummaryIsScanned) {
   Buffer b(good_.begin(), good_.begin() + static_cast<std::ptrdiff_t>(layout_.data_end + 13));
-  const Buffer footer = {std::byte{0x02}, std::byte{20}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {},
-                         {},              {},            {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
+  const Buffer footer = {std::byte{0x02},
+                         std::byte{20},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {},
+                         {}};
   b.insert(b.end(), footer.begin(), footer.end());
   b.insert(b.end(), kMagicBytes.begin(), kMagicBytes.end());
   McapReader r(write_variant("nosummary.mcap", b));
@@ -179,7 +205,7 @@ TEST_F(Damage, KilledRecorderLeavesCompleteChunks) {
   const ReadResult got = r.read_messages();
   ASSERT_TRUE(got.error.has_value());
   EXPECT_EQ(got.error->offset, r.file_size());  // ends cleanly after the last complete chunk's indexes
-  EXPECT_GT(got.messages.size(), 150u);  // all but the chunk being filled (< 8 kB = ~40 messages)
+  EXPECT_GT(got.messages.size(), 150u);         // all but the chunk being filled (< 8 kB = ~40 messages)
   expect_prefix(got.messages, sample_.messages, got.messages.size(), "killed");
 }
 
@@ -287,8 +313,7 @@ TEST_P(DamageFuzz, EveryCutAndEveryBitFlip) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Compressions, DamageFuzz,
-                         kAllCompressions, compression_param_name);
+INSTANTIATE_TEST_SUITE_P(Compressions, DamageFuzz, kAllCompressions, compression_param_name);
 
 }  // namespace
 }  // namespace tecs::recording::test

@@ -63,8 +63,7 @@ TEST_P(RoundTrip, EverythingComesBackExactly) {
   EXPECT_FALSE(r.verify().has_value()) << r.verify()->to_string();
 }
 
-INSTANTIATE_TEST_SUITE_P(Compressions, RoundTrip,
-                         test::kAllCompressions, test::compression_param_name);
+INSTANTIATE_TEST_SUITE_P(Compressions, RoundTrip, test::kAllCompressions, test::compression_param_name);
 
 TEST(RoundTripFilter, TopicsAndTimeRange) {
   const auto path = test::test_dir() / "run.mcap";

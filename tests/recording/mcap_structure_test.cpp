@@ -211,13 +211,12 @@ TEST_P(Structure, FileFollowsTheSpecification) {
     EXPECT_EQ(compression, str(chunk.content, 28));
     at += 4 + compression.size();
     EXPECT_EQ(le(c, at, 8), le(chunk.content, 32 + compression.size(), 8));  // compressed size
-    EXPECT_EQ(le(c, at + 8, 8), le(chunk.content, 16, 8));                    // uncompressed size
+    EXPECT_EQ(le(c, at + 8, 8), le(chunk.content, 16, 8));                   // uncompressed size
   }
   EXPECT_EQ(k, chunks.size());
 }
 
-INSTANTIATE_TEST_SUITE_P(Compressions, Structure,
-                         kAllCompressions, compression_param_name);
+INSTANTIATE_TEST_SUITE_P(Compressions, Structure, kAllCompressions, compression_param_name);
 
 // Chunks go to disk as they close: after flush() the file holds magic, Header, Schema,
 // Channel and a complete Chunk with its Message Index, before close().

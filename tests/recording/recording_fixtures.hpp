@@ -33,11 +33,14 @@ inline Sample make_sample(int topics, int ticks, std::uint64_t start_ns = 1'000'
   Sample s;
   s.schemas.push_back({1, "tecs::TetherTelemetry", "omgidl",
                        to_bytes("module tecs { struct TetherTelemetry { unsigned long long tick; double tension_N[8]; }; };")});
-  s.schemas.push_back({2, "tecs::ReelCommand", "omgidl",
-                       to_bytes("module tecs { struct ReelCommand { unsigned long long tick; double rate_m_s; }; };")});
+  s.schemas.push_back(
+      {2, "tecs::ReelCommand", "omgidl", to_bytes("module tecs { struct ReelCommand { unsigned long long tick; double rate_m_s; }; };")});
   for (int t = 0; t < topics; ++t) {
-    s.channels.push_back({static_cast<std::uint16_t>(t + 1), static_cast<std::uint16_t>(t % 2 + 1),
-                          "tecs/topic_" + std::to_string(t), "cdr", {{"qos", "reliable"}, {"index", std::to_string(t)}}});
+    s.channels.push_back({static_cast<std::uint16_t>(t + 1),
+                          static_cast<std::uint16_t>(t % 2 + 1),
+                          "tecs/topic_" + std::to_string(t),
+                          "cdr",
+                          {{"qos", "reliable"}, {"index", std::to_string(t)}}});
   }
   std::uint32_t noise = 12345;
   for (int k = 0; k < ticks; ++k) {
@@ -99,9 +102,7 @@ inline std::filesystem::path test_dir() {
 inline std::string compression_label(Compression c) {
   return c == Compression::none ? std::string("none") : std::string(compression_name(c));
 }
-inline std::string compression_param_name(const ::testing::TestParamInfo<Compression>& p) {
-  return compression_label(p.param);
-}
+inline std::string compression_param_name(const ::testing::TestParamInfo<Compression>& p) { return compression_label(p.param); }
 inline const auto kAllCompressions = ::testing::Values(Compression::none, Compression::zstd, Compression::lz4);
 
 inline void write_sample(const std::filesystem::path& path, const Sample& s, WriterOptions options) {
@@ -143,7 +144,7 @@ inline std::uint32_t bitwise_crc32(std::span<const std::byte> b) {
   return ~c;
 }
 
-inline const Buffer kMagicBytes = {std::byte{0x89}, std::byte{'M'}, std::byte{'C'}, std::byte{'A'},
+inline const Buffer kMagicBytes = {std::byte{0x89}, std::byte{'M'}, std::byte{'C'},  std::byte{'A'},
                                    std::byte{'P'},  std::byte{'0'}, std::byte{'\r'}, std::byte{'\n'}};
 
 struct RawRecord {

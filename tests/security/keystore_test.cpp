@@ -95,14 +95,12 @@ TEST(Keystore, EachNodeIsAllowedExactlyItsOwnTopics) {
 
 TEST(Keystore, GovernanceProtectsDiscoveryLivelinessAndData) {
   const std::string g = security::governance_xml();
-  for (const std::string rule : {"<allow_unauthenticated_participants>false</allow_unauthenticated_participants>",
-                                  "<enable_join_access_control>true</enable_join_access_control>",
-                                  "<discovery_protection_kind>ENCRYPT</discovery_protection_kind>",
-                                  "<liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>",
-                                  "<enable_read_access_control>true</enable_read_access_control>",
-                                  "<enable_write_access_control>true</enable_write_access_control>",
-                                  "<metadata_protection_kind>SIGN</metadata_protection_kind>",
-                                  "<data_protection_kind>ENCRYPT</data_protection_kind>"}) {
+  for (const std::string rule :
+       {"<allow_unauthenticated_participants>false</allow_unauthenticated_participants>",
+        "<enable_join_access_control>true</enable_join_access_control>", "<discovery_protection_kind>ENCRYPT</discovery_protection_kind>",
+        "<liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>", "<enable_read_access_control>true</enable_read_access_control>",
+        "<enable_write_access_control>true</enable_write_access_control>", "<metadata_protection_kind>SIGN</metadata_protection_kind>",
+        "<data_protection_kind>ENCRYPT</data_protection_kind>"}) {
     EXPECT_NE(g.find(rule), std::string::npos) << rule;
   }
 }
@@ -140,7 +138,8 @@ TEST(Credentials, AMissingNodeOrFileIsNamed) {
             std::string::npos);
   fs::remove(k.private_key("crawler"));
   const std::string e = refusal(k, "crawler");
-  EXPECT_NE(e.find("DDS Security identity crawler: cannot read " + k.private_key("crawler").string() + ": No such file"), std::string::npos) << e;
+  EXPECT_NE(e.find("DDS Security identity crawler: cannot read " + k.private_key("crawler").string() + ": No such file"), std::string::npos)
+      << e;
   EXPECT_NE(refusal(KeystoreLayout{k.dir / "nowhere"}, "plant").find("no keystore at"), std::string::npos);
 }
 
@@ -153,7 +152,8 @@ TEST(Credentials, AnExpiredOrNotYetValidCertificateIsRefusedWithItsDate) {
       << e;
   security::add_node(k.dir, {"future", {}, {"tecs/RunControl"}}, security::Validity{utc_midnight(2099, 1, 1), 1});
   e = refusal(k, "future");
-  EXPECT_NE(e.find("certificate " + k.certificate("future").string() + " is not valid before 2099-01-01 00:00:00 UTC"), std::string::npos) << e;
+  EXPECT_NE(e.find("certificate " + k.certificate("future").string() + " is not valid before 2099-01-01 00:00:00 UTC"), std::string::npos)
+      << e;
 }
 
 TEST(Credentials, ACertificateOrDocumentFromAnotherCaIsRefused) {
@@ -170,7 +170,8 @@ TEST(Credentials, ACertificateOrDocumentFromAnotherCaIsRefused) {
   // Their permissions for the crawler (the same subject), signed by their permissions CA.
   fs::copy_file(other.permissions("crawler"), k.permissions("crawler"), fs::copy_options::overwrite_existing);
   e = refusal(k, "crawler");
-  EXPECT_NE(e.find(k.permissions("crawler").string() + " is not signed by the permissions CA " + k.permissions_ca().string()), std::string::npos)
+  EXPECT_NE(e.find(k.permissions("crawler").string() + " is not signed by the permissions CA " + k.permissions_ca().string()),
+            std::string::npos)
       << e;
   // Their governance.
   fs::copy_file(other.governance(), k.governance(), fs::copy_options::overwrite_existing);
@@ -185,12 +186,14 @@ TEST(Credentials, AnUnsignedDocumentAKeyOfAnotherNodeAndAnotherNodesPermissionsA
   EXPECT_NE(e.find(k.permissions("crawler").string() + " is not a signed S/MIME document"), std::string::npos) << e;
   fs::copy_file(k.private_key("bridge"), k.private_key("recorder"), fs::copy_options::overwrite_existing);
   e = refusal(k, "recorder");
-  EXPECT_NE(e.find("private key " + k.private_key("recorder").string() + " is not the key of certificate " + k.certificate("recorder").string()),
-            std::string::npos)
+  EXPECT_NE(
+      e.find("private key " + k.private_key("recorder").string() + " is not the key of certificate " + k.certificate("recorder").string()),
+      std::string::npos)
       << e;
   fs::copy_file(k.permissions("plant"), k.permissions("reel-controller"), fs::copy_options::overwrite_existing);  // signed, but the plant's
   e = refusal(k, "reel-controller");
-  EXPECT_NE(e.find("permissions " + k.permissions("reel-controller").string() + " hold no grant for the certificate's subject O=TECS,CN=reel-controller"),
+  EXPECT_NE(e.find("permissions " + k.permissions("reel-controller").string() +
+                   " hold no grant for the certificate's subject O=TECS,CN=reel-controller"),
             std::string::npos)
       << e;
   std::ofstream(k.certificate("bridge")) << "not a certificate\n";

@@ -35,7 +35,8 @@ struct PrivateRun {
 };
 PrivateRun private_run(int salt) {
   const auto pid = static_cast<std::uint64_t>(getpid());
-  return {dds::domain_for_run(pid * 31ULL + static_cast<std::uint64_t>(salt)), "tecs-secure-test-" + std::to_string(pid) + "-" + std::to_string(salt)};
+  return {dds::domain_for_run(pid * 31ULL + static_cast<std::uint64_t>(salt)),
+          "tecs-secure-test-" + std::to_string(pid) + "-" + std::to_string(salt)};
 }
 
 std::string launch_line(const fs::path& scenario, const fs::path& out, const std::string& extra) {
@@ -172,10 +173,12 @@ TEST_F(SecureStack, AnAuthenticatedParticipantGetsOnlyWhatItsPermissionsAllow) {
   bool final_seen = false;
   while (!run.wait_for(0.01)) run_control.take([&](const tecs_msg_RunControl& c) { final_seen = final_seen || c.final_tick; });
   ASSERT_EQ(run.exit_code(), 0) << read_text(dir / "secure.log");
-  eventually([&] {
-    run_control.take([&](const tecs_msg_RunControl& c) { final_seen = final_seen || c.final_tick; });
-    return final_seen;
-  }, 5.0);
+  eventually(
+      [&] {
+        run_control.take([&](const tecs_msg_RunControl& c) { final_seen = final_seen || c.final_tick; });
+        return final_seen;
+      },
+      5.0);
   EXPECT_TRUE(final_seen) << "the authenticated participant did not get the run control it is allowed";
   EXPECT_TRUE(read_text(dir / "secure" / "timeseries.csv") == reference);
 }
@@ -184,9 +187,10 @@ TEST_F(SecureStack, AnAuthenticatedParticipantGetsOnlyWhatItsPermissionsAllow) {
 // on the reel controller, which publishes tecs/ActuatorCommand. It stops before any tick.
 TEST_F(SecureStack, ANodeWhosePermissionsDoNotAllowItsJobStopsNamingNodeTopicAndFile) {
   const PrivateRun r = private_run(4);
-  const int status = run_logged((bin_dir() / "tecs-reel-controller").string() + " " + scenario.string() + " --domain " + std::to_string(r.domain) +
-                                    " --partition " + r.partition + " --secure " + keys.dir.string() + " --identity crawler",
-                                dir / "node.log", 60);
+  const int status =
+      run_logged((bin_dir() / "tecs-reel-controller").string() + " " + scenario.string() + " --domain " + std::to_string(r.domain) +
+                     " --partition " + r.partition + " --secure " + keys.dir.string() + " --identity crawler",
+                 dir / "node.log", 60);
   const std::string log = read_text(dir / "node.log");
   EXPECT_NE(status, 0) << log;
   EXPECT_NE(log.find("crawler may not publish or subscribe to tecs/ActuatorCommand: its DDS Security permissions " +
@@ -228,13 +232,17 @@ TEST_F(SecureStack, TheCommandPrintedForANodeLeftOutCarriesTheKeystore) {
   const std::string& reference = reference_timeseries(dir, scenario);
   Background run(launch_line(scenario, dir / "secure", secure(r) + " --without crawler"), dir / "secure.log");
   std::string command;
-  ASSERT_TRUE(eventually([&] {
-    std::smatch m;
-    const std::string log = read_text(dir / "secure.log");
-    if (!std::regex_search(log, m, std::regex("without crawler: start your own on the same topics, e\\.g\\.\\n  ([^\\n]+)"))) return false;
-    command = m[1];
-    return true;
-  }, 30.0)) << read_text(dir / "secure.log");
+  ASSERT_TRUE(eventually(
+      [&] {
+        std::smatch m;
+        const std::string log = read_text(dir / "secure.log");
+        if (!std::regex_search(log, m, std::regex("without crawler: start your own on the same topics, e\\.g\\.\\n  ([^\\n]+)")))
+          return false;
+        command = m[1];
+        return true;
+      },
+      30.0))
+      << read_text(dir / "secure.log");
   EXPECT_NE(command.find("--secure " + keys.dir.string()), std::string::npos) << command;
   Background crawler(command, dir / "crawler.log");
   ASSERT_TRUE(run.wait_for(240.0));
@@ -247,7 +255,8 @@ TEST_F(SecureStack, TheCommandPrintedForANodeLeftOutCarriesTheKeystore) {
 // a reel controller someone started with --secure, and every command agrees with the recorded.
 TEST_F(SecureStack, RecorderAndVerifyJoinWithTheirOwnIdentities) {
   const PrivateRun r = private_run(7);
-  const std::string line = kTecs + " launch " + scenario.string() + " --out " + (dir / "secure").string() + " --recorder process " + secure(r);
+  const std::string line =
+      kTecs + " launch " + scenario.string() + " --out " + (dir / "secure").string() + " --recorder process " + secure(r);
   ASSERT_EQ(run_logged(line, dir / "secure.log", 300), 0) << read_text(dir / "secure.log");
   const std::string account = read_text(dir / "secure" / "recording.json");
   EXPECT_NE(account.find("\"lost\": 0"), std::string::npos) << account;
@@ -255,11 +264,12 @@ TEST_F(SecureStack, RecorderAndVerifyJoinWithTheirOwnIdentities) {
   const std::string where = " --domain " + std::to_string(v.domain) + " --partition " + v.partition + " --secure " + keys.dir.string();
   Background node((bin_dir() / "tecs-reel-controller").string() + " " + scenario.string() + where, dir / "node.log");
   const fs::path report = dir / "verify.json";
-  EXPECT_EQ(run_logged(kTecs + " verify " + (dir / "secure" / "recording.mcap").string() + " --node reel-controller" + where + " --report " +
-                           report.string(),
+  EXPECT_EQ(run_logged(kTecs + " verify " + (dir / "secure" / "recording.mcap").string() + " --node reel-controller" + where +
+                           " --report " + report.string(),
                        dir / "verify.log", 240),
             0)
-      << read_text(dir / "verify.log") << "\nthe node's log:\n" << read_text(dir / "node.log");
+      << read_text(dir / "verify.log") << "\nthe node's log:\n"
+      << read_text(dir / "node.log");
   const std::string verdict = read_text(report);
   EXPECT_NE(verdict.find("\"ticks_compared\": 15000"), std::string::npos) << verdict;
   ASSERT_TRUE(node.wait_for(15.0)) << read_text(dir / "node.log");
@@ -281,8 +291,8 @@ TEST_F(SecureStack, ALiveSwapUnderSecurityIsBitIdenticalToItsTwin) {
   Background launcher(kTecs + " launch " + long_crawl.string() + " --no-record --out " + (dir / "stack").string() + " " + secure(r),
                       dir / "launch.log");
   const std::string run = " --domain " + std::to_string(r.domain) + " --partition " + r.partition + " --secure " + keys.dir.string();
-  Background to_passive(kTecs + " swap" + run + " --to passive --at-tick 180000 --timeout 150 --scenario " + long_crawl.string() + " --log " +
-                            (dir / "passive.log").string(),
+  Background to_passive(kTecs + " swap" + run + " --to passive --at-tick 180000 --timeout 150 --scenario " + long_crawl.string() +
+                            " --log " + (dir / "passive.log").string(),
                         dir / "swap1.log");
   Background back(kTecs + " swap" + run + " --to-source reel-controller --at-tick 195000 --timeout 150", dir / "swap2.log");
   ASSERT_TRUE(launcher.wait_for(240.0)) << read_text(dir / "launch.log");

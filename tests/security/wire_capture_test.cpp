@@ -24,11 +24,16 @@ int captured_run(const fs::path& scenario, const fs::path& out, const fs::path& 
   const fs::path script = capture.string() + ".sh";
   std::ofstream(script) << "set -e\n"
                            "ip link set lo up\n"
-                           "tcpdump -i lo -U -s 0 -Z root -w '" << capture.string() << "' udp 2> '" << capture.string() << ".log' &\n"
+                           "tcpdump -i lo -U -s 0 -Z root -w '"
+                        << capture.string() << "' udp 2> '" << capture.string()
+                        << ".log' &\n"
                            "tp=$!\n"
-                           "for i in $(seq 100); do grep -q 'listening on' '" << capture.string() << ".log' && break; sleep 0.05; done\n"
+                           "for i in $(seq 100); do grep -q 'listening on' '"
+                        << capture.string()
+                        << ".log' && break; sleep 0.05; done\n"
                            "status=0\n"
-                        << kTecs << " launch '" << scenario.string() << "' --out '" << out.string() << "' " << extra << " || status=$?\n"
+                        << kTecs << " launch '" << scenario.string() << "' --out '" << out.string() << "' " << extra
+                        << " || status=$?\n"
                            "sleep 0.2\n"
                            "kill $tp\n"
                            "wait $tp || true\n"
@@ -57,9 +62,8 @@ std::vector<std::string> payload_windows(const fs::path& mcap, const std::string
 }
 
 std::size_t found(const std::string& haystack, const std::vector<std::string>& needles) {
-  return static_cast<std::size_t>(std::count_if(needles.begin(), needles.end(), [&](const std::string& n) {
-    return haystack.find(n) != std::string::npos;
-  }));
+  return static_cast<std::size_t>(
+      std::count_if(needles.begin(), needles.end(), [&](const std::string& n) { return haystack.find(n) != std::string::npos; }));
 }
 
 TEST(WireCapture, SecureTrafficHoldsNoTelemetryInTheClearWhileInsecureTrafficDoes) {
@@ -67,7 +71,8 @@ TEST(WireCapture, SecureTrafficHoldsNoTelemetryInTheClearWhileInsecureTrafficDoe
   const fs::path dir = fresh_dir("wire_capture");
   const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 1100.0);
   const security::KeystoreLayout keys = fresh_keystore("wire_capture_keys");
-  ASSERT_EQ(captured_run(scenario, dir / "insecure", dir / "insecure.pcap", "", dir / "insecure.log"), 0) << read_text(dir / "insecure.log");
+  ASSERT_EQ(captured_run(scenario, dir / "insecure", dir / "insecure.pcap", "", dir / "insecure.log"), 0)
+      << read_text(dir / "insecure.log");
   ASSERT_EQ(captured_run(scenario, dir / "secure", dir / "secure.pcap", "--secure " + keys.dir.string(), dir / "secure.log"), 0)
       << read_text(dir / "secure.log");
   ASSERT_EQ(read_text(dir / "insecure" / "timeseries.csv"), read_text(dir / "secure" / "timeseries.csv"));

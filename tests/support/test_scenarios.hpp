@@ -41,8 +41,8 @@ inline core::Segment segment(const std::string& name, std::size_t lower, double 
 }
 
 //! Two bodies on one Kevlar segment (Table 1), along the local vertical at equilibrium.
-inline core::Scenario dumbbell(double lower_kg, double upper_kg, double natural_length_m, double duration_s,
-                               double control_rate_Hz, double step_s) {
+inline core::Scenario dumbbell(double lower_kg, double upper_kg, double natural_length_m, double duration_s, double control_rate_Hz,
+                               double step_s) {
   core::Scenario sc = base_scenario(duration_s, control_rate_Hz, step_s);
   sc.bodies = {body("lower", lower_kg), body("upper", upper_kg)};
   sc.segments = {segment("tether", 0, natural_length_m)};

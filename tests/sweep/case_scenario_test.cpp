@@ -71,7 +71,8 @@ TEST(CaseScenario, KeysTheBaseCannotTakeAreRefusedByName) {
     return std::string("(accepted)");
   };
   EXPECT_NE(refusal("bodies[9].mass_kg").find("bodies[9]: the base scenario's bodies has 4 elements"), std::string::npos);
-  EXPECT_NE(refusal("bodies[crawler].mass_kg").find("no element of bodies is named crawler (there are lower_platform, station, elevator, upper_platform)"),
+  EXPECT_NE(refusal("bodies[crawler].mass_kg")
+                .find("no element of bodies is named crawler (there are lower_platform, station, elevator, upper_platform)"),
             std::string::npos)
       << refusal("bodies[crawler].mass_kg");
   EXPECT_NE(refusal("maneuver").find("maneuver is a map, not a single value"), std::string::npos);
@@ -79,7 +80,9 @@ TEST(CaseScenario, KeysTheBaseCannotTakeAreRefusedByName) {
   EXPECT_NE(refusal("orbit[0].x").find("orbit is not a list"), std::string::npos);
 }
 
-SweepFile sweep_of(const std::string& axes) { return parse_sweep_file("base: ../crawl_1km_to_5km.yaml\naxes:\n" + axes, "s.yaml", kFolder); }
+SweepFile sweep_of(const std::string& axes) {
+  return parse_sweep_file("base: ../crawl_1km_to_5km.yaml\naxes:\n" + axes, "s.yaml", kFolder);
+}
 
 std::string check_refusal(const std::string& axes) {
   try {
@@ -106,7 +109,8 @@ TEST(CheckAxes, AValueTheLoaderRefusesIsTheSweepFilesError) {
   EXPECT_NE(bad_name.find("nonesuch"), std::string::npos) << bad_name;
   // A grid range's points are tried, at the range.
   EXPECT_EQ(check_refusal("  - key: maneuver.chi\n    range: {from: 0.1, to: 0.5, count: 2}\n"), "(accepted)");
-  EXPECT_NE(check_refusal("  - key: maneuver.chi\n    range: {from: 0.1, to: 1.5, count: 2}\n").find("maneuver.chi = 1.5"), std::string::npos);
+  EXPECT_NE(check_refusal("  - key: maneuver.chi\n    range: {from: 0.1, to: 1.5, count: 2}\n").find("maneuver.chi = 1.5"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -44,11 +44,13 @@ std::string job_id(const std::string& sbatch_output) {
 TEST_F(SlurmCluster, AJobArrayGivesTheLocalSweepsRows) {
   const auto file = write_sweep_file(dir_, "grid", kAlphaGammaAxes);
   const fs::path local = dir_ / "local", shared = dir_ / "shared";
-  ASSERT_EQ(run_tecs("sweep " + file.string() + " --out " + local.string() + " --jobs 2", dir_ / "local.log"), 0) << read_text(dir_ / "local.log");
+  ASSERT_EQ(run_tecs("sweep " + file.string() + " --out " + local.string() + " --jobs 2", dir_ / "local.log"), 0)
+      << read_text(dir_ / "local.log");
   // 4 cases, 2 per task: an array of 2 tasks.
   ASSERT_EQ(run_tecs("sweep " + file.string() + " --slurm " + shared.string() + " --cases-per-task 2", dir_ / "slurm.log"), 0)
       << read_text(dir_ / "slurm.log");
-  ASSERT_EQ(run_with_cluster(cluster_, "sbatch " + (shared / "sweep.sbatch").string(), dir_ / "sbatch.log"), 0) << read_text(dir_ / "sbatch.log");
+  ASSERT_EQ(run_with_cluster(cluster_, "sbatch " + (shared / "sweep.sbatch").string(), dir_ / "sbatch.log"), 0)
+      << read_text(dir_ / "sbatch.log");
   const std::string job = job_id(read_text(dir_ / "sbatch.log"));
   ASSERT_FALSE(job.empty()) << read_text(dir_ / "sbatch.log");
   // Wait until the job's tasks have all left the queue (bounded: 4 cases of ~1 s each).
@@ -65,8 +67,8 @@ TEST_F(SlurmCluster, AJobArrayGivesTheLocalSweepsRows) {
   for (const auto& e : fs::directory_iterator(shared / "slurm")) task_logs += e.path().extension() == ".log";
   EXPECT_EQ(task_logs, 2u);
 
-  ASSERT_EQ(run_tecs("sweep collect " + shared.string(), dir_ / "collect.log"), 0) << read_text(dir_ / "collect.log")
-                                                                                    << read_text(cluster_ / "log" / "slurmctld.log");
+  ASSERT_EQ(run_tecs("sweep collect " + shared.string(), dir_ / "collect.log"), 0)
+      << read_text(dir_ / "collect.log") << read_text(cluster_ / "log" / "slurmctld.log");
   const auto cluster_rows = rows_without_wall_time(shared), local_rows = rows_without_wall_time(local);
   ASSERT_EQ(cluster_rows.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {

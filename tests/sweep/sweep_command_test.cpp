@@ -34,12 +34,13 @@ TEST(TecsSweep, RowsEqualSingleRunsOfTheirCases) {
     EXPECT_EQ(sc.maneuver->gamma, expected[i].second) << "case " << i;
 
     const fs::path run = dir / ("run" + std::to_string(i));
-    ASSERT_EQ(run_tecs("run " + case_file.string() + " --out " + run.string() + " --quiet", dir / "run.log"), 0) << read_text(dir / "run.log");
+    ASSERT_EQ(run_tecs("run " + case_file.string() + " --out " + run.string() + " --quiet", dir / "run.log"), 0)
+        << read_text(dir / "run.log");
     sweep::CaseResult alone;
     sweep::crawl_figures(analysis::read_run(run), alone);
-    for (const char* k : {"crawl_start_s", "crawl_end_s", "crawl_time_s", "final_distance_m", "final_distance_error_m",
-                          "peak_crawl_speed_m_per_s", "station_peak_front_g", "station_peak_side_g", "station_peak_long_g",
-                          "station_peak_g"}) {
+    for (const char* k :
+         {"crawl_start_s", "crawl_end_s", "crawl_time_s", "final_distance_m", "final_distance_error_m", "peak_crawl_speed_m_per_s",
+          "station_peak_front_g", "station_peak_side_g", "station_peak_long_g", "station_peak_g"}) {
       EXPECT_EQ(row.at(k).get<double>(), to_json(alone).at(k).get<double>()) << "case " << i << " " << k;
     }
     const auto summary = nlohmann::json::parse(read_text(run / "summary.json"));
@@ -64,7 +65,8 @@ bool dominated(const nlohmann::json& p, const nlohmann::json& cases) {
 TEST(TecsSweep, ReportDrawsTheParetoFrontAndEveryAxis) {
   const auto dir = fresh_test_dir("sweep_report");
   const auto file = write_sweep_file(dir, "grid", kAlphaGammaAxes);
-  ASSERT_EQ(run_tecs("sweep " + file.string() + " --out " + (dir / "sweep").string(), dir / "sweep.log"), 0) << read_text(dir / "sweep.log");
+  ASSERT_EQ(run_tecs("sweep " + file.string() + " --out " + (dir / "sweep").string(), dir / "sweep.log"), 0)
+      << read_text(dir / "sweep.log");
   ASSERT_EQ(run_tecs("sweep report " + (dir / "sweep").string(), dir / "report.log"), 0) << read_text(dir / "report.log");
   const fs::path out = dir / "sweep" / "report";
   for (const char* png : {"pareto.png", "axis_0.png", "axis_1.png", "axis_2.png"}) {
@@ -83,7 +85,8 @@ TEST(TecsSweep, ReportDrawsTheParetoFrontAndEveryAxis) {
   }
   EXPECT_EQ(front, expected);
   EXPECT_FALSE(front.empty());
-  EXPECT_NE(read_text(out / "report.md").find(std::to_string(front.size()) + " of the 4 completed cases are on the front"), std::string::npos);
+  EXPECT_NE(read_text(out / "report.md").find(std::to_string(front.size()) + " of the 4 completed cases are on the front"),
+            std::string::npos);
 }
 
 //! Starts `tecs ARGS...` as a child (output to LOG); returns its pid.
@@ -133,7 +136,8 @@ TEST(TecsSweep, ResumesAfterAKillWithoutRunningAFinishedCaseAgain) {
   ASSERT_EQ(run_tecs("sweep " + file.string() + " --out " + out.string() + " --jobs 1 --log-level info", dir / "second.log"), 0)
       << read_text(dir / "second.log");
   const std::string log = read_text(dir / "second.log");
-  EXPECT_NE(log.find("6 cases in range, " + std::to_string(done) + " already done, " + std::to_string(6 - done) + " run"), std::string::npos)
+  EXPECT_NE(log.find("6 cases in range, " + std::to_string(done) + " already done, " + std::to_string(6 - done) + " run"),
+            std::string::npos)
       << log;
   for (const auto& [name, text] : before) EXPECT_EQ(read_text(out / "cases" / name), text) << name << " was run again";
   const auto results = nlohmann::json::parse(read_text(out / "results.json"));
@@ -174,7 +178,8 @@ TEST(TecsSweep, ABlockOfCasesAndCollectNameWhatIsMissing) {
   EXPECT_NE(csv.find("\n0,1.0e-3,2,10,missing,"), std::string::npos) << csv;  // with its inputs, from the sweep file
   EXPECT_NE(csv.find("\n3,1.4e-3,4,10,missing,"), std::string::npos) << csv;
   EXPECT_EQ(run_tecs("sweep " + file.string() + " --out " + out.string() + " --case-range 3:9", dir / "range.log"), 1);
-  EXPECT_NE(read_text(dir / "range.log").find("--case-range 3:9: needs FIRST < END <= 4"), std::string::npos) << read_text(dir / "range.log");
+  EXPECT_NE(read_text(dir / "range.log").find("--case-range 3:9: needs FIRST < END <= 4"), std::string::npos)
+      << read_text(dir / "range.log");
 
   // The Slurm script: 4 cases in blocks of 3 are tasks 0-1, each the block of its array index.
   ASSERT_EQ(run_tecs("sweep " + file.string() + " --slurm " + (dir / "slurm").string() + " --cases-per-task 3", dir / "slurm.log"), 0)
@@ -184,8 +189,9 @@ TEST(TecsSweep, ABlockOfCasesAndCollectNameWhatIsMissing) {
   EXPECT_NE(script.find("--case-range \"$first:$end\""), std::string::npos) << script;
   EXPECT_TRUE(fs::is_directory(dir / "slurm" / "slurm")) << "sbatch needs the log folder to exist";
   // Run the script's block arithmetic as Slurm would for task 1: cases 3 to 3.
-  ASSERT_EQ(std::system(("cd " + dir.string() + " && SLURM_ARRAY_TASK_ID=1 SLURM_CPUS_PER_TASK=1 bash " + (dir / "slurm" / "sweep.sbatch").string() +
-                         " > task1.log 2>&1").c_str()),
+  ASSERT_EQ(std::system(("cd " + dir.string() + " && SLURM_ARRAY_TASK_ID=1 SLURM_CPUS_PER_TASK=1 bash " +
+                         (dir / "slurm" / "sweep.sbatch").string() + " > task1.log 2>&1")
+                            .c_str()),
             0)
       << read_text(dir / "task1.log");
   EXPECT_EQ(results_in(dir / "slurm" / "cases"), 1u);

@@ -46,9 +46,10 @@ TEST(SweepFile, GridIsEveryCombinationFirstAxisSlowest) {
   ASSERT_EQ(case_count(s), 12u);
   // Case 7 = (1, 0, 1) in mixed radix (2, 3, 2): alpha 1.0e-3, gamma 2, passive.
   EXPECT_EQ(cases[7].index, 7u);
-  EXPECT_EQ(cases[7].settings, (std::vector<Setting>{{"maneuver.alpha_per_s", "1.0e-3"}, {"maneuver.gamma", "2"}, {"control.reel_controller", "passive"}}));
-  EXPECT_EQ(values_of(cases, 2), (std::vector<std::string>{"paper", "passive", "paper", "passive", "paper", "passive", "paper",
-                                                           "passive", "paper", "passive", "paper", "passive"}));
+  EXPECT_EQ(cases[7].settings,
+            (std::vector<Setting>{{"maneuver.alpha_per_s", "1.0e-3"}, {"maneuver.gamma", "2"}, {"control.reel_controller", "passive"}}));
+  EXPECT_EQ(values_of(cases, 2), (std::vector<std::string>{"paper", "passive", "paper", "passive", "paper", "passive", "paper", "passive",
+                                                           "paper", "passive", "paper", "passive"}));
   std::set<std::vector<std::string>> distinct;
   for (const auto& c : cases) distinct.insert({c.settings[0].value, c.settings[1].value, c.settings[2].value});
   EXPECT_EQ(distinct.size(), 12u);  // every combination once
@@ -100,7 +101,7 @@ TEST(SweepFile, RandomSampleIsReproducibleAndExtendsWithItsSize) {
   const auto other = expand_cases(parse(random_file(200, 8)));
   ASSERT_EQ(a.size(), 200u);
   for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].settings, b[i].settings) << "case " << i;  // the same seed, the same sample
+    EXPECT_EQ(a[i].settings, b[i].settings) << "case " << i;                            // the same seed, the same sample
     if (i < small.size()) EXPECT_EQ(a[i].settings, small[i].settings) << "case " << i;  // a larger sample extends a smaller
   }
   std::size_t same = 0;
@@ -135,16 +136,17 @@ TEST(SweepFile, RandomDrawsFollowTheirDistributions) {
 TEST(SweepFile, RefusalsNameTheLineAndKey) {
   const std::string axis = "axes:\n  - key: maneuver.gamma\n    values: [2, 4]\n";
   EXPECT_EQ(refusal("axes: []\n"), "test.yaml:2:7: axes: a sweep needs at least one axis");
-  EXPECT_EQ(refusal("axes:\n  - key: maneuver.gamma\n    values: []\n"), "test.yaml:4:13: axes[0].values: an axis needs at least one value");
+  EXPECT_EQ(refusal("axes:\n  - key: maneuver.gamma\n    values: []\n"),
+            "test.yaml:4:13: axes[0].values: an axis needs at least one value");
   EXPECT_NE(refusal(axis + "seeds: 3\n").find("test.yaml:5:1: seeds: unknown key; did you mean 'seed'?"), std::string::npos)
       << refusal(axis + "seeds: 3\n");
   EXPECT_NE(refusal(axis + "seed: 3\n").find("test.yaml:5:7: seed: only a random sample"), std::string::npos);
   EXPECT_NE(refusal("mode: random\nsamples: 3\n" + axis).find("seed: missing required key"), std::string::npos);
   EXPECT_NE(refusal(axis + "  - key: maneuver.gamma\n    values: [6]\n").find("test.yaml:5:5: axes[1]: key maneuver.gamma is swept twice"),
             std::string::npos);
-  EXPECT_NE(refusal("axes:\n  - key: maneuver.gamma\n    range: {from: 1, to: 2, count: 2, step: 1}\n")
-                .find("exactly one of count and step"),
-            std::string::npos);
+  EXPECT_NE(
+      refusal("axes:\n  - key: maneuver.gamma\n    range: {from: 1, to: 2, count: 2, step: 1}\n").find("exactly one of count and step"),
+      std::string::npos);
   EXPECT_NE(refusal("axes:\n  - key: maneuver.gamma\n    range: {from: 1, to: 2}\n").find("axes[0].range.count"), std::string::npos);
   EXPECT_NE(refusal("axes:\n  - key: maneuver.gamma\n    values: [2]\n    range: {from: 1, to: 2, count: 2}\n")
                 .find("exactly one of values and range"),
@@ -153,15 +155,17 @@ TEST(SweepFile, RefusalsNameTheLineAndKey) {
             std::string::npos);
   EXPECT_NE(refusal("axes:\n  - key: maneuver.gamma\n    values: [[2, 3]]\n").find("a value must be a single number or name"),
             std::string::npos);
-  EXPECT_NE(refusal("axes:\n  - key: maneuver.gamma\n    range: {from: 0, to: 2, count: 3, log: true}\n").find("log range needs from and to > 0"),
-            std::string::npos);
+  EXPECT_NE(
+      refusal("axes:\n  - key: maneuver.gamma\n    range: {from: 0, to: 2, count: 3, log: true}\n").find("log range needs from and to > 0"),
+      std::string::npos);
   EXPECT_NE(refusal("mode: random\nseed: 1\nsamples: 2\naxes:\n  - key: maneuver.gamma\n    range: {from: 1, to: 2, count: 2}\n")
                 .find("a random sample draws from the range: no count or step"),
             std::string::npos);
   EXPECT_NE(refusal("mode: grid\naxes:\n  - key: x\n    range: {from: 0, to: 1, step: -1}\n").find("does not lead from 0 to 1"),
             std::string::npos);
   // The grid's size is bounded before anything is made: 1e4 x 1e4 x 1e4.
-  const std::string big = "axes:\n  - key: a\n    range: {from: 1, to: 10000, count: 10000}\n  - key: b\n    range: {from: 1, to: 10000, count: 10000}\n";
+  const std::string big =
+      "axes:\n  - key: a\n    range: {from: 1, to: 10000, count: 10000}\n  - key: b\n    range: {from: 1, to: 10000, count: 10000}\n";
   EXPECT_NE(refusal(big).find("the grid has 1e+08 cases, more than 1000000"), std::string::npos) << refusal(big);
   try {
     parse_sweep_file("base: nowhere.yaml\naxes:\n  - key: a\n    values: [1]\n", "x.yaml", kFolder);

@@ -164,8 +164,9 @@ TEST(Bridge, LaunchLiveServesTheRunDecimated) {
   const fs::path dir = fresh_dir("bridge_launch_live");
   const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 12000.0);
   const int port = free_port();
-  Background launcher(kTecs + " launch " + scenario.string() + " --no-record --live " + std::to_string(port) + " --out " + (dir / "stack").string(),
-                      dir / "launch.log");
+  Background launcher(
+      kTecs + " launch " + scenario.string() + " --no-record --live " + std::to_string(port) + " --out " + (dir / "stack").string(),
+      dir / "launch.log");
   ASSERT_TRUE(listening(dir / "stack/logs/bridge.log")) << read_text(dir / "launch.log");
   const int client = run_client(dir, port, "0", "tally");
   ASSERT_TRUE(launcher.wait_for(120.0)) << read_text(dir / "launch.log");

@@ -108,13 +108,13 @@ TEST(CdrAgainstCyclone, SegmentTelemetry) {
   EXPECT_EQ(cdr::read_stamp(b).time_ns, 12'345'600'000'000LL);
   const auto f = decode("tecs::msg::SegmentTelemetry", b);
   EXPECT_EQ(f, (std::map<std::string, std::string>{{"stamp.tick", "123456"},
-                                                    {"stamp.time_ns", "12345600000000"},
-                                                    {"segment", "2"},
-                                                    {"tension_N", num(m.tension_N)},
-                                                    {"deployed_length_m", num(m.deployed_length_m)},
-                                                    {"measured_length_m", num(m.measured_length_m)},
-                                                    {"reel_rate_m_per_s", num(m.reel_rate_m_per_s)},
-                                                    {"temperature_K", "-0"}}));
+                                                   {"stamp.time_ns", "12345600000000"},
+                                                   {"segment", "2"},
+                                                   {"tension_N", num(m.tension_N)},
+                                                   {"deployed_length_m", num(m.deployed_length_m)},
+                                                   {"measured_length_m", num(m.measured_length_m)},
+                                                   {"reel_rate_m_per_s", num(m.reel_rate_m_per_s)},
+                                                   {"temperature_K", "-0"}}));
 }
 
 TEST(CdrAgainstCyclone, NavSampleArrays) {

@@ -15,9 +15,7 @@ namespace {
 struct Bytes {
   std::vector<std::byte> b;
   bool little = true;
-  explicit Bytes(std::uint8_t encoding, bool le) : little(le) {
-    b = {std::byte{0}, std::byte{encoding}, std::byte{0}, std::byte{0}};
-  }
+  explicit Bytes(std::uint8_t encoding, bool le) : little(le) { b = {std::byte{0}, std::byte{encoding}, std::byte{0}, std::byte{0}}; }
   //! Puts v at body offset `at` (zero padding before it).
   template <typename T>
   Bytes& at(std::size_t at_body, T v) {
@@ -132,8 +130,8 @@ TEST(CdrDecoder, DecodesStringsSequencesArraysNestedStructsAndEnums) {
   const auto f = d.decode(x.b);
   std::vector<std::string> paths;
   for (const auto& fl : f) paths.push_back(fl.path);
-  EXPECT_EQ(paths, (std::vector<std::string>{"name", "v[0]", "v[1]", "arr[0]", "arr[1]", "inner.s", "inner.d", "items[0].s",
-                                             "items[0].d", "mode", "c", "big", "f"}));
+  EXPECT_EQ(paths, (std::vector<std::string>{"name", "v[0]", "v[1]", "arr[0]", "arr[1]", "inner.s", "inner.d", "items[0].s", "items[0].d",
+                                             "mode", "c", "big", "f"}));
   EXPECT_EQ(f[0].value.s, "abc");
   EXPECT_EQ(f[2].value.d, -0.25);
   EXPECT_EQ(f[4].value.d, 20.0);
@@ -177,7 +175,8 @@ TEST(CdrDecoder, RefusalsNameTheByteAndTheField) {
   sample = mixed_xcdr1(true);
   sample[1] = std::byte{0x03};
   EXPECT_EQ(error_of(d, sample),
-            "byte 0: encapsulation 00 03 is not CDR (00 00/00 01) or PLAIN_CDR2 (00 06/00 07); parameter lists and delimited CDR are not supported");
+            "byte 0: encapsulation 00 03 is not CDR (00 00/00 01) or PLAIN_CDR2 (00 06/00 07); parameter lists and delimited CDR are not "
+            "supported");
   EXPECT_EQ(error_of(d, std::vector<std::byte>(3)), "byte 0 of 3: the sample is shorter than its 4-byte encapsulation header");
 
   const CdrDecoder r(schema(), "t::Rich");

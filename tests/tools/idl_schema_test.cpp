@@ -29,9 +29,8 @@ std::string error_of(const std::string& idl) {
 TEST(IdlSchema, ReadsEveryTypeOfTecsIdl) {
   const IdlSchema s = IdlSchema::parse(read_tecs_idl(), "tecs.idl");
   for (const char* t : {"tecs::msg::Stamp", "tecs::msg::SegmentTelemetry", "tecs::msg::AccelSample", "tecs::msg::NavSample",
-                        "tecs::msg::SensorFrame", "tecs::msg::Guidance", "tecs::msg::ActuatorCommand",
-                        "tecs::msg::RateGroupHealth", "tecs::msg::RunControl", "tecs::msg::ManeuverRequest",
-                        "tecs::msg::NodeStatus", "tecs::msg::ScenarioText"}) {
+                        "tecs::msg::SensorFrame", "tecs::msg::Guidance", "tecs::msg::ActuatorCommand", "tecs::msg::RateGroupHealth",
+                        "tecs::msg::RunControl", "tecs::msg::ManeuverRequest", "tecs::msg::NodeStatus", "tecs::msg::ScenarioText"}) {
     const StructDef* d = s.find_struct(t);
     ASSERT_NE(d, nullptr) << t;
     EXPECT_EQ(d->extensibility, Extensibility::final_type) << t;
@@ -58,18 +57,17 @@ TEST(IdlSchema, ReadsEveryTypeOfTecsIdl) {
   EXPECT_EQ(nav.members[2].array_dims, std::vector<std::uint32_t>{3});
 
   const StructDef& cmd = *s.find_struct("tecs::msg::ActuatorCommand");
-  EXPECT_EQ(cmd.members[1].type.kind, TypeKind::string);         // source
-  EXPECT_EQ(cmd.members[2].type.kind, TypeKind::enumeration);    // origin
+  EXPECT_EQ(cmd.members[1].type.kind, TypeKind::string);       // source
+  EXPECT_EQ(cmd.members[2].type.kind, TypeKind::enumeration);  // origin
   EXPECT_EQ(cmd.members[2].type.name, "tecs::msg::CommandOrigin");
   EXPECT_EQ(cmd.members[3].type.describe(), "sequence<double>");
-  EXPECT_EQ(s.find_enum("tecs::msg::CommandOrigin")->enumerators,
-            (std::vector<std::string>{"COMMAND_COMPUTED", "COMMAND_HELD"}));
+  EXPECT_EQ(s.find_enum("tecs::msg::CommandOrigin")->enumerators, (std::vector<std::string>{"COMMAND_COMPUTED", "COMMAND_HELD"}));
 
   const StructDef& frame = *s.find_struct("tecs::msg::SensorFrame");
   EXPECT_EQ(frame.members[4].type.describe(), "sequence<tecs::msg::SegmentState>");
 
   const StructDef& control = *s.find_struct("tecs::msg::RunControl");
-  EXPECT_EQ(control.members[2].type.primitive, Primitive::int64);  // ticks: long long
+  EXPECT_EQ(control.members[2].type.primitive, Primitive::int64);    // ticks: long long
   EXPECT_EQ(control.members[5].type.primitive, Primitive::boolean);  // final_tick
 
   const StructDef& status = *s.find_struct("tecs::msg::NodeStatus");
@@ -102,7 +100,8 @@ TEST(IdlSchema, ReadsTheSubset) {
         };
       };
     };
-  )", "t.idl");
+  )",
+                                       "t.idl");
   const StructDef& o = *s.find_struct("a::b::Outer");
   EXPECT_EQ(o.extensibility, Extensibility::final_type);
   EXPECT_EQ(s.find_struct("a::b::Inner")->extensibility, Extensibility::appendable);
@@ -127,7 +126,8 @@ TEST(IdlSchema, InnerScopesHideOuterNames) {
   const IdlSchema s = IdlSchema::parse(R"(
     struct T { long x; };
     module m { struct T { double y; }; struct U { T t; ::T g; }; };
-  )", "t.idl");
+  )",
+                                       "t.idl");
   const StructDef& u = *s.find_struct("m::U");
   EXPECT_EQ(u.members[0].type.name, "m::T");
   EXPECT_EQ(u.members[1].type.name, "T");

@@ -15,17 +15,17 @@ TEST(RecordingRate, AThousandHertzStackIsRecordedWithNoLoss) {
   const fs::path dir = fresh_dir("recording_1khz");
   fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 60.0, "control_rate_Hz: 10", "control_rate_Hz: 1000");
   std::string yaml = read_text(scenario);
-  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{{"step_s: 0.1", "step_s: 0.001"},
-                                                                                 {"start_s: 1000", "start_s: 10"}}) {
+  for (const auto& [from, to] :
+       std::vector<std::pair<std::string, std::string>>{{"step_s: 0.1", "step_s: 0.001"}, {"start_s: 1000", "start_s: 10"}}) {
     const auto at = yaml.find(from);
     ASSERT_NE(at, std::string::npos) << from;
     yaml.replace(at, from.size(), to);
   }
   std::ofstream(scenario) << yaml;
   const std::string tecs = (bin_dir() / "tecs").string();
-  ASSERT_EQ(run_logged(tecs + " launch " + scenario.string() + " --record-instances --out " + (dir / "stack").string(),
-                       dir / "launch.log", 180),
-            0)
+  ASSERT_EQ(
+      run_logged(tecs + " launch " + scenario.string() + " --record-instances --out " + (dir / "stack").string(), dir / "launch.log", 180),
+      0)
       << read_text(dir / "launch.log");
   const auto stats = nlohmann::json::parse(read_text(dir / "stack/recording.json"));
   EXPECT_EQ(stats["lost"], 0);

@@ -39,7 +39,7 @@ namespace {
 
 namespace rec = tecs::recording;
 const std::string kTecs = (bin_dir() / "tecs").string();
-constexpr std::int64_t kTicks = 11000;       // 1100 s at 10 Hz: ticks 0 .. 10999 are answered
+constexpr std::int64_t kTicks = 11000;        // 1100 s at 10 Hz: ticks 0 .. 10999 are answered
 constexpr std::int64_t kFrames = kTicks + 1;  // the plant's frames: every tick's, and the final state's (tick 11000)
 
 nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(read_text(p)); }
@@ -95,9 +95,9 @@ TEST_F(RecordedStack, RecordsEverySampleOfEveryTopic) {
   struct Expected {
     std::int64_t instances, first_tick, ticks;
   };
-  const std::map<std::string, Expected> expected = {
-      {"tecs/SegmentTelemetry", {3, 0, kFrames}}, {"tecs/AccelSample", {4, 0, kFrames}}, {"tecs/NavSample", {4, 0, kFrames}},
-      {"tecs/SensorFrame", {1, 0, kFrames}},      {"tecs/ActuatorCommand", {1, 0, kTicks}}, {"tecs/Guidance", {1, 1, kTicks}}};
+  const std::map<std::string, Expected> expected = {{"tecs/SegmentTelemetry", {3, 0, kFrames}}, {"tecs/AccelSample", {4, 0, kFrames}},
+                                                    {"tecs/NavSample", {4, 0, kFrames}},        {"tecs/SensorFrame", {1, 0, kFrames}},
+                                                    {"tecs/ActuatorCommand", {1, 0, kTicks}},   {"tecs/Guidance", {1, 1, kTicks}}};
   std::map<std::string, std::map<std::int64_t, int>> per_tick;
   std::map<std::string, std::uint32_t> last_sequence;
   std::uint64_t scenario_samples = 0;
@@ -117,9 +117,8 @@ TEST_F(RecordedStack, RecordsEverySampleOfEveryTopic) {
   });
   EXPECT_FALSE(error.has_value()) << error->to_string();
   // Per-channel sequence numbers 1..n in file order.
-  r.for_each_message({{}, 0, std::nullopt, rec::MessageOrder::file}, [&](const rec::MessageView& m) {
-    EXPECT_EQ(m.sequence, ++last_sequence[m.channel.topic]) << m.channel.topic;
-  });
+  r.for_each_message({{}, 0, std::nullopt, rec::MessageOrder::file},
+                     [&](const rec::MessageView& m) { EXPECT_EQ(m.sequence, ++last_sequence[m.channel.topic]) << m.channel.topic; });
   for (const auto& [topic, want] : expected) {
     const auto& ticks = per_tick[topic];
     EXPECT_EQ(static_cast<std::int64_t>(ticks.size()), want.ticks) << topic;
@@ -161,8 +160,7 @@ Reference reference_from(const fs::path& mcap, const core::Scenario& s) {
   std::map<std::pair<std::int64_t, std::uint32_t>, tecs_msg_NavSample> navs;
   rec::McapReader r(mcap);
   rec::MessageFilter f;
-  f.topics = {"tecs/SegmentTelemetry", "tecs/NavSample", "tecs/SensorFrame", "tecs/Guidance", "tecs/ActuatorCommand",
-              "tecs/RunControl"};
+  f.topics = {"tecs/SegmentTelemetry", "tecs/NavSample", "tecs/SensorFrame", "tecs/Guidance", "tecs/ActuatorCommand", "tecs/RunControl"};
   r.for_each_message(f, [&](const rec::MessageView& m) {
     if (m.channel.topic == "tecs/SegmentTelemetry") {
       const auto& v = CycloneSample<tecs_msg_SegmentTelemetry>(m.data).value;
@@ -247,8 +245,8 @@ FirstDifference first_difference(const Reference& ref, const core::Scenario& s, 
 
 TEST_F(RecordedStack, VerifyingTheRecordedControllerAgreesBitForBit) {
   const fs::path report = dir / "verify_paper.json";
-  const int status = run_logged(kTecs + " verify " + mcap.string() + " --controller paper --report " + report.string(),
-                                dir / "verify_paper.log", 30);
+  const int status =
+      run_logged(kTecs + " verify " + mcap.string() + " --controller paper --report " + report.string(), dir / "verify_paper.log", 30);
   EXPECT_EQ(status, 0) << read_text(dir / "verify_paper.log");
   const auto j = read_json(report);
   EXPECT_EQ(j["ticks_compared"], kTicks);
@@ -446,7 +444,8 @@ TEST_F(RecordedStack, VerifyingExternalNodes) {
                              " --report " + report.string(),
                          dir / (c.tag + ".log"), 120),
               c.status)
-        << read_text(dir / (c.tag + ".log")) << "\nthe node's log:\n" << read_text(dir / (c.tag + "_node.log"));
+        << read_text(dir / (c.tag + ".log")) << "\nthe node's log:\n"
+        << read_text(dir / (c.tag + "_node.log"));
     const auto j = read_json(report);
     EXPECT_EQ(j["ticks_compared"], kTicks) << c.tag;
     if (c.status == 1) {
@@ -464,7 +463,8 @@ TEST_F(RecordedStack, VerifyingExternalNodes) {
 // every element of its sequence.
 TEST_F(RecordedStack, VerifyTolerancesPerFieldAndRelative) {
   const std::string base = kTecs + " verify " + mcap.string() + " --controller passive --report ";
-  EXPECT_EQ(run_logged(base + (dir / "tol_all.json").string() + " --tolerance 1", dir / "tol_all.log", 60), 0) << read_text(dir / "tol_all.log");
+  EXPECT_EQ(run_logged(base + (dir / "tol_all.json").string() + " --tolerance 1", dir / "tol_all.log", 60), 0)
+      << read_text(dir / "tol_all.log");
   EXPECT_EQ(run_logged(base + (dir / "tol_fields.json").string() + " --tolerance reel_rate_m_per_s=1 --tolerance crawler_rate_m_per_s=1",
                        dir / "tol_fields.log", 60),
             0)
@@ -480,11 +480,11 @@ TEST_F(RecordedStack, VerifyTolerancesPerFieldAndRelative) {
 // identical, byte for byte, to the recorded one, and the node stops at the run's end.
 TEST_F(RecordedStack, ReplayIntoAControllerNodeGivesTheRecordedAnswers) {
   const auto [domain, partition] = private_run("hil");
-  Background node((bin_dir() / "tecs-reel-controller").string() + " " + scenario.string() + " --domain " + domain +
-                      " --partition " + partition,
-                  dir / "hil_node.log");
-  const int status = run_logged(kTecs + " replay " + mcap.string() + " --domain " + domain + " --partition " + partition,
-                                dir / "hil_replay.log", 60);
+  Background node(
+      (bin_dir() / "tecs-reel-controller").string() + " " + scenario.string() + " --domain " + domain + " --partition " + partition,
+      dir / "hil_node.log");
+  const int status =
+      run_logged(kTecs + " replay " + mcap.string() + " --domain " + domain + " --partition " + partition, dir / "hil_replay.log", 60);
   EXPECT_EQ(status, 0) << read_text(dir / "hil_replay.log") << "\nthe node's log:\n" << read_text(dir / "hil_node.log");
   EXPECT_NE(read_text(dir / "hil_replay.log").find("answers: 11000 tecs/ActuatorCommand, 11000 identical to the recording"),
             std::string::npos)
@@ -496,15 +496,16 @@ TEST_F(RecordedStack, ReplayIntoAControllerNodeGivesTheRecordedAnswers) {
 // Another controller answers differently: replay says at which tick and field, and fails.
 TEST_F(RecordedStack, ReplayNamesTheFirstDifferentAnswer) {
   const auto [domain, partition] = private_run("hil-passive");
-  Background node((bin_dir() / "tecs-reel-controller").string() + " " + scenario.string() + " --controller passive --domain " +
-                      domain + " --partition " + partition,
+  Background node((bin_dir() / "tecs-reel-controller").string() + " " + scenario.string() + " --controller passive --domain " + domain +
+                      " --partition " + partition,
                   dir / "hil_passive_node.log");
   EXPECT_EQ(run_logged(kTecs + " replay " + mcap.string() + " --domain " + domain + " --partition " + partition + " --stop 20",
                        dir / "hil_passive_replay.log", 60),
             1);
   const std::string log = read_text(dir / "hil_passive_replay.log");
-  const std::string head = "answers: 21 tecs/ActuatorCommand, 0 identical to the recording; first difference: tick 0, "
-                           "tecs/ActuatorCommand reel_rate_m_per_s[0]: recorded ";
+  const std::string head =
+      "answers: 21 tecs/ActuatorCommand, 0 identical to the recording; first difference: tick 0, "
+      "tecs/ActuatorCommand reel_rate_m_per_s[0]: recorded ";
   const std::size_t at = log.find(head);
   ASSERT_NE(at, std::string::npos) << log << "\nthe node's log:\n" << read_text(dir / "hil_passive_node.log");
   // The two values it names, as it prints them (round-trip precision): they differ.
@@ -597,7 +598,8 @@ TEST_F(RecordedStack, ReplayedIntoARecorderItRecordsTheSameSamples) {
   }
   const std::string log = read_text(dir / "again_replay.log");
   const auto at = log.find(" messages/s");
-  if (at != std::string::npos) RecordProperty("replay_fast_messages_per_s", log.substr(log.rfind(' ', at - 1) + 1, at - log.rfind(' ', at - 1) - 1));
+  if (at != std::string::npos)
+    RecordProperty("replay_fast_messages_per_s", log.substr(log.rfind(' ', at - 1) + 1, at - log.rfind(' ', at - 1) - 1));
 }
 
 // --loop N publishes the recording N times over (fast here): a recorder that does not stop at
@@ -698,7 +700,9 @@ TEST_F(RecordedStack, FoxglovesOwnMcapReaderOpensIt) {
     std::getline(in, header);
     std::vector<std::string> names;
     for (std::istringstream h(header); std::getline(h, header, ',');) names.push_back(header);
-    const auto col = [&](const std::string& n) { return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin()); };
+    const auto col = [&](const std::string& n) {
+      return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+    };
     const std::size_t tick = col("tick"), sf = col("station.sf_long[m/s^2]"), tension = col("upper_inner.tension[N]");
     for (std::string line; std::getline(in, line);) {
       std::vector<std::string> cells;
@@ -723,9 +727,9 @@ TEST_F(RecordedStack, FoxglovesOwnMcapReaderOpensIt) {
 TEST(RecordingLaunch, ADecimatedRecordingExportsAndAnalyses) {
   const fs::path dir = fresh_dir("recording_decimated");
   const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 1100.0);
-  ASSERT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --record-every 20 --out " + (dir / "stack").string(),
-                       dir / "launch.log", 60),
-            0)
+  ASSERT_EQ(
+      run_logged(kTecs + " launch " + scenario.string() + " --record-every 20 --out " + (dir / "stack").string(), dir / "launch.log", 60),
+      0)
       << read_text(dir / "launch.log");
   const auto stats = read_json(dir / "stack/recording.json");
   EXPECT_EQ(stats["lost"], 0) << stats.dump(2);
@@ -740,7 +744,9 @@ TEST(RecordingLaunch, ADecimatedRecordingExportsAndAnalyses) {
   for (const auto& [id, c] : r.channels()) {
     if (c.topic == "tecs/SensorFrame") EXPECT_EQ(c.metadata.at("tecs.record_every"), "20");
   }
-  ASSERT_EQ(run_logged(kTecs + " export " + (dir / "stack/recording.mcap").string() + " --csv " + (dir / "csv").string(), dir / "export.log", 30), 0)
+  ASSERT_EQ(
+      run_logged(kTecs + " export " + (dir / "stack/recording.mcap").string() + " --csv " + (dir / "csv").string(), dir / "export.log", 30),
+      0)
       << read_text(dir / "export.log");
   EXPECT_EQ(line_count(dir / "csv/tecs_SensorFrame.csv"), static_cast<std::size_t>(kTicks / 20 + 2));  // and the header
   ASSERT_EQ(run_logged(kTecs + " analyze " + (dir / "stack/recording.mcap").string() + " --figures none --out " + (dir / "an").string(),
@@ -754,15 +760,16 @@ TEST(RecordingLaunch, ADecimatedRecordingExportsAndAnalyses) {
 TEST(RecordingLaunch, ARealTimeRunIsRecordedAndVerifies) {
   const fs::path dir = fresh_dir("recording_realtime");
   const fs::path scenario = station_keeping_at_100_hz(dir, 5.0);
-  ASSERT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --mode realtime --out " + (dir / "stack").string(), dir / "launch.log", 60), 0)
+  ASSERT_EQ(
+      run_logged(kTecs + " launch " + scenario.string() + " --mode realtime --out " + (dir / "stack").string(), dir / "launch.log", 60), 0)
       << read_text(dir / "launch.log");
   const auto stats = read_json(dir / "stack/recording.json");
   EXPECT_EQ(stats["lost"], 0);
   EXPECT_EQ(stats["topics"]["tecs/SensorFrame"]["messages"], 501);  // ticks 0 .. 499, and the final state
   // By default the per-instance topics are left out: SensorFrame carries their values.
   for (const char* t : {"tecs/SegmentTelemetry", "tecs/AccelSample", "tecs/NavSample"}) EXPECT_FALSE(stats["topics"].contains(t)) << t;
-  for (const char* t : {"tecs/ActuatorCommand", "tecs/Guidance", "tecs/RunControl", "tecs/RateGroupHealth", "tecs/NodeStatus",
-                        "tecs/Scenario"}) {
+  for (const char* t :
+       {"tecs/ActuatorCommand", "tecs/Guidance", "tecs/RunControl", "tecs/RateGroupHealth", "tecs/NodeStatus", "tecs/Scenario"}) {
     EXPECT_TRUE(stats["topics"].contains(t)) << t;
   }
   const fs::path report = dir / "verify.json";
@@ -779,7 +786,8 @@ TEST(RecordingLaunch, ARealTimeRunIsRecordedAndVerifies) {
 TEST(RecordingLaunch, NoRecordLeavesTheRecorderOut) {
   const fs::path dir = fresh_dir("recording_no_record");
   const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", 100.0);
-  ASSERT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --no-record --out " + (dir / "stack").string(), dir / "launch.log", 60), 0)
+  ASSERT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --no-record --out " + (dir / "stack").string(), dir / "launch.log", 60),
+            0)
       << read_text(dir / "launch.log");
   EXPECT_FALSE(fs::exists(dir / "stack/recording.mcap"));
   EXPECT_FALSE(read_json(dir / "stack/launch.json")["nodes"].contains("recorder"));

@@ -11,26 +11,35 @@ namespace tecs::cdr {
 
 double Value::as_double() const {
   switch (kind) {
-    case Kind::boolean: return b ? 1.0 : 0.0;
-    case Kind::signed_integer: return static_cast<double>(i);
-    case Kind::unsigned_integer: return static_cast<double>(u);
-    case Kind::real: return d;
-    case Kind::text: return std::numeric_limits<double>::quiet_NaN();
+    case Kind::boolean:
+      return b ? 1.0 : 0.0;
+    case Kind::signed_integer:
+      return static_cast<double>(i);
+    case Kind::unsigned_integer:
+      return static_cast<double>(u);
+    case Kind::real:
+      return d;
+    case Kind::text:
+      return std::numeric_limits<double>::quiet_NaN();
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
 
 std::string Value::to_string() const {
   switch (kind) {
-    case Kind::boolean: return b ? "1" : "0";
-    case Kind::signed_integer: return std::to_string(i);
-    case Kind::unsigned_integer: return std::to_string(u);
+    case Kind::boolean:
+      return b ? "1" : "0";
+    case Kind::signed_integer:
+      return std::to_string(i);
+    case Kind::unsigned_integer:
+      return std::to_string(u);
     case Kind::real: {
       char buf[40];
       std::snprintf(buf, sizeof buf, "%.17g", d);
       return buf;
     }
-    case Kind::text: return s;
+    case Kind::text:
+      return s;
   }
   return "";
 }
@@ -98,19 +107,19 @@ class Reader {
     }
   }
 
-  static bool is_primitive_like(const TypeSpec& t) {
-    return t.kind == TypeKind::primitive || t.kind == TypeKind::enumeration;
-  }
+  static bool is_primitive_like(const TypeSpec& t) { return t.kind == TypeKind::primitive || t.kind == TypeKind::enumeration; }
 
   void value(const TypeSpec& t) {
     switch (t.kind) {
-      case TypeKind::primitive: primitive(t.primitive); return;
+      case TypeKind::primitive:
+        primitive(t.primitive);
+        return;
       case TypeKind::enumeration: {
         const std::uint32_t v = read<std::uint32_t>("enum " + t.name);
         const EnumDef* e = schema_.find_enum(t.name);
         if (e && v >= e->enumerators.size()) {
           fail_at(pos_ - 4, "enum " + t.name + " value " + std::to_string(v) + " is out of range (" +
-                                 std::to_string(e->enumerators.size()) + " enumerators)");
+                                std::to_string(e->enumerators.size()) + " enumerators)");
         }
         emit_signed(static_cast<std::int64_t>(v));
         return;
@@ -119,7 +128,8 @@ class Reader {
         const std::size_t at = align(4);
         const std::uint32_t n = read<std::uint32_t>("string length");
         if (n == 0) fail_at(at, "string length 0 (CDR strings count their terminating NUL)");
-        if (t.bound && n - 1 > t.bound) fail_at(at, "string of " + std::to_string(n - 1) + " characters exceeds its bound " + std::to_string(t.bound));
+        if (t.bound && n - 1 > t.bound)
+          fail_at(at, "string of " + std::to_string(n - 1) + " characters exceeds its bound " + std::to_string(t.bound));
         need(n, "string of " + std::to_string(n) + " bytes");
         const char* p = reinterpret_cast<const char*>(body_.data() + pos_);
         if (p[n - 1] != '\0') fail_at(pos_ + n - 1, "string is not NUL-terminated");
@@ -133,15 +143,16 @@ class Reader {
       case TypeKind::sequence: {
         const std::size_t at = align(4);
         const std::uint32_t n = read<std::uint32_t>("sequence length");
-        if (t.bound && n > t.bound) fail_at(at, "sequence of " + std::to_string(n) + " elements exceeds its bound " + std::to_string(t.bound));
+        if (t.bound && n > t.bound)
+          fail_at(at, "sequence of " + std::to_string(n) + " elements exceeds its bound " + std::to_string(t.bound));
         if (enc_.xcdr_version == 2 && !is_primitive_like(*t.element)) {
           fail_at(at, "sequence of " + t.element->describe() + " in XCDR2 (delimited collections) is not supported");
         }
         // Every element takes at least one byte: a count beyond what remains is corrupt (and
         // must not make us loop or allocate for billions of elements).
         if (n > body_.size() - pos_ && n > 0) {
-          fail_at(at, "sequence length " + std::to_string(n) + " exceeds the " + std::to_string(body_.size() - pos_) +
-                          " bytes that remain");
+          fail_at(at,
+                  "sequence length " + std::to_string(n) + " exceeds the " + std::to_string(body_.size() - pos_) + " bytes that remain");
         }
         for (std::uint32_t k = 0; k < n; ++k) {
           const std::size_t mark = path_.size();
@@ -181,16 +192,36 @@ class Reader {
         return;
       }
       case Primitive::octet:
-      case Primitive::uint8: emit_unsigned(read<std::uint8_t>(what)); return;
-      case Primitive::int8: emit_signed(read<std::int8_t>(what)); return;
-      case Primitive::int16: emit_signed(read<std::int16_t>(what)); return;
-      case Primitive::uint16: emit_unsigned(read<std::uint16_t>(what)); return;
-      case Primitive::int32: emit_signed(read<std::int32_t>(what)); return;
-      case Primitive::uint32: emit_unsigned(read<std::uint32_t>(what)); return;
-      case Primitive::int64: emit_signed(read<std::int64_t>(what)); return;
-      case Primitive::uint64: emit_unsigned(read<std::uint64_t>(what)); return;
-      case Primitive::float32: emit_real(static_cast<double>(read<float>(what))); return;
-      case Primitive::float64: emit_real(read<double>(what)); return;
+      case Primitive::uint8:
+        emit_unsigned(read<std::uint8_t>(what));
+        return;
+      case Primitive::int8:
+        emit_signed(read<std::int8_t>(what));
+        return;
+      case Primitive::int16:
+        emit_signed(read<std::int16_t>(what));
+        return;
+      case Primitive::uint16:
+        emit_unsigned(read<std::uint16_t>(what));
+        return;
+      case Primitive::int32:
+        emit_signed(read<std::int32_t>(what));
+        return;
+      case Primitive::uint32:
+        emit_unsigned(read<std::uint32_t>(what));
+        return;
+      case Primitive::int64:
+        emit_signed(read<std::int64_t>(what));
+        return;
+      case Primitive::uint64:
+        emit_unsigned(read<std::uint64_t>(what));
+        return;
+      case Primitive::float32:
+        emit_real(static_cast<double>(read<float>(what)));
+        return;
+      case Primitive::float64:
+        emit_real(read<double>(what));
+        return;
     }
   }
 
@@ -261,10 +292,22 @@ Encapsulation read_encapsulation(std::span<const std::byte> sample) {
   }
   Encapsulation e;
   switch (static_cast<unsigned>(sample[1])) {
-    case 0x00: e.little_endian = false; e.xcdr_version = 1; break;
-    case 0x01: e.little_endian = true; e.xcdr_version = 1; break;
-    case 0x06: e.little_endian = false; e.xcdr_version = 2; break;
-    case 0x07: e.little_endian = true; e.xcdr_version = 2; break;
+    case 0x00:
+      e.little_endian = false;
+      e.xcdr_version = 1;
+      break;
+    case 0x01:
+      e.little_endian = true;
+      e.xcdr_version = 1;
+      break;
+    case 0x06:
+      e.little_endian = false;
+      e.xcdr_version = 2;
+      break;
+    case 0x07:
+      e.little_endian = true;
+      e.xcdr_version = 2;
+      break;
     default:
       throw DecodeError("byte 0: encapsulation " + hex2(sample[0], sample[1]) +
                         " is not CDR (00 00/00 01) or PLAIN_CDR2 (00 06/00 07); parameter lists and delimited CDR are not supported");
@@ -299,9 +342,8 @@ void CdrDecoder::decode(std::span<const std::byte> sample, std::vector<Field>& o
   r.structure(*root_);
   const std::size_t left = sample.size() - 4 - r.position();
   if (left > 3) {  // up to 3 bytes pad the sample to a multiple of 4
-    throw DecodeError("byte " + std::to_string(r.position() + 4) + " of " + std::to_string(sample.size()) + ": " +
-                      std::to_string(left) + " bytes left after the last member of " + root_->name +
-                      " (the schema does not describe the sample)");
+    throw DecodeError("byte " + std::to_string(r.position() + 4) + " of " + std::to_string(sample.size()) + ": " + std::to_string(left) +
+                      " bytes left after the last member of " + root_->name + " (the schema does not describe the sample)");
   }
 }
 

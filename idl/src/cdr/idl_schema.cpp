@@ -13,46 +13,66 @@ std::size_t size_of(Primitive p) {
     case Primitive::char8:
     case Primitive::octet:
     case Primitive::int8:
-    case Primitive::uint8: return 1;
+    case Primitive::uint8:
+      return 1;
     case Primitive::int16:
-    case Primitive::uint16: return 2;
+    case Primitive::uint16:
+      return 2;
     case Primitive::int32:
     case Primitive::uint32:
-    case Primitive::float32: return 4;
+    case Primitive::float32:
+      return 4;
     case Primitive::int64:
     case Primitive::uint64:
-    case Primitive::float64: return 8;
+    case Primitive::float64:
+      return 8;
   }
   return 0;
 }
 
 std::string_view name_of(Primitive p) {
   switch (p) {
-    case Primitive::boolean: return "boolean";
-    case Primitive::char8: return "char";
-    case Primitive::octet: return "octet";
-    case Primitive::int8: return "int8";
-    case Primitive::uint8: return "uint8";
-    case Primitive::int16: return "short";
-    case Primitive::uint16: return "unsigned short";
-    case Primitive::int32: return "long";
-    case Primitive::uint32: return "unsigned long";
-    case Primitive::int64: return "long long";
-    case Primitive::uint64: return "unsigned long long";
-    case Primitive::float32: return "float";
-    case Primitive::float64: return "double";
+    case Primitive::boolean:
+      return "boolean";
+    case Primitive::char8:
+      return "char";
+    case Primitive::octet:
+      return "octet";
+    case Primitive::int8:
+      return "int8";
+    case Primitive::uint8:
+      return "uint8";
+    case Primitive::int16:
+      return "short";
+    case Primitive::uint16:
+      return "unsigned short";
+    case Primitive::int32:
+      return "long";
+    case Primitive::uint32:
+      return "unsigned long";
+    case Primitive::int64:
+      return "long long";
+    case Primitive::uint64:
+      return "unsigned long long";
+    case Primitive::float32:
+      return "float";
+    case Primitive::float64:
+      return "double";
   }
   return "?";
 }
 
 std::string TypeSpec::describe() const {
   switch (kind) {
-    case TypeKind::primitive: return std::string(name_of(primitive));
-    case TypeKind::string: return bound ? "string<" + std::to_string(bound) + ">" : "string";
+    case TypeKind::primitive:
+      return std::string(name_of(primitive));
+    case TypeKind::string:
+      return bound ? "string<" + std::to_string(bound) + ">" : "string";
     case TypeKind::sequence:
       return "sequence<" + (element ? element->describe() : std::string("?")) + (bound ? ", " + std::to_string(bound) : "") + ">";
     case TypeKind::structure:
-    case TypeKind::enumeration: return name;
+    case TypeKind::enumeration:
+      return name;
   }
   return "?";
 }
@@ -172,9 +192,7 @@ struct Annotation {
 
 class IdlParser {
  public:
-  IdlParser(std::string_view text, const std::string& source) : lexer_(text, source), source_(source) {
-    tokens_ = lexer_.tokens();
-  }
+  IdlParser(std::string_view text, const std::string& source) : lexer_(text, source), source_(source) { tokens_ = lexer_.tokens(); }
 
   IdlSchema parse() {
     IdlSchema schema;
@@ -295,15 +313,24 @@ class IdlParser {
     Extensibility e = Extensibility::final_type;
     for (const auto& a : notes) {
       std::string v;
-      if (a.name == "final") v = "FINAL";
-      else if (a.name == "appendable") v = "APPENDABLE";
-      else if (a.name == "mutable") v = "MUTABLE";
-      else if (a.name == "extensibility" && a.args.size() == 1) v = a.args[0];
-      else continue;
-      if (v == "FINAL") e = Extensibility::final_type;
-      else if (v == "APPENDABLE") e = Extensibility::appendable;
-      else if (v == "MUTABLE") e = Extensibility::mutable_type;
-      else self.lexer_.fail(a.line, a.column, "@extensibility(" + v + "): expected FINAL, APPENDABLE or MUTABLE");
+      if (a.name == "final")
+        v = "FINAL";
+      else if (a.name == "appendable")
+        v = "APPENDABLE";
+      else if (a.name == "mutable")
+        v = "MUTABLE";
+      else if (a.name == "extensibility" && a.args.size() == 1)
+        v = a.args[0];
+      else
+        continue;
+      if (v == "FINAL")
+        e = Extensibility::final_type;
+      else if (v == "APPENDABLE")
+        e = Extensibility::appendable;
+      else if (v == "MUTABLE")
+        e = Extensibility::mutable_type;
+      else
+        self.lexer_.fail(a.line, a.column, "@extensibility(" + v + "): expected FINAL, APPENDABLE or MUTABLE");
     }
     return e;
   }
@@ -405,10 +432,9 @@ class IdlParser {
     TypeSpec s;
     if (t.kind != Token::identifier && !is("::")) fail(t, "expected a type, found " + found(t));
     static const std::map<std::string, Primitive> simple = {
-        {"boolean", Primitive::boolean}, {"char", Primitive::char8},    {"octet", Primitive::octet},
-        {"int8", Primitive::int8},       {"uint8", Primitive::uint8},   {"int16", Primitive::int16},
-        {"uint16", Primitive::uint16},   {"int32", Primitive::int32},   {"uint32", Primitive::uint32},
-        {"int64", Primitive::int64},     {"uint64", Primitive::uint64}, {"float", Primitive::float32},
+        {"boolean", Primitive::boolean}, {"char", Primitive::char8},  {"octet", Primitive::octet},   {"int8", Primitive::int8},
+        {"uint8", Primitive::uint8},     {"int16", Primitive::int16}, {"uint16", Primitive::uint16}, {"int32", Primitive::int32},
+        {"uint32", Primitive::uint32},   {"int64", Primitive::int64}, {"uint64", Primitive::uint64}, {"float", Primitive::float32},
         {"double", Primitive::float64},  {"short", Primitive::int16}};
     if (t.text == "unsigned") {
       next();
@@ -453,8 +479,7 @@ class IdlParser {
       }
       return s;
     }
-    if (t.text == "wstring" || t.text == "wchar" || t.text == "any" || t.text == "fixed" || t.text == "map" ||
-        t.text == "long_double") {
+    if (t.text == "wstring" || t.text == "wchar" || t.text == "any" || t.text == "fixed" || t.text == "map" || t.text == "long_double") {
       fail(t, "'" + t.text + "' is not supported by this CDR decoder");
     }
     if (t.text == "sequence") {
@@ -509,8 +534,7 @@ class IdlParser {
     for (const auto& [name, s] : schema.structs_) check_not_recursive(schema, name, s, {});
   }
 
-  void check_not_recursive(const IdlSchema& schema, const std::string& root, const StructDef& s,
-                           std::vector<std::string> path) const {
+  void check_not_recursive(const IdlSchema& schema, const std::string& root, const StructDef& s, std::vector<std::string> path) const {
     path.push_back(s.name);
     if (path.size() > 64) lexer_.fail(s.line, 1, "struct " + root + " nests more than 64 levels deep");
     for (const auto& m : s.members) {
@@ -532,9 +556,7 @@ class IdlParser {
   std::vector<PendingRef> refs_;
 };
 
-IdlSchema IdlSchema::parse(std::string_view text, const std::string& source_name) {
-  return IdlParser(text, source_name).parse();
-}
+IdlSchema IdlSchema::parse(std::string_view text, const std::string& source_name) { return IdlParser(text, source_name).parse(); }
 
 namespace {
 std::string_view strip_global(std::string_view name) { return name.rfind("::", 0) == 0 ? name.substr(2) : name; }

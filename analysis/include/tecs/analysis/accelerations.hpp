@@ -18,11 +18,11 @@ inline constexpr std::array<const char*, 3> kSbrfAxes = {"front", "side", "long"
 inline constexpr std::array<const char*, 3> kSbrfAxisNames = {"front", "side", "longitudinal"};
 
 struct ComponentAnalysis {
-  std::string column;              //!< the run's column, e.g. "station.sf_front[m/s^2]"
-  std::vector<double> g;           //!< the time history [g]
-  AmplitudeSpectrum spectrum;      //!< of g, DC removed; spectrum.dc is the DC [g]
+  std::string column;          //!< the run's column, e.g. "station.sf_front[m/s^2]"
+  std::vector<double> g;       //!< the time history [g]
+  AmplitudeSpectrum spectrum;  //!< of g, DC removed; spectrum.dc is the DC [g]
   double min_g = 0.0, max_g = 0.0;
-  double peak_fluctuation_g = 0.0; //!< max |g − DC|: the fluctuation's amplitude [g]
+  double peak_fluctuation_g = 0.0;  //!< max |g − DC|: the fluctuation's amplitude [g]
 };
 
 struct BodyAccelerations {

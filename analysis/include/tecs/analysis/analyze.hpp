@@ -32,14 +32,14 @@ enum class FigureSet { automatic, station_keeping, maneuver, all, none };
 FigureSet parse_figure_set(const std::string& name);
 
 struct AnalyzeOptions {
-  std::filesystem::path run;                    //!< an output folder, or what one of `readers` accepts
+  std::filesystem::path run;                              //!< an output folder, or what one of `readers` accepts
   std::vector<std::shared_ptr<const RunReader>> readers;  //!< tried before the built-in ones (tecs analyze: MCAP)
-  std::optional<std::filesystem::path> out;     //!< default: RUN/analysis
-  std::optional<std::filesystem::path> scenario;  //!< instead of the one the run names
-  std::string station = "station";              //!< body names in the run's columns
-  std::optional<std::string> elevator;          //!< default: the scenario's crawling body, else "elevator"
+  std::optional<std::filesystem::path> out;               //!< default: RUN/analysis
+  std::optional<std::filesystem::path> scenario;          //!< instead of the one the run names
+  std::string station = "station";                        //!< body names in the run's columns
+  std::optional<std::string> elevator;                    //!< default: the scenario's crawling body, else "elevator"
   FigureSet figures = FigureSet::automatic;
-  std::string gnuplot = "gnuplot";              //!< the program that plots
+  std::string gnuplot = "gnuplot";  //!< the program that plots
 };
 
 //! One row of the report's table: a quantity, what the paper states, what this run gives.
@@ -53,17 +53,17 @@ struct ComparisonRow {
 struct Analysis {
   RunData run;
   std::filesystem::path out_dir;
-  std::string station, elevator;                 //!< body names used
+  std::string station, elevator;  //!< body names used
   RunClassification classification;
-  bool station_keeping_figures = false;          //!< Figs. 4-5 made
-  bool maneuver_figures = false;                 //!< Figs. 6-7 made
+  bool station_keeping_figures = false;  //!< Figs. 4-5 made
+  bool maneuver_figures = false;         //!< Figs. 6-7 made
   OrbitalRate orbital_rate;
   BodyAccelerations station_accelerations, elevator_accelerations;
   IdealElevator ideal;
   StationKeepingMetrics station_keeping;
-  std::optional<ManeuverMetrics> maneuver;       //!< when the run has crawler.rate and moved
+  std::optional<ManeuverMetrics> maneuver;  //!< when the run has crawler.rate and moved
   std::vector<ComparisonRow> station_keeping_rows, maneuver_rows, requirement_rows;
-  std::vector<Figure> figures;                   //!< made, in order
+  std::vector<Figure> figures;  //!< made, in order
   std::filesystem::path report_md, report_html, summary_json;
 };
 

@@ -31,11 +31,11 @@
 namespace tecs::analysis {
 
 struct Figure {
-  std::string id;                        //!< "Fig. 4"
-  std::string png;                       //!< file name in the output folder, e.g. "fig4_station.png"
-  std::string caption;                   //!< what it shows, panel by panel
-  std::filesystem::path script;          //!< the gnuplot script that makes it
-  std::vector<std::string> data_files;   //!< file names in the output folder
+  std::string id;                       //!< "Fig. 4"
+  std::string png;                      //!< file name in the output folder, e.g. "fig4_station.png"
+  std::string caption;                  //!< what it shows, panel by panel
+  std::filesystem::path script;         //!< the gnuplot script that makes it
+  std::vector<std::string> data_files;  //!< file names in the output folder
 };
 
 //! Fig. 4 (number 4, the Station: with the requirement) or Fig. 5 (number 5, the elevator).
@@ -47,7 +47,7 @@ Figure write_crawl_figure(const std::filesystem::path& out_dir, const RunData& r
                           const IdealElevator& ideal);
 
 //! Fig. 7: the Station during the crawl.
-Figure write_station_crawl_figure(const std::filesystem::path& out_dir, const std::string& scenario_name,
-                                  const std::vector<double>& time_s, const BodyAccelerations& station);
+Figure write_station_crawl_figure(const std::filesystem::path& out_dir, const std::string& scenario_name, const std::vector<double>& time_s,
+                                  const BodyAccelerations& station);
 
 }  // namespace tecs::analysis

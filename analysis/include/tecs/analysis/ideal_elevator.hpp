@@ -27,15 +27,15 @@
 namespace tecs::analysis {
 
 struct IdealElevator {
-  double omega_rad_per_s = 0.0;                  //!< Ω used [rad/s]
-  bool from_orbital_centre = false;              //!< false: d from the CM (no masses known)
-  std::vector<double> distance_from_station_m;   //!< |r_el − r_st| (CMRF positions) [m]
-  std::vector<double> height_m;                  //!< d(t), above the orbital centre [m]
-  std::vector<double> speed_m_per_s;             //!< ḋ [m/s]
-  std::vector<double> acceleration_m_per_s2;     //!< d̈ [m/s^2]
-  std::vector<double> front_g;                   //!< 2Ω ḋ / g0 [g]
-  std::vector<double> long_g;                    //!< 3Ω² d / g0 [g]
-  std::vector<double> long_with_crawl_g;         //!< (3Ω² d − d̈) / g0 [g]
+  double omega_rad_per_s = 0.0;                 //!< Ω used [rad/s]
+  bool from_orbital_centre = false;             //!< false: d from the CM (no masses known)
+  std::vector<double> distance_from_station_m;  //!< |r_el − r_st| (CMRF positions) [m]
+  std::vector<double> height_m;                 //!< d(t), above the orbital centre [m]
+  std::vector<double> speed_m_per_s;            //!< ḋ [m/s]
+  std::vector<double> acceleration_m_per_s2;    //!< d̈ [m/s^2]
+  std::vector<double> front_g;                  //!< 2Ω ḋ / g0 [g]
+  std::vector<double> long_g;                   //!< 3Ω² d / g0 [g]
+  std::vector<double> long_with_crawl_g;        //!< (3Ω² d − d̈) / g0 [g]
 };
 
 //! Central-difference derivative of x sampled every dt (one-sided at the ends); needs ≥ 2 samples.

@@ -30,12 +30,12 @@ struct RunData {
   std::string scenario_name;  //!< the run's scenario name
   //! The scenario that ran, when it could be found: masses (for the orbital centre) and orbit.
   std::optional<core::Scenario> scenario;
-  std::optional<std::string> scenario_file;          //!< where it was read from
-  std::optional<double> orbital_rate_rad_per_s;       //!< the run's initial orbital rate, if recorded
-  std::string status;                                 //!< "completed", "interrupted ...", or "" if unknown
-  std::vector<std::string> notes;                     //!< what the reader had to work around
-  std::vector<std::string> column_names;              //!< with units, in stored order
-  std::vector<std::vector<double>> columns;           //!< columns[i][row]
+  std::optional<std::string> scenario_file;      //!< where it was read from
+  std::optional<double> orbital_rate_rad_per_s;  //!< the run's initial orbital rate, if recorded
+  std::string status;                            //!< "completed", "interrupted ...", or "" if unknown
+  std::vector<std::string> notes;                //!< what the reader had to work around
+  std::vector<std::string> column_names;         //!< with units, in stored order
+  std::vector<std::vector<double>> columns;      //!< columns[i][row]
 
   std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }
   //! Whether a column for `quantity` (the name without its unit) exists, in any unit.

@@ -86,8 +86,8 @@ class CentreOfMassHold {
  private:
   bool enabled_ = false;
   double time_constant_s_ = 0.0;
-  double station_height_per_length_ = 0.0;  //!< c_0 [-]
-  double lowest_frequency_rad_per_s_ = 0.0; //!< w of the lowest segment at its initial length
+  double station_height_per_length_ = 0.0;   //!< c_0 [-]
+  double lowest_frequency_rad_per_s_ = 0.0;  //!< w of the lowest segment at its initial length
 };
 
 }  // namespace tecs::controllers

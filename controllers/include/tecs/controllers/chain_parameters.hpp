@@ -13,15 +13,15 @@
 namespace tecs::controllers {
 
 struct ChainParameters {
-  std::vector<double> masses_kg;            //!< per body [kg]
+  std::vector<double> masses_kg;  //!< per body [kg]
   //! Per segment: its tether's mass where the scenario gives it one (beads > 0), else 0 (the
   //! paper's massless segment) [kg]. Navigation places it at the midpoint of its two bodies;
   //! empty is all massless.
   std::vector<double> tether_masses_kg;
-  std::vector<double> axial_stiffness_N;    //!< per segment EA [N]
-  std::vector<bool> has_reel;               //!< per segment
-  std::optional<std::size_t> crawler_body;  //!< index of the elevator, if any
-  std::size_t reference_body = 0;           //!< the Station
+  std::vector<double> axial_stiffness_N;       //!< per segment EA [N]
+  std::vector<bool> has_reel;                  //!< per segment
+  std::optional<std::size_t> crawler_body;     //!< index of the elevator, if any
+  std::size_t reference_body = 0;              //!< the Station
   std::vector<std::size_t> tether_of_segment;  //!< per segment: index of its tether
   std::size_t tether_count = 0;
 

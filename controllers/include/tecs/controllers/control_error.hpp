@@ -26,7 +26,7 @@ inline void require_finite(double value, std::int64_t tick, const char* what) {
 //! The same with the name made by describe() only when the value is not finite: a check on
 //! every tick builds no string.
 template <typename Describe>
-  requires std::is_invocable_r_v<std::string, const Describe&>
+requires std::is_invocable_r_v<std::string, const Describe&>
 void require_finite(double value, std::int64_t tick, const Describe& describe) {
   if (!std::isfinite(value)) require_finite(value, tick, describe());
 }

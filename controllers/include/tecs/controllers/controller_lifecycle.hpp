@@ -38,8 +38,8 @@ class ControllerLifecycle {
   //! Forgets the configuration. Not real-time safe. Refused while active.
   void cleanup();
 
-  State state() const { return state_; }                     //!< real-time safe
-  bool active() const { return state_ == State::active; }    //!< real-time safe
+  State state() const { return state_; }                   //!< real-time safe
+  bool active() const { return state_ == State::active; }  //!< real-time safe
 
  protected:
   virtual void on_configure(const core::Scenario& scenario) = 0;

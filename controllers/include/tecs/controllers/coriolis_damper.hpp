@@ -50,8 +50,8 @@ void size_damping(CoriolisDamping& damping, const ChainParameters& chain);
 void coriolis_damping(const core::SensorFrame& frame, const ChainParameters& chain, double libration_damping_ratio,
                       double lateral_damping_ratio, CoriolisDamping& out);
 //! The same into a new CoriolisDamping. Not real-time safe.
-CoriolisDamping coriolis_damping(const core::SensorFrame& frame, const ChainParameters& chain,
-                                 double libration_damping_ratio, double lateral_damping_ratio);
+CoriolisDamping coriolis_damping(const core::SensorFrame& frame, const ChainParameters& chain, double libration_damping_ratio,
+                                 double lateral_damping_ratio);
 
 //! Keeps what the actuators have accumulated of the Coriolis terms on the law's offsets.
 class CoriolisDamper {
@@ -71,8 +71,8 @@ class CoriolisDamper {
   void set_crawler_accumulated(double accumulated_m) { crawler_accumulated_m_ = accumulated_m; }
   //! Rates for this tick into `out` (sized by size_damping): per tether, and for the crawler
   //! [m/s]. Real-time safe.
-  void update(const core::SensorFrame& frame, const ChainParameters& chain, double libration_damping_ratio,
-              double lateral_damping_ratio, double period_s, CoriolisDamping& out);
+  void update(const core::SensorFrame& frame, const ChainParameters& chain, double libration_damping_ratio, double lateral_damping_ratio,
+              double period_s, CoriolisDamping& out);
 
  private:
   std::vector<double> tether_accumulated_m_;

@@ -37,8 +37,8 @@ class LongitudinalDamper {
   void reset() { paid_m_ = 0.0; }
   //! The damper's reel rate [m/s] for this tick. length_rate: L' from navigation [m/s];
   //! others_rate: dl_0/dt caused by commands other than this controller's [m/s].
-  double update(double length_rate_m_per_s, double others_rate_m_per_s, double deployed_length_m,
-                double axial_stiffness_N, double reduced_mass_kg, double damping_ratio, double dt_s);
+  double update(double length_rate_m_per_s, double others_rate_m_per_s, double deployed_length_m, double axial_stiffness_N,
+                double reduced_mass_kg, double damping_ratio, double dt_s);
   double paid_out_m() const { return paid_m_; }
 
  private:

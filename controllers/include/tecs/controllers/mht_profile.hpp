@@ -32,24 +32,24 @@ class MhtProfile {
   //! shorter than the deceleration phase, or a zero or non-finite travel.
   MhtProfile(double total_travel_m, const MhtParameters& parameters);
 
-  double position_m(double t_s) const;           //!< x(t) [m], signed like the travel
-  double speed_m_per_s(double t_s) const;        //!< x'(t) [m/s]
+  double position_m(double t_s) const;             //!< x(t) [m], signed like the travel
+  double speed_m_per_s(double t_s) const;          //!< x'(t) [m/s]
   double acceleration_m_per_s2(double t_s) const;  //!< x''(t) [m/s^2]
 
   double total_travel_m() const { return sign_ * total_m_; }
-  double time_of_max_speed_s() const { return t_a_s_; }      //!< t_A [s]
-  double end_of_cruise_s() const { return t_b_s_; }          //!< t_B [s]
-  double cutoff_time_s() const { return t_sigma_s_; }        //!< t_sigma [s]
-  double max_speed_m_per_s() const { return v_max_; }        //!< [m/s], > 0
+  double time_of_max_speed_s() const { return t_a_s_; }  //!< t_A [s]
+  double end_of_cruise_s() const { return t_b_s_; }      //!< t_B [s]
+  double cutoff_time_s() const { return t_sigma_s_; }    //!< t_sigma [s]
+  double max_speed_m_per_s() const { return v_max_; }    //!< [m/s], > 0
 
  private:
-  double tanh_part(double t_s) const;        //!< D' tanh^g(a t)
+  double tanh_part(double t_s) const;  //!< D' tanh^g(a t)
   double tanh_speed(double t_s) const;
   double tanh_acceleration(double t_s) const;
   double total_m_;
   double sign_;
   MhtParameters p_;
-  double accel_decel_m_, cruise_m_;          //!< D', D''
+  double accel_decel_m_, cruise_m_;  //!< D', D''
   double t_a_s_, t_b_s_, t_sigma_s_, v_max_;
 };
 

@@ -15,8 +15,8 @@
 namespace tecs::controllers {
 
 struct ActuatorRates {
-  std::vector<double> reel_rate_m_per_s;  //!< per segment, 0 where no reel [m/s]
-  double crawler_rate_m_per_s = 0.0;      //!< [m/s]
+  std::vector<double> reel_rate_m_per_s;    //!< per segment, 0 where no reel [m/s]
+  double crawler_rate_m_per_s = 0.0;        //!< [m/s]
   std::vector<double> unreachable_m_per_s;  //!< per segment: what no actuator could give [m/s]
 };
 

@@ -17,9 +17,9 @@
 namespace tecs::controllers {
 
 struct StretchCorrection {
-  double natural_travel_m = 0.0;      //!< crawler travel in natural length [m]
-  double distance_before_m = 0.0;     //!< Station–elevator distance at equilibrium now [m]
-  double distance_after_m = 0.0;      //!< ... after the travel (= the target to 1e-6 m) [m]
+  double natural_travel_m = 0.0;   //!< crawler travel in natural length [m]
+  double distance_before_m = 0.0;  //!< Station–elevator distance at equilibrium now [m]
+  double distance_after_m = 0.0;   //!< ... after the travel (= the target to 1e-6 m) [m]
   //! The lower reel's feed-forward per metre of natural travel [-]: m3/m1 (the paper), or,
   //! where the reel controller holds the CM at the Station, the change of the lowest segment's
   //! natural length between the two equilibria with the CM there over the natural travel
@@ -33,8 +33,8 @@ struct StretchCorrection {
 inline constexpr double kMinimumSegmentAfterManeuver_m = 10.0;
 
 //! Throws ControlError when the target is not finite, not positive, or beyond the tether.
-StretchCorrection correct_for_stretch(const core::Scenario& scenario, const ChainParameters& chain,
-                                      const core::SensorFrame& now, double target_distance_m, bool compensate);
+StretchCorrection correct_for_stretch(const core::Scenario& scenario, const ChainParameters& chain, const core::SensorFrame& now,
+                                      double target_distance_m, bool compensate);
 
 //! Compensation ratio of the lower reel, m_elevator / m_lowest (the paper's m3/m1).
 double compensation_ratio(const ChainParameters& chain);

@@ -21,21 +21,20 @@
 namespace tecs::core {
 
 struct ChainGeometry {
-  Eigen::Vector3d center_of_mass_m = Eigen::Vector3d::Zero();         //!< in the input frame [m]
+  Eigen::Vector3d center_of_mass_m = Eigen::Vector3d::Zero();                 //!< in the input frame [m]
   Eigen::Vector3d center_of_mass_velocity_m_per_s = Eigen::Vector3d::Zero();  //!< [m/s]
-  double libration_in_plane_rad = 0.0;                                //!< theta [rad]
-  double libration_out_of_plane_rad = 0.0;                            //!< phi [rad]
+  double libration_in_plane_rad = 0.0;                                        //!< theta [rad]
+  double libration_out_of_plane_rad = 0.0;                                    //!< phi [rad]
   //! Columns: SBRF x (front), y (side), z (longitudinal) in the orbital frame's axes.
   Eigen::Matrix3d orbital_from_sbrf = Eigen::Matrix3d::Identity();
-  std::vector<double> lateral_in_plane_m;       //!< epsilon_I per body (0 for the two ends) [m]
-  std::vector<double> lateral_out_of_plane_m;   //!< epsilon_O per body (0 for the two ends) [m]
+  std::vector<double> lateral_in_plane_m;      //!< epsilon_I per body (0 for the two ends) [m]
+  std::vector<double> lateral_out_of_plane_m;  //!< epsilon_O per body (0 for the two ends) [m]
 };
 
 //! Geometry from body positions (and velocities) given in orbital-frame axes (x along track,
 //! y, z to the Earth), with any origin. Bodies ordered lowest first, at least two.
 ChainGeometry chain_geometry_in_orbital_axes(std::span<const Eigen::Vector3d> positions_m,
-                                             std::span<const Eigen::Vector3d> velocities_m_per_s,
-                                             std::span<const double> masses_kg);
+                                             std::span<const Eigen::Vector3d> velocities_m_per_s, std::span<const double> masses_kg);
 
 //! In-plane libration theta of the line from the lowest body to the highest, e = top - bottom:
 //! theta = atan2(e.x, -e.z) [rad]. Real-time safe.

@@ -18,16 +18,15 @@ struct InertialState {
 
 //! Columns are the ORF axes x, y, z expressed in ECI, for a point at r moving with v.
 //! x is the component of v normal to r (so the frame is defined for any non-radial v).
-Eigen::Matrix3d eci_from_orbital_frame(const Eigen::Vector3d& position_m,
-                                       const Eigen::Vector3d& velocity_m_per_s);
+Eigen::Matrix3d eci_from_orbital_frame(const Eigen::Vector3d& position_m, const Eigen::Vector3d& velocity_m_per_s);
 
 //! Unit orbit normal (h / |h|) in ECI for inclination i and right ascension of node raan.
 Eigen::Vector3d orbit_normal(double inclination_rad, double raan_rad);
 
 //! Position on a circular orbit of radius R at argument of latitude u, moving at angular rate
 //! rate_rad_per_s (not necessarily Keplerian): r = R (cos u P + sin u Q), v = rate × r.
-InertialState circular_orbit_state(double radius_m, double inclination_rad, double raan_rad,
-                                   double argument_of_latitude_rad, double rate_rad_per_s);
+InertialState circular_orbit_state(double radius_m, double inclination_rad, double raan_rad, double argument_of_latitude_rad,
+                                   double rate_rad_per_s);
 
 //! Keplerian mean motion n = sqrt(mu / a^3) [rad/s] of a circular orbit of radius a.
 double kepler_mean_motion(double radius_m);

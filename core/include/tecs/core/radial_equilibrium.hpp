@@ -31,11 +31,11 @@
 namespace tecs::core {
 
 struct RadialEquilibrium {
-  std::vector<double> offsets_m;            //!< per body, along the local vertical from the CM, up > 0 [m]
-  double rate_rad_per_s = 0.0;              //!< w [rad/s]
-  std::vector<double> stretched_length_m;   //!< per segment L_j [m]
-  std::vector<double> deployed_length_m;    //!< per segment natural length at reference temperature [m]
-  std::vector<double> tension_N;            //!< per segment [N]
+  std::vector<double> offsets_m;           //!< per body, along the local vertical from the CM, up > 0 [m]
+  double rate_rad_per_s = 0.0;             //!< w [rad/s]
+  std::vector<double> stretched_length_m;  //!< per segment L_j [m]
+  std::vector<double> deployed_length_m;   //!< per segment natural length at reference temperature [m]
+  std::vector<double> tension_N;           //!< per segment [N]
   int iterations = 0;
 };
 

@@ -20,26 +20,26 @@
 namespace tecs::core {
 
 struct SegmentSensors {
-  double tension_N = 0.0;              //!< load cell [N]
-  double deployed_length_m = 0.0;      //!< reel encoder: natural length paid out, l_0 [m]
-  double reel_rate_m_per_s = 0.0;      //!< reel tachometer: dl_0/dt [m/s]
-  double measured_length_m = 0.0;      //!< distance between the segment's two bodies (navigation) [m]
-  double temperature_K = 0.0;          //!< [K]
+  double tension_N = 0.0;          //!< load cell [N]
+  double deployed_length_m = 0.0;  //!< reel encoder: natural length paid out, l_0 [m]
+  double reel_rate_m_per_s = 0.0;  //!< reel tachometer: dl_0/dt [m/s]
+  double measured_length_m = 0.0;  //!< distance between the segment's two bodies (navigation) [m]
+  double temperature_K = 0.0;      //!< [K]
 };
 
 struct BodyNavigation {
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();         //!< relative to the Station [m]
-  Eigen::Vector3d velocity_m_per_s = Eigen::Vector3d::Zero();   //!< relative, turning frame [m/s]
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();        //!< relative to the Station [m]
+  Eigen::Vector3d velocity_m_per_s = Eigen::Vector3d::Zero();  //!< relative, turning frame [m/s]
 };
 
 struct SensorFrame {
   std::int64_t tick = 0;
-  std::int64_t time_ns = 0;                    //!< sim time the sample was taken [ns]
-  std::vector<SegmentSensors> segments;        //!< one per segment
-  std::vector<BodyNavigation> bodies;          //!< one per body
-  double crawler_travel_m = 0.0;               //!< crawler encoder: natural length climbed since t = 0 [m]
-  double crawler_rate_m_per_s = 0.0;           //!< [m/s]
-  double orbit_rate_rad_per_s = 0.0;           //!< the Station's orbital rate (from its orbit) [rad/s]
+  std::int64_t time_ns = 0;              //!< sim time the sample was taken [ns]
+  std::vector<SegmentSensors> segments;  //!< one per segment
+  std::vector<BodyNavigation> bodies;    //!< one per body
+  double crawler_travel_m = 0.0;         //!< crawler encoder: natural length climbed since t = 0 [m]
+  double crawler_rate_m_per_s = 0.0;     //!< [m/s]
+  double orbit_rate_rad_per_s = 0.0;     //!< the Station's orbital rate (from its orbit) [rad/s]
 };
 
 enum class CrawlPhase : std::int32_t { idle = 0, accelerating = 1, cruising = 2, decelerating = 3, arrived = 4 };
@@ -50,10 +50,10 @@ enum class CrawlPhase : std::int32_t { idle = 0, accelerating = 1, cruising = 2,
 //! controller has it when tick `tick`'s sensors come. There is none for tick 0.
 struct Guidance {
   std::int64_t tick = 0;
-  std::int64_t planned_from_tick = -1;         //!< the sensor frame it was computed from
-  double crawler_rate_m_per_s = 0.0;           //!< feed-forward crawler rate over the tick: + climbs [m/s]
-  double planned_travel_m = 0.0;               //!< Eq. (3) travel at the end of the tick, from the maneuver start [m]
-  double planned_speed_m_per_s = 0.0;          //!< Eq. (3) speed at the end of the tick [m/s]
+  std::int64_t planned_from_tick = -1;           //!< the sensor frame it was computed from
+  double crawler_rate_m_per_s = 0.0;             //!< feed-forward crawler rate over the tick: + climbs [m/s]
+  double planned_travel_m = 0.0;                 //!< Eq. (3) travel at the end of the tick, from the maneuver start [m]
+  double planned_speed_m_per_s = 0.0;            //!< Eq. (3) speed at the end of the tick [m/s]
   std::vector<double> reel_feedforward_m_per_s;  //!< per segment (0 where no reel): the lower reel's CM compensation [m/s]
   CrawlPhase phase = CrawlPhase::idle;
 };
@@ -63,8 +63,8 @@ struct Guidance {
 //! it as it is.
 struct ActuatorCommand {
   std::int64_t tick = 0;
-  std::vector<double> reel_rate_m_per_s;       //!< per segment (0 where no reel): + pays out [m/s]
-  double crawler_rate_m_per_s = 0.0;           //!< + climbs away from the Earth [m/s]
+  std::vector<double> reel_rate_m_per_s;  //!< per segment (0 where no reel): + pays out [m/s]
+  double crawler_rate_m_per_s = 0.0;      //!< + climbs away from the Earth [m/s]
 };
 
 //! The body every navigation sample is relative to: the Station, the most massive body.

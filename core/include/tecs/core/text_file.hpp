@@ -12,8 +12,9 @@ class FileError : public std::runtime_error {
  public:
   FileError(const std::filesystem::path& path, bool opening, const std::string& reason)
       : std::runtime_error(path.string() + (opening ? ": cannot be opened: " : ": cannot be read: ") + reason),
-        opening_(opening), reason_(reason) {}
-  bool opening() const { return opening_; }         //!< it could not be opened (else: not read to its end)
+        opening_(opening),
+        reason_(reason) {}
+  bool opening() const { return opening_; }              //!< it could not be opened (else: not read to its end)
   const std::string& reason() const { return reason_; }  //!< the system's word (strerror)
 
  private:

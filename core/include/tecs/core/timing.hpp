@@ -11,10 +11,10 @@
 namespace tecs::core {
 
 struct Timing {
-  std::int64_t control_period_ns = 0;   //!< [ns]
-  std::int64_t output_period_ns = 0;    //!< [ns]
-  std::int64_t duration_ns = 0;         //!< [ns]
-  std::int64_t ticks = 0;               //!< duration / control period
+  std::int64_t control_period_ns = 0;  //!< [ns]
+  std::int64_t output_period_ns = 0;   //!< [ns]
+  std::int64_t duration_ns = 0;        //!< [ns]
+  std::int64_t ticks = 0;              //!< duration / control period
   std::int64_t ticks_per_output = 0;
 };
 

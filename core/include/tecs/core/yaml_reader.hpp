@@ -55,11 +55,11 @@ struct Bounds {
   bool high_inclusive = true;
 
   static Bounds any() { return {}; }
-  static Bounds positive() { return {0.0, std::nullopt, false, true}; }     //!< > 0
-  static Bounds non_negative() { return {0.0, std::nullopt, true, true}; }  //!< >= 0
-  static Bounds at_least(double a) { return {a, std::nullopt, true, true}; }  //!< >= a
-  static Bounds closed(double a, double b) { return {a, b, true, true}; }     //!< [a, b]
-  static Bounds open(double a, double b) { return {a, b, false, false}; }     //!< (a, b)
+  static Bounds positive() { return {0.0, std::nullopt, false, true}; }          //!< > 0
+  static Bounds non_negative() { return {0.0, std::nullopt, true, true}; }       //!< >= 0
+  static Bounds at_least(double a) { return {a, std::nullopt, true, true}; }     //!< >= a
+  static Bounds closed(double a, double b) { return {a, b, true, true}; }        //!< [a, b]
+  static Bounds open(double a, double b) { return {a, b, false, false}; }        //!< (a, b)
   static Bounds closed_open(double a, double b) { return {a, b, true, false}; }  //!< [a, b)
   static Bounds open_closed(double a, double b) { return {a, b, false, true}; }  //!< (a, b]
 
@@ -109,8 +109,8 @@ class YamlNode {
   // Conversions. Each refuses a value of another kind with a message naming what is wanted.
   double as_number(const Bounds& bounds, std::string_view unit) const;  //!< finite, within bounds
   long long as_integer(const Bounds& bounds, std::string_view unit) const;
-  bool as_bool() const;  //!< true or false
-  std::string as_string() const;  //!< any scalar; empty refused
+  bool as_bool() const;                                                                 //!< true or false
+  std::string as_string() const;                                                        //!< any scalar; empty refused
   std::array<double, 3> as_vector3(const Bounds& bounds, std::string_view unit) const;  //!< [x, y, z]
   std::vector<YamlNode> as_list() const;
   YamlMap as_map() const;

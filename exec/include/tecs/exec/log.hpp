@@ -65,14 +65,24 @@ void at(spdlog::level::level_enum level, spdlog::format_string_t<Args...> f, Arg
   if (spdlog::should_log(level)) spdlog::log(level, "{}{}", sim_time_prefix(), fmt::format(f, std::forward<Args>(a)...));
 }
 template <class... Args>
-void trace(spdlog::format_string_t<Args...> f, Args&&... a) { at(spdlog::level::trace, f, std::forward<Args>(a)...); }
+void trace(spdlog::format_string_t<Args...> f, Args&&... a) {
+  at(spdlog::level::trace, f, std::forward<Args>(a)...);
+}
 template <class... Args>
-void debug(spdlog::format_string_t<Args...> f, Args&&... a) { at(spdlog::level::debug, f, std::forward<Args>(a)...); }
+void debug(spdlog::format_string_t<Args...> f, Args&&... a) {
+  at(spdlog::level::debug, f, std::forward<Args>(a)...);
+}
 template <class... Args>
-void info(spdlog::format_string_t<Args...> f, Args&&... a) { at(spdlog::level::info, f, std::forward<Args>(a)...); }
+void info(spdlog::format_string_t<Args...> f, Args&&... a) {
+  at(spdlog::level::info, f, std::forward<Args>(a)...);
+}
 template <class... Args>
-void warn(spdlog::format_string_t<Args...> f, Args&&... a) { at(spdlog::level::warn, f, std::forward<Args>(a)...); }
+void warn(spdlog::format_string_t<Args...> f, Args&&... a) {
+  at(spdlog::level::warn, f, std::forward<Args>(a)...);
+}
 template <class... Args>
-void error(spdlog::format_string_t<Args...> f, Args&&... a) { at(spdlog::level::err, f, std::forward<Args>(a)...); }
+void error(spdlog::format_string_t<Args...> f, Args&&... a) {
+  at(spdlog::level::err, f, std::forward<Args>(a)...);
+}
 
 }  // namespace tecs::exec::log

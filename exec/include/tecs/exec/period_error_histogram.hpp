@@ -20,8 +20,10 @@ class PeriodErrorHistogram {
  public:
   //! Counts one value [ns].
   void add(std::int64_t value_ns) {
-    if (value_ns < 0) ++negative_[bucket_of(magnitude(value_ns))];
-    else ++positive_[bucket_of(static_cast<std::uint64_t>(value_ns))];
+    if (value_ns < 0)
+      ++negative_[bucket_of(magnitude(value_ns))];
+    else
+      ++positive_[bucket_of(static_cast<std::uint64_t>(value_ns))];
     if (count_ == 0 || value_ns < min_) min_ = value_ns;
     if (count_ == 0 || value_ns > max_) max_ = value_ns;
     ++count_;
@@ -66,9 +68,7 @@ class PeriodErrorHistogram {
     const std::size_t octave = (bucket - kExact) / kSub, sub = (bucket - kExact) % kSub;
     return static_cast<std::uint64_t>(kSub + sub) << (octave + 1);
   }
-  static std::uint64_t width_of(std::size_t bucket) {
-    return bucket < kExact ? 1 : std::uint64_t{1} << ((bucket - kExact) / kSub + 1);
-  }
+  static std::uint64_t width_of(std::size_t bucket) { return bucket < kExact ? 1 : std::uint64_t{1} << ((bucket - kExact) / kSub + 1); }
   static constexpr std::size_t kBuckets = 128 + 57 * 64;  // magnitudes up to 2^64 - 1
 
  private:

@@ -23,13 +23,13 @@ namespace tecs::exec {
 
 //! What a rate group counts. Plain numbers, the payload of tecs/RateGroupHealth.
 struct RateGroupHealth {
-  std::int64_t cycles = 0;              //!< cycles run
-  std::int64_t slips = 0;               //!< cycles whose work ended past the next deadline
-  std::int64_t max_cycle_ns = 0;        //!< longest cycle's work [ns]
+  std::int64_t cycles = 0;                //!< cycles run
+  std::int64_t slips = 0;                 //!< cycles whose work ended past the next deadline
+  std::int64_t max_cycle_ns = 0;          //!< longest cycle's work [ns]
   std::int64_t last_period_error_ns = 0;  //!< the last cycle's start minus its deadline [ns]
-  std::int64_t late_inputs = 0;         //!< cycles on which an input it needed had not come (or was stale)
-  std::int64_t held_commands = 0;       //!< cycles that sent the last safe command again instead of a new one
-  std::int64_t refused_inputs = 0;      //!< inputs refused as malformed or not finite
+  std::int64_t late_inputs = 0;           //!< cycles on which an input it needed had not come (or was stale)
+  std::int64_t held_commands = 0;         //!< cycles that sent the last safe command again instead of a new one
+  std::int64_t refused_inputs = 0;        //!< inputs refused as malformed or not finite
 };
 
 class RateGroup {

@@ -73,7 +73,7 @@ class WallSecondTicks {
   static constexpr std::int64_t kSecondNs = 1'000'000'000;
   std::int64_t second_end_ns_;
   std::int64_t current_ = 0;
-  std::size_t seconds_ = 0;                          // complete seconds so far
+  std::size_t seconds_ = 0;                            // complete seconds so far
   std::map<std::int64_t, std::int64_t> seconds_with_;  // ticks in a second -> seconds with that many
 };
 

@@ -85,7 +85,7 @@ class CdrDecoder {
   CdrDecoder(IdlSchema schema, std::string_view type_name);
   CdrDecoder(const CdrDecoder&) = delete;  // root_ points into schema_
   CdrDecoder& operator=(const CdrDecoder&) = delete;
-  CdrDecoder(CdrDecoder&&) = default;      // std::map nodes move with the map
+  CdrDecoder(CdrDecoder&&) = default;  // std::map nodes move with the map
   CdrDecoder& operator=(CdrDecoder&&) = default;
 
   //! Decodes `sample` (header included), replacing `out`'s content; reuses its storage.

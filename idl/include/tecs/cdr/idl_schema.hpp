@@ -33,9 +33,7 @@ class SchemaError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class Primitive : std::uint8_t {
-  boolean, char8, octet, int8, uint8, int16, uint16, int32, uint32, int64, uint64, float32, float64
-};
+enum class Primitive : std::uint8_t { boolean, char8, octet, int8, uint8, int16, uint16, int32, uint32, int64, uint64, float32, float64 };
 //! Size in CDR [byte] (also its natural alignment).
 std::size_t size_of(Primitive p);
 //! "double", "unsigned long", ...
@@ -45,10 +43,10 @@ enum class TypeKind { primitive, string, sequence, structure, enumeration };
 
 struct TypeSpec {
   TypeKind kind = TypeKind::primitive;
-  Primitive primitive = Primitive::int32;    //!< kind == primitive
-  std::string name;                          //!< structure, enumeration: fully qualified once resolved
-  std::shared_ptr<const TypeSpec> element;   //!< sequence: the element type
-  std::uint32_t bound = 0;                   //!< string, sequence: the bound (0: unbounded)
+  Primitive primitive = Primitive::int32;   //!< kind == primitive
+  std::string name;                         //!< structure, enumeration: fully qualified once resolved
+  std::shared_ptr<const TypeSpec> element;  //!< sequence: the element type
+  std::uint32_t bound = 0;                  //!< string, sequence: the bound (0: unbounded)
   //! "double", "sequence<double>", "tecs::msg::Stamp", ...
   std::string describe() const;
 };

@@ -18,8 +18,9 @@ namespace tecs::dds {
 template <typename T>
 dds_entity_t create_topic(const Domain& domain) {
   Qos qos(TopicTraits<T>::profile);
-  return domain.check_endpoint(dds_create_topic(domain.participant(), TopicTraits<T>::descriptor(), TopicTraits<T>::name, qos.get(), nullptr),
-                               "publish or subscribe to", TopicTraits<T>::name);
+  return domain.check_endpoint(
+      dds_create_topic(domain.participant(), TopicTraits<T>::descriptor(), TopicTraits<T>::name, qos.get(), nullptr),
+      "publish or subscribe to", TopicTraits<T>::name);
 }
 
 //! A writer's counter from Cyclone's statistics (dds_create_statistics): "rexmit_bytes",
@@ -39,28 +40,24 @@ class Writer {
  public:
   explicit Writer(const Domain& domain) : publisher_(create_publisher(domain)), topic_(create_topic<T>(domain)) {
     Qos qos(TopicTraits<T>::profile, Endpoint::writer);
-    writer_ = Entity(domain.check_endpoint(dds_create_writer(publisher_.get(), topic_, qos.get(), nullptr), "publish", TopicTraits<T>::name));
+    writer_ =
+        Entity(domain.check_endpoint(dds_create_writer(publisher_.get(), topic_, qos.get(), nullptr), "publish", TopicTraits<T>::name));
     // A keyless topic has one instance: register it for the writer's life (see
     // register_instance; docs/dds.md, Health).
     if (TopicTraits<T>::descriptor()->m_nkeys == 0) register_instance(T{});
   }
-  void write(const T& sample) const {
-    check(dds_write(writer_.get(), &sample), std::string("dds_write ") + TopicTraits<T>::name);
-  }
+  void write(const T& sample) const { check(dds_write(writer_.get(), &sample), std::string("dds_write ") + TopicTraits<T>::name); }
   //! Registers the instance whose key `key_sample` holds, for the writer's life. Unregistered,
   //! an instance that no reader or history holds is made and freed again by every write (a
   //! garbage-collector request each time, and the freed key samples fill a pool: about 80 kB
   //! that look like a leak for the first 300 writes; docs/dds.md, Health).
   void register_instance(const T& key_sample) const {
     dds_instance_handle_t handle = 0;
-    check(dds_register_instance(writer_.get(), &handle, &key_sample),
-          std::string("dds_register_instance ") + TopicTraits<T>::name);
+    check(dds_register_instance(writer_.get(), &handle, &key_sample), std::string("dds_register_instance ") + TopicTraits<T>::name);
   }
   //! Whether Cyclone holds the instance whose key `key_sample` holds (registered, or kept by
   //! a reader or the history).
-  bool holds_instance(const T& key_sample) const {
-    return dds_lookup_instance(writer_.get(), &key_sample) != DDS_HANDLE_NIL;
-  }
+  bool holds_instance(const T& key_sample) const { return dds_lookup_instance(writer_.get(), &key_sample) != DDS_HANDLE_NIL; }
   //! Sends what batched writes have queued (see enable_write_batching).
   void flush() const { dds_write_flush(writer_.get()); }
   //! Waits until every matched reliable reader has acknowledged everything written; false on timeout.
@@ -92,7 +89,8 @@ class Reader {
   explicit Reader(const Domain& domain, bool keep_all = false) : subscriber_(create_subscriber(domain)), topic_(create_topic<T>(domain)) {
     Qos qos(TopicTraits<T>::profile);
     if (keep_all) dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
-    reader_ = Entity(domain.check_endpoint(dds_create_reader(subscriber_.get(), topic_, qos.get(), nullptr), "subscribe to", TopicTraits<T>::name));
+    reader_ = Entity(
+        domain.check_endpoint(dds_create_reader(subscriber_.get(), topic_, qos.get(), nullptr), "subscribe to", TopicTraits<T>::name));
   }
   //! Takes every available valid sample, calling each(sample) while the sample is on loan.
   //! Returns how many were taken. Allocates nothing of its own (each is not type-erased).

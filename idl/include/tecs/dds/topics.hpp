@@ -11,16 +11,16 @@ namespace tecs::dds {
 template <typename T>
 struct TopicTraits;
 
-#define TECS_TOPIC(TYPE, NAME, PROFILE)                                                  \
-  template <>                                                                           \
-  struct TopicTraits<TYPE> {                                                            \
-    static const dds_topic_descriptor_t* descriptor() { return &TYPE##_desc; }          \
-    static constexpr const char* name = NAME;                                           \
-    static constexpr QosProfile profile = PROFILE;                                      \
+#define TECS_TOPIC(TYPE, NAME, PROFILE)                                        \
+  template <>                                                                  \
+  struct TopicTraits<TYPE> {                                                   \
+    static const dds_topic_descriptor_t* descriptor() { return &TYPE##_desc; } \
+    static constexpr const char* name = NAME;                                  \
+    static constexpr QosProfile profile = PROFILE;                             \
   };
 
 //! Every topic: X(C type, topic name, QoS profile), in the order tools list them.
-#define TECS_TOPICS(X)                                                    \
+#define TECS_TOPICS(X)                                                         \
   X(tecs_msg_SegmentTelemetry, "tecs/SegmentTelemetry", QosProfile::telemetry) \
   X(tecs_msg_AccelSample, "tecs/AccelSample", QosProfile::telemetry)           \
   X(tecs_msg_NavSample, "tecs/NavSample", QosProfile::telemetry)               \

@@ -55,7 +55,7 @@ class ActuatorSet final : public NaturalLengthSource {
   bool at_rest_under(const ActuatorCommands& commands) const;
 
  private:
-  std::vector<double> deployed_m_;                 //!< l_0 at the start of the tick [m]
+  std::vector<double> deployed_m_;  //!< l_0 at the start of the tick [m]
   std::vector<std::optional<RateActuator>> reels_;
   std::optional<RateActuator> crawler_;
   std::optional<std::size_t> crawler_body_;

@@ -43,10 +43,10 @@ struct ChainBody {
 
 struct ChainSegment {
   std::string name;
-  double axial_stiffness_N = 0.0;        //!< EA [N]
-  double thermal_expansion_per_K = 0.0;  //!< CTE [1/K]
+  double axial_stiffness_N = 0.0;          //!< EA [N]
+  double thermal_expansion_per_K = 0.0;    //!< CTE [1/K]
   double reference_temperature_K = 290.0;  //!< [K]
-  double kelvin_voigt_time_s = 0.0;      //!< [s]
+  double kelvin_voigt_time_s = 0.0;        //!< [s]
 };
 
 //! Where the natural lengths at reference temperature come from (reels, crawler).
@@ -97,9 +97,7 @@ class ChainModel final : public OdeSystem {
   std::size_t position_elements() const override { return 3 * bodies_.size(); }
   void evaluate(double t_s, const Eigen::VectorXd& x, ChainEvaluation& out) const;
 
-  Eigen::Vector3d position(const Eigen::VectorXd& x, std::size_t body) const {
-    return x.segment<3>(static_cast<Eigen::Index>(3 * body));
-  }
+  Eigen::Vector3d position(const Eigen::VectorXd& x, std::size_t body) const { return x.segment<3>(static_cast<Eigen::Index>(3 * body)); }
   Eigen::Vector3d velocity(const Eigen::VectorXd& x, std::size_t body) const {
     return x.segment<3>(static_cast<Eigen::Index>(3 * (bodies_.size() + body)));
   }
@@ -109,8 +107,7 @@ class ChainModel final : public OdeSystem {
   //! Index of T_0 in the state vector (6N).
   std::size_t temperature_offset() const { return 6 * bodies_.size(); }
   //! State vector from positions and velocities (ECI) and segment temperatures [K].
-  Eigen::VectorXd make_state(std::span<const Eigen::Vector3d> positions_m,
-                             std::span<const Eigen::Vector3d> velocities_m_per_s,
+  Eigen::VectorXd make_state(std::span<const Eigen::Vector3d> positions_m, std::span<const Eigen::Vector3d> velocities_m_per_s,
                              std::span<const double> temperatures_K) const;
 
  private:

@@ -20,8 +20,7 @@ double greenwich_mean_sidereal_angle_rad(double days_since_j2000);
 
 //! ECI position [m] of an Earth-fixed point given by its geocentric spherical coordinates at a
 //! sidereal angle: radius r, latitude, east longitude.
-Eigen::Vector3d eci_from_earth_fixed(double radius_m, double latitude_rad, double longitude_rad,
-                                     double sidereal_angle_rad);
+Eigen::Vector3d eci_from_earth_fixed(double radius_m, double latitude_rad, double longitude_rad, double sidereal_angle_rad);
 
 //! Velocity [m/s, ECI] of the air at r when the atmosphere turns with the Earth: omega_E Z x r.
 Eigen::Vector3d corotating_air_velocity(const Eigen::Vector3d& position_m);

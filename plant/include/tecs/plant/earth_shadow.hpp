@@ -27,7 +27,7 @@ using ShadowModel = core::Environment::ShadowModel;
 enum class ShadowRegion { sunlit, penumbra, umbra };
 
 struct Illumination {
-  double fraction = 1.0;                      //!< of the Sun's disc seen, 0..1 [-]
+  double fraction = 1.0;  //!< of the Sun's disc seen, 0..1 [-]
   ShadowRegion region = ShadowRegion::sunlit;
 };
 

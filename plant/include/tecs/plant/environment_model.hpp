@@ -43,9 +43,7 @@ class EnvironmentModel {
 
   //! The atmosphere at ECI position r [m]: geodetic height and latitude, the Sun's hour angle.
   AtmosphereSample air(const Eigen::Vector3d& position_m, double t_s) const;
-  double air_density_kg_per_m3(const Eigen::Vector3d& position_m, double t_s) const {
-    return air(position_m, t_s).density_kg_per_m3;
-  }
+  double air_density_kg_per_m3(const Eigen::Vector3d& position_m, double t_s) const { return air(position_m, t_s).density_kg_per_m3; }
 
   Illumination illumination(const Eigen::Vector3d& position_m, double t_s) const;
   ShadowMargins shadow_margins(const Eigen::Vector3d& position_m, double t_s) const;

@@ -12,9 +12,9 @@
 
 namespace tecs::plant {
 
-inline constexpr double kJulianDateJ2000 = 2451545.0;   //!< 2000-01-01T12:00:00 [JD]
-inline constexpr double kJulianDate1958 = 2436204.5;    //!< 1958-01-01T00:00:00 [JD], origin of Jacchia's seasonal terms
-inline constexpr double kSecondsPerDay = 86400.0;       //!< [s/day]
+inline constexpr double kJulianDateJ2000 = 2451545.0;  //!< 2000-01-01T12:00:00 [JD]
+inline constexpr double kJulianDate1958 = 2436204.5;   //!< 1958-01-01T00:00:00 [JD], origin of Jacchia's seasonal terms
+inline constexpr double kSecondsPerDay = 86400.0;      //!< [s/day]
 
 //! Julian date [days] of a Gregorian UTC date and time (day of month 1-based, fractional seconds allowed).
 double julian_date(int year, int month, int day, int hour, int minute, double second);

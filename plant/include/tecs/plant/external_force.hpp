@@ -11,8 +11,8 @@
 namespace tecs::plant {
 
 struct ForceContext {
-  double time_s = 0.0;                                //!< sim time [s]
-  std::span<const Eigen::Vector3d> positions_m;       //!< ECI [m]
+  double time_s = 0.0;                                  //!< sim time [s]
+  std::span<const Eigen::Vector3d> positions_m;         //!< ECI [m]
   std::span<const Eigen::Vector3d> velocities_m_per_s;  //!< ECI [m/s]
 };
 

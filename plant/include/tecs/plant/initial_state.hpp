@@ -15,8 +15,8 @@ namespace tecs::plant {
 using core::RadialEquilibrium;
 
 struct InitialState {
-  Eigen::VectorXd state;                    //!< ChainModel layout [r..., v..., T...] (ECI, K), per node and link
-  RadialEquilibrium equilibrium;            //!< per scenario body and segment
+  Eigen::VectorXd state;          //!< ChainModel layout [r..., v..., T...] (ECI, K), per node and link
+  RadialEquilibrium equilibrium;  //!< per scenario body and segment
 };
 
 InitialState make_initial_state(const core::Scenario& scenario);

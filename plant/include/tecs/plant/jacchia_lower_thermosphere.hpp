@@ -34,15 +34,14 @@ double temperature_below_125_km_K(double height_km, double inflection_temperatur
 std::array<std::complex<double>, 4> temperature_roots_km(double inflection_temperature_K);
 
 //! I_N(za, z) above, N given by ascending coefficients (at most 7: degree <= 6) [km^-4 x N].
-double hydrostatic_integral(std::span<const double> numerator, const std::array<std::complex<double>, 4>& roots_km,
-                            double from_km, double to_km);
+double hydrostatic_integral(std::span<const double> numerator, const std::array<std::complex<double>, 4>& roots_km, double from_km,
+                            double to_km);
 
 //! Density [g/cm^3] of the mixed region, 90 <= z <= 100 km, before Jacchia's corrections.
 double mixed_region_density_g_cm3(double height_km, double inflection_temperature_K);
 
 //! Density [g/cm^3] of the diffusion region, 100 <= z <= 125 km, before Jacchia's
 //! corrections: each constituent from its share of Roberts' fit of rho(100 km)(T_inf).
-double diffusion_region_density_g_cm3(double height_km, double inflection_temperature_K,
-                                      double exospheric_temperature_K);
+double diffusion_region_density_g_cm3(double height_km, double inflection_temperature_K, double exospheric_temperature_K);
 
 }  // namespace tecs::plant::jacchia

@@ -59,9 +59,9 @@ struct AtmosphereDate {
 AtmosphereDate atmosphere_date(double days_since_1958);
 
 struct AtmosphereSample {
-  double density_kg_per_m3 = 0.0;          //!< [kg/m^3]
-  double temperature_K = 0.0;              //!< T(z) [K]
-  double exospheric_temperature_K = 0.0;   //!< T_inf [K]
+  double density_kg_per_m3 = 0.0;         //!< [kg/m^3]
+  double temperature_K = 0.0;             //!< T(z) [K]
+  double exospheric_temperature_K = 0.0;  //!< T_inf [K]
 };
 
 class JacchiaRoberts {
@@ -70,20 +70,18 @@ class JacchiaRoberts {
 
   //! Density and temperatures at a point; throws std::domain_error below 90 km.
   AtmosphereSample sample(const AtmospherePoint& point, const AtmosphereDate& date) const;
-  double density_kg_per_m3(const AtmospherePoint& point, const AtmosphereDate& date) const {
-    return sample(point, date).density_kg_per_m3;
-  }
+  double density_kg_per_m3(const AtmospherePoint& point, const AtmosphereDate& date) const { return sample(point, date).density_kg_per_m3; }
   //! T_inf [K] at a point (the geomagnetic term depends on whether the height is below 200 km).
   double exospheric_temperature_K(const AtmospherePoint& point) const;
   const SpaceWeather& weather() const { return weather_; }
 
-  static constexpr double kFloor_m = 90e3;    //!< lowest height of the model [m]
+  static constexpr double kFloor_m = 90e3;      //!< lowest height of the model [m]
   static constexpr double kCeiling_m = 2500e3;  //!< above it the density is 0 [m]
 
  private:
   SpaceWeather weather_;
-  double night_minimum_K_;   //!< T_c [K]
-  double exp_kp_;            //!< e^Kp
+  double night_minimum_K_;  //!< T_c [K]
+  double exp_kp_;           //!< e^Kp
 };
 
 }  // namespace tecs::plant

@@ -22,10 +22,10 @@
 namespace tecs::plant {
 
 struct BodyMeasurement {
-  Eigen::Vector3d position_cmrf_m;                 //!< relative to the CM, CMRF axes [m]
-  Eigen::Vector3d velocity_cmrf_m_per_s;           //!< relative to the CM, seen in the turning CMRF [m/s]
-  Eigen::Vector3d specific_force_eci_m_per_s2;     //!< [m/s^2]
-  Eigen::Vector3d specific_force_sbrf_m_per_s2;    //!< front, side, longitudinal [m/s^2]
+  Eigen::Vector3d position_cmrf_m;               //!< relative to the CM, CMRF axes [m]
+  Eigen::Vector3d velocity_cmrf_m_per_s;         //!< relative to the CM, seen in the turning CMRF [m/s]
+  Eigen::Vector3d specific_force_eci_m_per_s2;   //!< [m/s^2]
+  Eigen::Vector3d specific_force_sbrf_m_per_s2;  //!< front, side, longitudinal [m/s^2]
 };
 
 struct SegmentMeasurement {
@@ -40,15 +40,15 @@ struct SegmentMeasurement {
 
 struct Measurements {
   std::int64_t tick = 0;
-  std::int64_t time_ns = 0;          //!< sim time [ns]
-  core::InertialState center_of_mass;   //!< ECI
+  std::int64_t time_ns = 0;                //!< sim time [ns]
+  core::InertialState center_of_mass;      //!< ECI
   double center_of_mass_altitude_m = 0.0;  //!< |r_cm| - equatorial radius [m]
   Eigen::Matrix3d eci_from_cmrf = Eigen::Matrix3d::Identity();
-  core::ChainGeometry geometry;      //!< in CMRF axes
+  core::ChainGeometry geometry;  //!< in CMRF axes
   std::vector<BodyMeasurement> bodies;
   std::vector<SegmentMeasurement> segments;
-  double crawler_travel_m = 0.0;     //!< natural length travelled up the tether since t = 0 [m]
-  double crawler_rate_m_per_s = 0.0; //!< [m/s]
+  double crawler_travel_m = 0.0;      //!< natural length travelled up the tether since t = 0 [m]
+  double crawler_rate_m_per_s = 0.0;  //!< [m/s]
   //! Fraction of the Sun's disc seen from the CM (environment.shadow_model), 0..1 [-].
   double illumination_fraction = 1.0;
   //! Every terminator crossing of the CM since t = 0, oldest first (terminator_events.hpp).

@@ -94,8 +94,8 @@ class Plant {
   ActuatorCommands commands_;
   std::int64_t tick_ = 0;
   TerminatorWatch terminator_;
-  bool free_running_ = false;  //!< the free stepper holds the state (ahead of state_)
-  double watched_to_s_ = 0.0;  //!< the terminator watch's last sample while free running [s]
+  bool free_running_ = false;    //!< the free stepper holds the state (ahead of state_)
+  double watched_to_s_ = 0.0;    //!< the terminator watch's last sample while free running [s]
   Eigen::VectorXd free_sample_;  //!< a state interpolated for the watch
 };
 
@@ -104,7 +104,6 @@ class Plant {
 //! force, the Eq. (2) RadiativeHeating), all reading `environment` (built from the scenario
 //! when null). The model holds nothing by itself: Plant applies environment.density_update
 //! (ChainModel::hold_environment at each tick's start).
-std::unique_ptr<ChainModel> make_chain_model(const core::Scenario& scenario,
-                                             std::shared_ptr<const EnvironmentModel> environment = nullptr);
+std::unique_ptr<ChainModel> make_chain_model(const core::Scenario& scenario, std::shared_ptr<const EnvironmentModel> environment = nullptr);
 
 }  // namespace tecs::plant

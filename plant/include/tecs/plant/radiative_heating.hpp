@@ -17,8 +17,8 @@
 namespace tecs::plant {
 
 //! What one segment sees at its midpoint, and its Eq. (2) inputs.
-WireRadiation segment_radiation(const EnvironmentModel& environment, const Eigen::Vector3d& lower_m,
-                                const Eigen::Vector3d& upper_m, double t_s);
+WireRadiation segment_radiation(const EnvironmentModel& environment, const Eigen::Vector3d& lower_m, const Eigen::Vector3d& upper_m,
+                                double t_s);
 
 class RadiativeHeating final : public SegmentHeating {
  public:

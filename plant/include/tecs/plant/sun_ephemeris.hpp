@@ -15,8 +15,8 @@
 
 namespace tecs::plant {
 
-inline constexpr double kAstronomicalUnit_m = 1.495978707e11;  //!< IAU 2012 [m]
-inline constexpr double kSunRadius_m = 6.957e8;                //!< IAU 2015 nominal solar radius [m]
+inline constexpr double kAstronomicalUnit_m = 1.495978707e11;                           //!< IAU 2012 [m]
+inline constexpr double kSunRadius_m = 6.957e8;                                         //!< IAU 2015 nominal solar radius [m]
 inline constexpr double kObliquityJ2000_rad = 23.439 * 3.14159265358979323846 / 180.0;  //!< epsilon at J2000 [rad]
 
 struct SunPosition {
@@ -26,8 +26,8 @@ struct SunPosition {
   double obliquity_rad = kObliquityJ2000_rad;            //!< epsilon [rad]
 
   Eigen::Vector3d position_m() const { return distance_m * direction; }  //!< ECI [m]
-  double declination_rad() const;      //!< asin(direction.z) [rad]
-  double right_ascension_rad() const;  //!< atan2(y, x), in (-pi, pi] [rad]
+  double declination_rad() const;                                        //!< asin(direction.z) [rad]
+  double right_ascension_rad() const;                                    //!< atan2(y, x), in (-pi, pi] [rad]
 };
 
 //! The Astronomical Almanac's low-precision Sun at days_since_j2000 (JD - 2451545.0).

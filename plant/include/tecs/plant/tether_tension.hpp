@@ -12,7 +12,7 @@ namespace tecs::plant {
 //! Tension [N] for a segment of length L [m] changing at Ldot [m/s], natural length
 //! natural_length [m] changing at natural_rate [m/s], axial stiffness EA [N] and Kelvin–Voigt
 //! time tau [s].
-double tether_tension(double length_m, double length_rate_m_per_s, double natural_length_m,
-                      double natural_rate_m_per_s, double axial_stiffness_N, double kelvin_voigt_time_s);
+double tether_tension(double length_m, double length_rate_m_per_s, double natural_length_m, double natural_rate_m_per_s,
+                      double axial_stiffness_N, double kelvin_voigt_time_s);
 
 }  // namespace tecs::plant

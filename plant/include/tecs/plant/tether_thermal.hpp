@@ -23,21 +23,21 @@ namespace tecs::plant {
 
 //! What the wire is: its radius and surface, and its heat capacity per unit length.
 struct WireThermalProperties {
-  double radius_m = 1.0e-3;                  //!< r [m]
-  double solar_absorptivity = 0.75;          //!< alpha [-]
-  double infrared_absorptivity = 0.5;        //!< alpha_bar [-]
-  double emissivity = 0.5;                   //!< eps [-]
-  double heat_capacity_J_per_mK = 12.125;    //!< rho c pi r^2 = linear density x c [J/(m K)]
+  double radius_m = 1.0e-3;                //!< r [m]
+  double solar_absorptivity = 0.75;        //!< alpha [-]
+  double infrared_absorptivity = 0.5;      //!< alpha_bar [-]
+  double emissivity = 0.5;                 //!< eps [-]
+  double heat_capacity_J_per_mK = 12.125;  //!< rho c pi r^2 = linear density x c [J/(m K)]
 };
 
 //! What the wire sees at one instant.
 struct WireRadiation {
-  double solar_flux_W_per_m2 = 0.0;          //!< I at the wire's distance from the Sun [W/m^2]
-  double sunlit_fraction = 1.0;              //!< nu, fraction of the Sun's disc seen [-]
-  double sin_sun_to_axis = 1.0;              //!< sin(beta) [-]
-  double cos_sun_zenith = 0.0;               //!< cos(gamma) [-]
-  double view_factor = 0.0;                  //!< f [-]
-  double earth_albedo = 0.3;                 //!< a [-]
+  double solar_flux_W_per_m2 = 0.0;             //!< I at the wire's distance from the Sun [W/m^2]
+  double sunlit_fraction = 1.0;                 //!< nu, fraction of the Sun's disc seen [-]
+  double sin_sun_to_axis = 1.0;                 //!< sin(beta) [-]
+  double cos_sun_zenith = 0.0;                  //!< cos(gamma) [-]
+  double view_factor = 0.0;                     //!< f [-]
+  double earth_albedo = 0.3;                    //!< a [-]
   double earth_infrared_temperature_K = 255.0;  //!< T_E [K]
 };
 

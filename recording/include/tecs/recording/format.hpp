@@ -10,9 +10,8 @@
 namespace tecs::recording {
 
 //! 0x89 'M' 'C' 'A' 'P' '0' '\r' '\n', at the start and at the end of every file.
-inline constexpr std::array<std::byte, 8> kMagic = {
-    std::byte{0x89}, std::byte{'M'}, std::byte{'C'}, std::byte{'A'},
-    std::byte{'P'},  std::byte{'0'}, std::byte{'\r'}, std::byte{'\n'}};
+inline constexpr std::array<std::byte, 8> kMagic = {std::byte{0x89}, std::byte{'M'}, std::byte{'C'},  std::byte{'A'},
+                                                    std::byte{'P'},  std::byte{'0'}, std::byte{'\r'}, std::byte{'\n'}};
 
 //! Every record: <opcode:uint8><content length:uint64><content>.
 inline constexpr std::size_t kRecordPrefixBytes = 9;

@@ -25,13 +25,13 @@ namespace tecs::recording {
 
 //! Where a Chunk is, and what the index (or its header, when scanning) says of it.
 struct ChunkInfo {
-  std::uint64_t offset = 0;   //!< [byte] of the Chunk record (its opcode) from the start of the file
-  std::uint64_t length = 0;   //!< [byte] of the whole record, opcode and length prefix included
+  std::uint64_t offset = 0;  //!< [byte] of the Chunk record (its opcode) from the start of the file
+  std::uint64_t length = 0;  //!< [byte] of the whole record, opcode and length prefix included
   std::uint64_t message_start_time_ns = 0;
   std::uint64_t message_end_time_ns = 0;
-  std::string compression;    //!< "", "zstd", "lz4"
-  std::uint64_t compressed_size = 0;    //!< [byte] of the records field as stored
-  std::uint64_t uncompressed_size = 0;  //!< [byte] of the records field uncompressed
+  std::string compression;                 //!< "", "zstd", "lz4"
+  std::uint64_t compressed_size = 0;       //!< [byte] of the records field as stored
+  std::uint64_t uncompressed_size = 0;     //!< [byte] of the records field uncompressed
   std::vector<std::uint16_t> channel_ids;  //!< channels with messages in it (from the Chunk Index); empty: unknown
 };
 

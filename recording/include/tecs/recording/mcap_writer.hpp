@@ -25,22 +25,22 @@
 namespace tecs::recording {
 
 struct WriterOptions {
-  std::string profile;                              //!< Header profile; "" = no well-known profile
-  std::string library;                              //!< Header library; "" = "tecs <version>"
-  Compression compression = Compression::zstd;      //!< of every chunk
-  int compression_level = 0;                        //!< 0: the algorithm's default (zstd 3, lz4 fast)
-  std::uint64_t chunk_size_bytes = 1024 * 1024;     //!< [byte] a chunk closes once its uncompressed records reach this
-  bool compute_crcs = true;                         //!< chunk, data section and summary CRCs (0 = "not available" when off)
-  bool sync_chunks = false;                         //!< fdatasync after each chunk (survives power loss, costs time)
+  std::string profile;                           //!< Header profile; "" = no well-known profile
+  std::string library;                           //!< Header library; "" = "tecs <version>"
+  Compression compression = Compression::zstd;   //!< of every chunk
+  int compression_level = 0;                     //!< 0: the algorithm's default (zstd 3, lz4 fast)
+  std::uint64_t chunk_size_bytes = 1024 * 1024;  //!< [byte] a chunk closes once its uncompressed records reach this
+  bool compute_crcs = true;                      //!< chunk, data section and summary CRCs (0 = "not available" when off)
+  bool sync_chunks = false;                      //!< fdatasync after each chunk (survives power loss, costs time)
 };
 
 //! What the writer has done so far.
 struct WriterStats {
   std::uint64_t messages = 0;
-  std::uint64_t chunks = 0;               //!< chunks on disk
-  std::uint64_t uncompressed_bytes = 0;   //!< [byte] of chunk records before compression, chunks on disk
-  std::uint64_t compressed_bytes = 0;     //!< [byte] of chunk records after compression, chunks on disk
-  std::uint64_t file_bytes = 0;           //!< [byte] handed to the operating system
+  std::uint64_t chunks = 0;              //!< chunks on disk
+  std::uint64_t uncompressed_bytes = 0;  //!< [byte] of chunk records before compression, chunks on disk
+  std::uint64_t compressed_bytes = 0;    //!< [byte] of chunk records after compression, chunks on disk
+  std::uint64_t file_bytes = 0;          //!< [byte] handed to the operating system
 };
 
 class McapWriter {
@@ -65,8 +65,8 @@ class McapWriter {
   //! Appends one message to the current chunk (which closes and goes to disk once it reaches
   //! the target size). `channel_id` must be an added channel. Throws std::invalid_argument for
   //! an unknown channel, RecordingError on I/O failure.
-  void write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
-             std::uint64_t publish_time_ns, std::span<const std::byte> data);
+  void write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
+             std::span<const std::byte> data);
   void write(const Message& m) { write(m.channel_id, m.sequence, m.log_time_ns, m.publish_time_ns, m.data); }
 
   //! Closes the current chunk now (if it holds anything) and hands it to the operating system.

@@ -87,9 +87,9 @@ class RecordingError : public std::runtime_error {
 //! Something wrong in a recording: where (byte offset from the start of the file) and what
 //! was found against what was expected.
 struct Issue {
-  std::string file;         //!< the recording's path
-  std::uint64_t offset = 0; //!< [byte] from the start of the file
-  std::string what;         //!< e.g. "Chunk record (op 0x06) declares 1048600 content bytes, but only 5123 remain in the file"
+  std::string file;          //!< the recording's path
+  std::uint64_t offset = 0;  //!< [byte] from the start of the file
+  std::string what;          //!< e.g. "Chunk record (op 0x06) declares 1048600 content bytes, but only 5123 remain in the file"
   //! `FILE: byte OFFSET: WHAT`
   std::string to_string() const;
 };

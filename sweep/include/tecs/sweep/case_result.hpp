@@ -45,7 +45,7 @@ struct CaseResult {
   std::optional<double> station_peak_front_g, station_peak_side_g, station_peak_long_g, station_peak_g;
   std::int64_t reel_rate_limited_ticks = 0, reel_acceleration_limited_ticks = 0;
   std::int64_t crawler_rate_limited_ticks = 0, crawler_acceleration_limited_ticks = 0;
-  double sim_time_s = 0.0;   //!< how far the run got [s]
+  double sim_time_s = 0.0;  //!< how far the run got [s]
   double wall_time_s = 0.0;
 
   bool completed() const { return status == "completed"; }

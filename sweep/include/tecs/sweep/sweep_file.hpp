@@ -26,9 +26,9 @@ namespace tecs::sweep {
 //! Where a value of the sweep file is, for messages that must point at it.
 struct Place {
   std::string file;
-  int line = 0;    //!< 1-based
-  int column = 0;  //!< 1-based
-  std::string key; //!< key path in the sweep file, e.g. axes[1].values[0]
+  int line = 0;     //!< 1-based
+  int column = 0;   //!< 1-based
+  std::string key;  //!< key path in the sweep file, e.g. axes[1].values[0]
 };
 
 //! A number range of an axis. Grid: count points (or from, from + step, ... up to `to`); random:
@@ -42,24 +42,24 @@ struct Range {
 };
 
 struct Axis {
-  std::string key;                   //!< the scenario key, as written: maneuver.alpha_per_s, bodies[elevator].mass_kg
+  std::string key;  //!< the scenario key, as written: maneuver.alpha_per_s, bodies[elevator].mass_kg
   Place key_place;
-  std::vector<std::string> values;   //!< listed values, as written; a grid range's points
-  std::vector<Place> value_places;   //!< one per value (a range's points: the range's place)
-  std::optional<Range> range;        //!< random mode's range (grid ranges are expanded into values)
+  std::vector<std::string> values;  //!< listed values, as written; a grid range's points
+  std::vector<Place> value_places;  //!< one per value (a range's points: the range's place)
+  std::optional<Range> range;       //!< random mode's range (grid ranges are expanded into values)
 };
 
 enum class SweepMode { grid, random };
 
 struct SweepFile {
-  std::string path;           //!< as given
-  std::string name;           //!< `name`, else the file's stem
+  std::string path;  //!< as given
+  std::string name;  //!< `name`, else the file's stem
   std::string description;
   std::string base_scenario;  //!< the base scenario's path, resolved against the sweep file's folder
   Place base_place;
   SweepMode mode = SweepMode::grid;
-  std::uint64_t seed = 0;     //!< random mode
-  std::size_t samples = 0;    //!< random mode
+  std::uint64_t seed = 0;   //!< random mode
+  std::size_t samples = 0;  //!< random mode
   std::vector<Axis> axes;
 };
 

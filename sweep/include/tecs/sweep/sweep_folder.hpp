@@ -46,8 +46,8 @@ class SweepFolder {
 };
 
 struct Collected {
-  std::vector<std::string> keys;    //!< the swept keys, in axis order
-  std::vector<CaseResult> cases;    //!< index order; status "missing" for a case without a result
+  std::vector<std::string> keys;  //!< the swept keys, in axis order
+  std::vector<CaseResult> cases;  //!< index order; status "missing" for a case without a result
   std::size_t completed = 0, not_completed = 0, missing = 0;
 };
 

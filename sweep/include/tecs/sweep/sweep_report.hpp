@@ -25,7 +25,7 @@ struct SweepReportOptions {
 
 struct SweepReport {
   std::filesystem::path out_dir, report_md, report_html, report_json;
-  std::vector<std::string> figures;      //!< PNG file names, in order
+  std::vector<std::string> figures;       //!< PNG file names, in order
   std::vector<std::size_t> pareto_cases;  //!< case indices on the front, increasing crawl time
 };
 

@@ -16,16 +16,16 @@
 namespace tecs::sweep {
 
 struct SweepProgress {
-  std::size_t total = 0;         //!< cases in the range
-  std::size_t already_done = 0;  //!< found finished at the start
-  std::size_t ran = 0;           //!< run by this call so far
-  std::size_t not_completed = 0; //!< of those, failed or refused
-  double wall_s = 0.0;           //!< since the call started
+  std::size_t total = 0;          //!< cases in the range
+  std::size_t already_done = 0;   //!< found finished at the start
+  std::size_t ran = 0;            //!< run by this call so far
+  std::size_t not_completed = 0;  //!< of those, failed or refused
+  double wall_s = 0.0;            //!< since the call started
 };
 
 struct SweepRunOptions {
-  unsigned jobs = 1;                                      //!< worker threads, >= 1
-  std::size_t first = 0;                                  //!< first case index
+  unsigned jobs = 1;                                          //!< worker threads, >= 1
+  std::size_t first = 0;                                      //!< first case index
   std::size_t end = std::numeric_limits<std::size_t>::max();  //!< one past the last (clipped to the cases)
   //! Called (from a worker, one at a time) after each case.
   std::function<void(const SweepProgress&, const CaseResult&)> on_case;
@@ -34,8 +34,8 @@ struct SweepRunOptions {
 };
 
 //! Runs cases [first, end) not already finished. Returns the final progress.
-SweepProgress run_sweep(const SweepFile& sweep, const std::vector<SweepCase>& cases, const BaseScenario& base,
-                        const SweepFolder& folder, const SweepRunOptions& options);
+SweepProgress run_sweep(const SweepFile& sweep, const std::vector<SweepCase>& cases, const BaseScenario& base, const SweepFolder& folder,
+                        const SweepRunOptions& options);
 
 //! The header comment of a case's scenario file: which sweep and case, and its settings.
 std::string case_header(const SweepFile& sweep, const SweepCase& c);
