@@ -28,8 +28,10 @@ done
 # TECS_NO_TEST_CLIENT=1 (the container images, docker/Dockerfile): neither, nor the packages below.
 # A one-node Slurm cluster for the sweep's job-array test (tests/sweep, scripts/slurm_cluster.sh
 # starts and stops it); not in the container images either.
+# The quality gates (scripts/quality.sh, docs/quality.md): clang with its sanitizer and
+# libFuzzer runtimes, clang-format, clang-tidy; not in the container images either.
 if [ -z "${TECS_NO_TEST_CLIENT:-}" ]; then
-  for p in slurm-wlm munge; do
+  for p in slurm-wlm munge clang libclang-rt-14-dev clang-format clang-tidy; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
   done
 fi

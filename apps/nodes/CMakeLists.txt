@@ -18,9 +18,14 @@ target_link_libraries(tecs_recorder PUBLIC tecs_node_common tecs::dds tecs::cdr 
 add_executable(tecs-recorder recorder_main.cpp)
 target_link_libraries(tecs-recorder PRIVATE tecs_recorder)
 
-add_executable(tecs-plant plant_main.cpp plant_node.cpp plant_cycle.cpp plant_drivers.cpp command_inbox.cpp control_authority.cpp
-               plant_recording.cpp)
-target_link_libraries(tecs-plant PRIVATE tecs_node_common tecs::plant tecs_recorder)
+# The plant's inbox for the controllers' commands (a library of its own for its threads' test,
+# tests/dds/command_inbox_test.cpp).
+add_library(tecs_command_inbox STATIC command_inbox.cpp)
+target_include_directories(tecs_command_inbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tecs_command_inbox PUBLIC tecs::dds)
+
+add_executable(tecs-plant plant_main.cpp plant_node.cpp plant_cycle.cpp plant_drivers.cpp control_authority.cpp plant_recording.cpp)
+target_link_libraries(tecs-plant PRIVATE tecs_node_common tecs::plant tecs_recorder tecs_command_inbox)
 
 add_executable(tecs-reel-controller reel_controller_main.cpp)
 target_link_libraries(tecs-reel-controller PRIVATE tecs_tick_node tecs::controllers)

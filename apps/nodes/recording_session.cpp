@@ -201,7 +201,9 @@ void RecordingSession::open_readers(bool telemetry) {
 
 std::string RecordingSession::unmatched(const std::vector<std::pair<std::string, std::uint32_t>>& waits) const {
   std::string missing;
-  for (const auto& [name, count] : waits) {
+  for (const auto& wait : waits) {
+    const std::string& name = wait.first;
+    const std::uint32_t count = wait.second;
     const auto it = std::find_if(state_->topics.begin(), state_->topics.end(), [&](const TopicState& s) { return s.info.name == name; });
     if (it == state_->topics.end()) throw std::runtime_error("--wait-for " + name + ": not a recorded topic");
     if (!it->reader || it->reader->matched_writers() < count) missing += " " + name;

@@ -63,6 +63,11 @@ std::string check_size(std::string_view compression, std::span<const std::byte> 
     const unsigned long long declared = ZSTD_getFrameContentSize(in.data(), in.size());
     if (declared == ZSTD_CONTENTSIZE_ERROR) return "not a zstd frame";
     if (declared != ZSTD_CONTENTSIZE_UNKNOWN && declared != size) return size_mismatch("zstd frame", declared, size);
+    // zstd cannot expand data more than 32,768 times: its densest block, a run, is 4 bytes
+    // (3 of header, 1 of data) for at most ZSTD_BLOCKSIZE_MAX (128 KiB).
+    if (declared == ZSTD_CONTENTSIZE_UNKNOWN && size > (ZSTD_BLOCKSIZE_MAX / 4) * static_cast<std::uint64_t>(in.size())) {
+      return "zstd frame of " + std::to_string(in.size()) + " bytes cannot hold the " + std::to_string(size) + " bytes the chunk says";
+    }
     return {};
   }
   if (compression == "lz4") {
