@@ -21,7 +21,7 @@ steps=("$@")
 # Any finding ends the program with an error: the test that met it fails.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$top/scripts/tsan.supp}
+export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=$top/scripts/tsan.supp}
 
 # Sanitizer builds at -O1 with line tables only: half the compile time of -O2 -g (measured on
 # the heaviest file, 9 s against 18 s), stack traces with file and line all the same.

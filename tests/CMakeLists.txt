@@ -41,4 +41,5 @@ add_subdirectory(sweep)
 
 # The tests ThreadSanitizer runs (label threads), to build them alone.
 get_property(threads_tests GLOBAL PROPERTY TECS_THREADS_TESTS)
-add_custom_target(tecs_threads_tests DEPENDS ${threads_tests})
+# Some of them start the node processes through tecs launch: those are built too.
+add_custom_target(tecs_threads_tests DEPENDS ${threads_tests} tecs tecs-plant tecs-reel-controller tecs-crawler tecs-recorder)

@@ -33,7 +33,7 @@ struct DriverContext {
   int failover_ticks = 2;           //!< real time: ticks the active source may miss before another takes over
   std::int64_t control_period_ns = 0;
   std::int64_t start_ns = 0;                         //!< when tick 0 is due [CLOCK_MONOTONIC ns]
-  const volatile std::sig_atomic_t* stop = nullptr;  //!< set by a signal handler
+  const exec::StopFlag* stop = nullptr;  //!< set by a signal handler
 };
 
 //! Both return "completed", "interrupted at tick K" or "failed: WHY".

@@ -16,10 +16,10 @@ RateGroup::RateGroup(std::int64_t period_ns, std::int64_t origin_ns)
   prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
 }
 
-bool RateGroup::wait_for_cycle(std::int64_t cycle, const volatile std::sig_atomic_t* stop) {
+bool RateGroup::wait_for_cycle(std::int64_t cycle, const StopFlag* stop) {
   const std::int64_t deadline = deadline_ns(cycle);
   wait_until_deadline(deadline, spin_ns_, stop);
-  if (*stop) return false;
+  if (stop->load(std::memory_order_relaxed) != 0) return false;
   cycle_start_ns_ = monotonic_ns();
   health_.last_period_error_ns = cycle_start_ns_ - deadline;
   period_errors_.add(health_.last_period_error_ns);

@@ -3,8 +3,8 @@
 namespace tecs::exec {
 
 namespace {
-volatile std::sig_atomic_t g_signal = 0;
-void on_signal(int s) { g_signal = s; }
+StopFlag g_signal{0};
+void on_signal(int s) { g_signal.store(s, std::memory_order_relaxed); }
 }  // namespace
 
 StopOnSignal::StopOnSignal() {
@@ -18,8 +18,8 @@ StopOnSignal::~StopOnSignal() {
   std::signal(SIGTERM, previous_term_ == SIG_ERR ? SIG_DFL : previous_term_);
 }
 
-bool stop_requested() { return g_signal != 0; }
-int stop_signal() { return static_cast<int>(g_signal); }
-const volatile std::sig_atomic_t* stop_flag() { return &g_signal; }
+bool stop_requested() { return g_signal.load(std::memory_order_relaxed) != 0; }
+int stop_signal() { return g_signal.load(std::memory_order_relaxed); }
+const StopFlag* stop_flag() { return &g_signal; }
 
 }  // namespace tecs::exec

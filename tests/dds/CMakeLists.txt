@@ -2,13 +2,16 @@
 # own domain and partition, so ctest -j2 is safe.
 set(DDS_TEST_LIBS tecs::core)
 # Full-speed stacks: one at a time with the recorded ones (tests/tools/CMakeLists.txt).
-tecs_add_test(stack_test stack_test.cpp LIBS ${DDS_TEST_LIBS} tecs_node_common RESOURCE_LOCK recorded_stack)
+# Label threads: the stacks under ThreadSanitizer too (the plant's inbox, the recorder, idle pollers).
+tecs_add_test(stack_test stack_test.cpp LIBS ${DDS_TEST_LIBS} tecs_node_common LABELS threads RESOURCE_LOCK recorded_stack)
 tecs_add_test(writer_instance_test writer_instance_test.cpp LIBS tecs::dds LABELS threads)
 # The plant's command inbox under its threads (DDS's receive thread, the rate group's, swaps).
 tecs_add_test(command_inbox_test command_inbox_test.cpp LIBS tecs_command_inbox LABELS threads)
 tecs_add_test(node_contract_test node_contract_test.cpp LIBS tecs::dds LABELS threads)
-# The per-tick path of a controller node allocates nothing (counted by a replaced operator new).
-tecs_add_test(tick_path_allocation_test tick_path_allocation_test.cpp LIBS tecs::controllers tecs::dds tecs::exec LABELS threads)
+# The per-tick path of a controller node allocates nothing (counted by a replaced operator new;
+# not under ThreadSanitizer, whose runtime defines operator new itself: its listener-to-mailbox
+# path is node_contract_test's, which is).
+tecs_add_test(tick_path_allocation_test tick_path_allocation_test.cpp LIBS tecs::controllers tecs::dds tecs::exec)
 # The node binaries hold only their own job's libraries (from their symbols).
 tecs_add_test(binary_contents_test binary_contents_test.cpp LIBS tecs::core)
 add_dependencies(binary_contents_test tecs-plant tecs-reel-controller tecs-crawler tecs-recorder tecs)

@@ -165,7 +165,7 @@ TEST(TickPathAllocation, ThePlannersTickAllocatesNothingButWhereAManeuverStarts)
 TEST(TickPathAllocation, ARateGroupCycleAllocatesNothing) {
   const std::int64_t period = 1'000'000;
   exec::RateGroup rg(period, exec::monotonic_ns());
-  const volatile std::sig_atomic_t stop = 0;
+  const exec::StopFlag stop{0};
   const long n = allocations_of([&] {
     for (std::int64_t k = 0; k < 50; ++k) {
       ASSERT_TRUE(rg.wait_for_cycle(k, &stop));

@@ -28,7 +28,7 @@ TEST(DeadlineWait, SpinsAtMost200usAndATenthOfThePeriod) {
 // Twenty deadlines 5 ms apart, with and without the spin: each wait returns at its deadline
 // or after it, never before.
 TEST(DeadlineWait, NeverReturnsBeforeTheDeadline) {
-  volatile std::sig_atomic_t stop = 0;
+  StopFlag stop{0};
   for (const std::int64_t spin_ns : {std::int64_t{0}, spin_window_ns(5'000'000), std::int64_t{4'000'000}}) {
     const std::int64_t start = monotonic_ns();
     for (int k = 1; k <= 20; ++k) {
@@ -41,7 +41,7 @@ TEST(DeadlineWait, NeverReturnsBeforeTheDeadline) {
 
 // A stop already asked for returns at once, not at a deadline 10 s away.
 TEST(DeadlineWait, AStopReturnsAtOnce) {
-  volatile std::sig_atomic_t stop = 1;
+  StopFlag stop{1};
   const std::int64_t deadline = monotonic_ns() + 10'000'000'000LL;
   wait_until_deadline(deadline, spin_window_ns(10'000'000), &stop);
   EXPECT_LT(monotonic_ns(), deadline);
@@ -87,7 +87,7 @@ bool run_fifo_on(int cpu, void (*body)(void*), void* arg) {
 // return at the deadline, 2 s later: an order of events, not a speed, is what is checked.)
 TEST(DeadlineWait, UnderSchedFifoTheSpinLetsAThreadOfItsPriorityRun) {
   struct Shared {
-    volatile std::sig_atomic_t stop = 0;
+    StopFlag stop{0};
     std::atomic<bool> spinning{false};
     std::int64_t deadline = 0, returned = 0;
     int cpu = 0;
@@ -112,7 +112,7 @@ TEST(DeadlineWait, UnderSchedFifoTheSpinLetsAThreadOfItsPriorityRun) {
   ASSERT_TRUE(run_fifo_on(
       shared.cpu, [](void* a) { static_cast<Shared*>(a)->stop = 1; }, &shared));
   waiter.join();
-  EXPECT_EQ(shared.stop, 1);
+  EXPECT_EQ(shared.stop.load(), 1);
   EXPECT_LT(shared.returned, shared.deadline) << "the spin kept a thread of its own priority off the CPU until the deadline";
 }
 

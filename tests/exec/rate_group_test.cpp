@@ -14,7 +14,7 @@ namespace tecs::exec {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
-const volatile std::sig_atomic_t kNoStop = 0;
+const StopFlag kNoStop{0};
 
 TEST(RateGroup, EveryCycleStartsAtOrAfterItsDeadline) {
   const std::int64_t origin = monotonic_ns() + 5 * kMs;
@@ -43,7 +43,7 @@ TEST(RateGroup, WorkPastTheNextDeadlineIsASlipAndTheLongestCycleIsKept) {
 
 TEST(RateGroup, AStopEndsTheWait) {
   RateGroup rg(1 * kMs, monotonic_ns() + 10'000 * kMs);  // due in 10 s
-  const volatile std::sig_atomic_t stop = 1;
+  const StopFlag stop{1};
   const std::int64_t before = monotonic_ns();
   EXPECT_FALSE(rg.wait_for_cycle(0, &stop));
   EXPECT_LT(monotonic_ns() - before, 5'000 * kMs);

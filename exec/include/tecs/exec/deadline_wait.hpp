@@ -5,8 +5,9 @@
 // spinning the last 200 µs takes the median to 0.1 µs and the p99 to 19 µs (docs/dds.md,
 // "Real time"), for 2 % of a CPU at 100 Hz.
 
-#include <csignal>
 #include <cstdint>
+
+#include "tecs/exec/stop_signal.hpp"
 
 namespace tecs::exec {
 
@@ -18,6 +19,6 @@ std::int64_t spin_window_ns(std::int64_t control_period_ns);
 //! an absolute sleep until deadline - spin_ns, then a spin on the clock (yielding the CPU each
 //! turn when the thread ran under a real-time policy at its first wait). Real-time safe: the
 //! sleep is the point of it; it allocates nothing.
-void wait_until_deadline(std::int64_t deadline_ns, std::int64_t spin_ns, const volatile std::sig_atomic_t* stop);
+void wait_until_deadline(std::int64_t deadline_ns, std::int64_t spin_ns, const StopFlag* stop);
 
 }  // namespace tecs::exec

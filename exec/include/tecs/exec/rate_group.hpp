@@ -14,10 +14,10 @@
 // Real-time safety: every method but the constructor is real-time safe (no allocation; the
 // wait sleeps and spins, the reason it exists). One thread runs the group.
 
-#include <csignal>
 #include <cstdint>
 
 #include "tecs/exec/period_error_histogram.hpp"
+#include "tecs/exec/stop_signal.hpp"
 
 namespace tecs::exec {
 
@@ -40,7 +40,7 @@ class RateGroup {
 
   //! Sleeps until cycle `cycle` is due, or until *stop is set (returns false). Records the
   //! cycle's wake-up error. Real-time safe.
-  bool wait_for_cycle(std::int64_t cycle, const volatile std::sig_atomic_t* stop);
+  bool wait_for_cycle(std::int64_t cycle, const StopFlag* stop);
   //! The cycle started by wait_for_cycle is done: its time and a slip are counted. Real-time safe.
   void cycle_done(std::int64_t cycle);
   //! The cycle a group that has fallen behind should run next: the last one already due at

@@ -3,9 +3,17 @@
 // lifetime (and clears an earlier request), the loops poll stop_requested() and end cleanly.
 // One flag for the whole process, as a signal is.
 
+#include <atomic>
 #include <csignal>
 
 namespace tecs::exec {
+
+//! A stop request, set by a signal handler or by another thread, read by the loops: a lock-free
+//! atomic, which a signal handler may store to and which another thread may read without a data
+//! race (a volatile sig_atomic_t is safe only within one thread and its handlers: ThreadSanitizer
+//! found the rate group's spin reading one that another thread set).
+using StopFlag = std::atomic<int>;
+static_assert(StopFlag::is_always_lock_free, "a signal handler may store only to a lock-free atomic");
 
 class StopOnSignal {
  public:
@@ -24,6 +32,6 @@ bool stop_requested();
 //! The signal that asked (SIGINT or SIGTERM), 0 if none.
 int stop_signal();
 //! The flag itself, for code that is handed a pointer to it (non-zero: stop).
-const volatile std::sig_atomic_t* stop_flag();
+const StopFlag* stop_flag();
 
 }  // namespace tecs::exec
