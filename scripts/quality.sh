@@ -23,34 +23,35 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:strict_strin
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=$top/scripts/tsan.supp}
 
-# Sanitizer builds at -O1 with line tables only: half the compile time of -O2 -g (measured on
-# the heaviest file, 9 s against 18 s), stack traces with file and line all the same.
+# Sanitizer builds with clang at -O1 with line tables only: half the compile time of -O2 -g
+# (measured on the heaviest file, 9 s against 18 s), stack traces with file and line all the
+# same; linked by lld (the sanitized test binaries are large, and GNU ld links them slowly).
 configure() {  # DIR ARGS...
   local dir=$1; shift
-  cmake -S "$top" -B "$top/$dir" -DTECS_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=None -DCMAKE_C_FLAGS="-O1 -g1" -DCMAKE_CXX_FLAGS="-O1 -g1" \
-    "$@" > /dev/null
+  CC=clang CXX=clang++ cmake -S "$top" -B "$top/$dir" -DTECS_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=None \
+    -DCMAKE_C_FLAGS="-O1 -g1" -DCMAKE_CXX_FLAGS="-O1 -g1" -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld "$@" > /dev/null
 }
 
 step_asan() {
-  CC=clang CXX=clang++ configure build-asan -DTECS_SANITIZE=address,undefined
+  configure build-asan -DTECS_SANITIZE=address,undefined
   cmake --build "$top/build-asan" -j "$jobs"
   ctest --test-dir "$top/build-asan" --output-on-failure -j "$jobs" -LE long --timeout 900
 }
 
 step_tsan() {
-  CC=clang CXX=clang++ configure build-tsan -DTECS_SANITIZE=thread
+  configure build-tsan -DTECS_SANITIZE=thread
   cmake --build "$top/build-tsan" -j "$jobs" --target tecs_threads_tests
   ctest --test-dir "$top/build-tsan" --output-on-failure -j "$jobs" -L threads --timeout 900
 }
 
 step_fuzz() {
-  CC=clang CXX=clang++ configure build-fuzz -DTECS_FUZZ=ON
+  configure build-fuzz -DTECS_FUZZ=ON
   cmake --build "$top/build-fuzz" -j "$jobs" --target fuzzers
   bash "$top/fuzz/run_fuzzers.sh" "$top/build-fuzz" "${TECS_FUZZ_SECONDS:-60}"
 }
 
 step_tidy() {
-  [ -f "$top/build-asan/compile_commands.json" ] || CC=clang CXX=clang++ configure build-asan -DTECS_SANITIZE=address,undefined
+  [ -f "$top/build-asan/compile_commands.json" ] || configure build-asan -DTECS_SANITIZE=address,undefined
   cmake --build "$top/build-asan" --target tecs_idl_types_generate > /dev/null  # the generated IDL header the units include
   bash "$top/scripts/tidy.sh" "$top/build-asan"
 }

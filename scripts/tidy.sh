@@ -15,13 +15,23 @@ mode=${2:-changed}
 jobs=${TECS_JOBS:-$(nproc)}
 [ -f "$build/compile_commands.json" ] || { echo "tidy: $build/compile_commands.json missing (configure the build first)" >&2; exit 2; }
 
-# "file": "/abs/path.cpp" and its object's depfile ("output" is relative to the build).
+# Each unit's source file and its object's depfile (the object from the command's -o, relative
+# to the entry's directory): "SOURCE<tab>DEPFILE" for the project's own sources.
 units_and_depfiles() {
-  grep -o '"\(file\|output\)": "[^"]*"' "$build/compile_commands.json" | cut -d'"' -f4 | paste - - |
-    awk -v top="$top/" -v build="$build/" '$1 ~ "^"top && $1 !~ "^"build && $1 !~ "/node_modules/" {print $1 "\t" build $2 ".d"}'
+  python3 -c '
+import json, os, shlex, sys
+entries, top, build = json.load(open(sys.argv[1])), sys.argv[2], sys.argv[3]
+for e in entries:
+    source = e["file"]
+    if not source.startswith(top) or source.startswith(build) or "/node_modules/" in source:
+        continue
+    words = shlex.split(e["command"])
+    print(source + "\t" + os.path.join(e["directory"], words[words.index("-o") + 1]) + ".d")
+' "$build/compile_commands.json" "$top/" "$build/"
 }
 
 baseline_commit() {
+  [ -f "$top/.clang-tidy-baseline" ] || return 0
   sed -n 's/^\([0-9a-f]\{40\}\).*/\1/p' "$top/.clang-tidy-baseline" 2>/dev/null | head -1
 }
 
@@ -34,19 +44,30 @@ select_units() {
   local base changed
   base=$(baseline_commit)
   if [ "$mode" = --all ] || [ -z "$base" ] || ! (cd "$top" && git cat-file -e "$base^{commit}" 2>/dev/null) ||
-    [ -n "$(cd "$top" && git diff --name-only "$base" -- .clang-tidy)" ]; then
+    [ -n "$(cd "$top" && git diff --name-only "$base" -- .clang-tidy '*/.clang-tidy')" ]; then
     units_and_depfiles | cut -f1
     return
   fi
   changed=$(mktemp)
   changed_since "$base" > "$changed"
-  while IFS=$'\t' read -r unit depfile; do
-    if grep -qxF "$unit" "$changed" || { [ -f "$depfile" ] && grep -qF -f "$changed" "$depfile"; }; then echo "$unit"; fi
-  done < <(units_and_depfiles)
+  # A unit is checked again when it, or a file its depfile lists (paths normalised: a header
+  # included as "../support/x.hpp" is tests/support/x.hpp), changed.
+  units_and_depfiles | python3 -c '
+import os, sys
+changed = set(os.path.normpath(l.strip()) for l in open(sys.argv[1]) if l.strip())
+for line in sys.stdin:
+    unit, depfile = line.rstrip("\n").split("\t")
+    deps = {unit}
+    if os.path.exists(depfile):
+        text = open(depfile).read().replace("\\\n", " ")
+        deps |= {os.path.normpath(w) for w in text.split(":", 1)[-1].split()}
+    if deps & changed:
+        print(unit)
+' "$changed"
   rm -f "$changed"
 }
 
-mapfile -t units < <(select_units)
+mapfile -t units < <(select_units | sort -u)
 total=$(units_and_depfiles | wc -l)
 echo "clang-tidy: ${#units[@]} of $total translation units (baseline $(baseline_commit | cut -c1-12)${mode:+, $mode})"
 [ ${#units[@]} -gt 0 ] || exit 0
@@ -61,3 +82,4 @@ if [ $status != 0 ]; then
   exit 1
 fi
 echo "clang-tidy: no finding"
+

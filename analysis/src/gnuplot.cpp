@@ -8,6 +8,7 @@
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <system_error>
 
 namespace tecs::analysis {
 
@@ -43,17 +44,18 @@ std::string log_tail(const fs::path& log, std::size_t lines) {
 fs::path run_gnuplot(const std::string& program, const fs::path& script) {
   const fs::path abs = fs::absolute(script);
   const fs::path dir = abs.parent_path();
-  const fs::path log = fs::path(abs).replace_extension(".log");
+  fs::path log = fs::path(abs).replace_extension(".log");
   std::string program_arg = program, script_arg = abs.filename().string();
   std::vector<char*> argv = {program_arg.data(), script_arg.data(), nullptr};
   int pipe_fd[2];
-  if (::pipe2(pipe_fd, O_CLOEXEC) != 0) throw GnuplotError(std::string("cannot run gnuplot: pipe: ") + std::strerror(errno));
+  if (::pipe2(pipe_fd, O_CLOEXEC) != 0)
+    throw GnuplotError(std::string("cannot run gnuplot: pipe: ") + std::generic_category().message(errno));
   const pid_t pid = ::fork();
   if (pid < 0) {
     const int e = errno;
     ::close(pipe_fd[0]);
     ::close(pipe_fd[1]);
-    throw GnuplotError(std::string("cannot run gnuplot: fork: ") + std::strerror(e));
+    throw GnuplotError(std::string("cannot run gnuplot: fork: ") + std::generic_category().message(e));
   }
   if (pid == 0) child(dir.c_str(), log.c_str(), argv.data(), pipe_fd[1]);
   ::close(pipe_fd[1]);
@@ -65,11 +67,11 @@ fs::path run_gnuplot(const std::string& program, const fs::path& script) {
   ::close(pipe_fd[0]);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw GnuplotError(std::string("waiting for gnuplot: ") + std::strerror(errno));
+    if (errno != EINTR) throw GnuplotError(std::string("waiting for gnuplot: ") + std::generic_category().message(errno));
   }
   const std::string what = "gnuplot (\"" + program + "\") on " + abs.string();
   if (got == static_cast<ssize_t>(sizeof exec_errno)) {
-    throw GnuplotError("cannot run " + what + ": " + std::strerror(exec_errno) +
+    throw GnuplotError("cannot run " + what + ": " + std::generic_category().message(exec_errno) +
                        " (install the Debian package gnuplot-nox, or name the program with --gnuplot PATH)");
   }
   if (WIFSIGNALED(status)) {

@@ -85,7 +85,7 @@ void load_scenario_of(const fs::path& dir, const std::optional<fs::path>& given,
       return;
     }
   } else {
-    run.notes.push_back("no scenario file known: no masses, so distances are from the centre of mass, not the orbital centre");
+    run.notes.emplace_back("no scenario file known: no masses, so distances are from the centre of mass, not the orbital centre");
     return;
   }
   core::Scenario sc;

@@ -77,6 +77,8 @@ Block comparison_table(const std::vector<ComparisonRow>& rows) {
 
 std::vector<std::string> method_items(const Analysis& a) {
   const auto& s = a.station_accelerations.axes[0].spectrum;
+  // Each item is one sentence, its literal split over lines, not two items missing a comma.
+  // NOLINTBEGIN(bugprone-suspicious-missing-comma)
   std::vector<std::string> m = {
       "Accelerations: the specific force of each body projected on SBRF (front x_SB, side y_SB, longitudinal z_SB toward "
       "the Earth), columns `BODY.sf_front/sf_side/sf_long[m/s^2]`, divided by 9.80665 m/s^2 to give g. Our longitudinal "
@@ -102,13 +104,13 @@ std::vector<std::string> method_items(const Analysis& a) {
                                     "offset (about 1 m for the paper's chain) is left out.",
       "Run kind: " + a.classification.reason + "."};
   if (a.maneuver) {
-    m.push_back(
+    m.emplace_back(
         "Ideal unperturbed elevator (Fig. 6): the chain a rigid line on the local vertical (no libration, "
         "vibration, drag or J2), the elevator carried along it at the distance d(t) from the orbital centre that "
         "the run shows. Hill's equations give the specific force it must feel: front 2 Omega d' (Coriolis), "
         "longitudinal 3 Omega^2 d - d'' (gravity gradient less the crawl's own acceleration), side 0. The ideal "
         "longitudinal is drawn as 3 Omega^2 d, and with the d'' term. d' and d'' are central differences of d.");
-    m.push_back(
+    m.emplace_back(
         "Crawl start and end: the first sample at which |crawler.rate| exceeds 0.1 % of its peak, the last at "
         "which it exceeds 1 % (after the crawl the Coriolis damper still moves the crawler at ~0.1 %); "
         "steady g-levels are the means before the start and after the end.");
@@ -315,6 +317,7 @@ void build_comparison_rows(Analysis& a) {
            : not_resolved,
        sk.elevator_long_thermal_line ? order_agreement(sk.elevator_long_thermal_line->amplitude, paper::kElevatorThermalLines_g) : "-"},
   };
+  // NOLINTEND(bugprone-suspicious-missing-comma)
 
   const double station_max = a.station_accelerations.max_magnitude_g;
   const bool met = station_max < paper::kStationRequirement_g;

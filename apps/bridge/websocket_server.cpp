@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include <utility>
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
 
@@ -46,7 +47,7 @@ WebSocketServer::WebSocketServer(std::string subprotocol, Handlers handlers) : i
   m.server.init_asio();
   m.server.set_reuse_addr(true);
   m.server.set_validate_handler([&m](Handle h) {
-    const auto con = m.server.get_con_from_hdl(h);
+    const auto con = m.server.get_con_from_hdl(std::move(h));
     for (const auto& p : con->get_requested_subprotocols()) {
       if (p == m.subprotocol) {
         con->select_subprotocol(m.subprotocol);
@@ -56,13 +57,13 @@ WebSocketServer::WebSocketServer(std::string subprotocol, Handlers handlers) : i
     if (m.handlers.refused) m.handlers.refused(con->get_remote_endpoint());
     return false;
   });
-  m.server.set_open_handler([&m](Handle h) {
+  m.server.set_open_handler([&m](const Handle& h) {
     const ClientId id = m.next_id++;
     m.clients[id] = h;
     m.ids[h] = id;
     if (m.handlers.opened) m.handlers.opened(id, m.server.get_con_from_hdl(h)->get_remote_endpoint());
   });
-  m.server.set_close_handler([&m](Handle h) {
+  m.server.set_close_handler([&m](const Handle& h) {
     const auto it = m.ids.find(h);
     if (it == m.ids.end()) return;
     const ClientId id = it->second;
@@ -70,14 +71,14 @@ WebSocketServer::WebSocketServer(std::string subprotocol, Handlers handlers) : i
     m.clients.erase(id);
     if (m.handlers.closed) m.handlers.closed(id);
   });
-  m.server.set_fail_handler([&m](Handle h) {
+  m.server.set_fail_handler([&m](const Handle& h) {
     const auto it = m.ids.find(h);
     if (it == m.ids.end()) return;
     m.clients.erase(it->second);
     if (m.handlers.closed) m.handlers.closed(it->second);
     m.ids.erase(it);
   });
-  m.server.set_message_handler([&m](Handle h, Server::message_ptr msg) {
+  m.server.set_message_handler([&m](const Handle& h, const Server::message_ptr& msg) {
     const auto it = m.ids.find(h);
     if (it == m.ids.end() || msg->get_opcode() != websocketpp::frame::opcode::text) return;
     if (m.handlers.text) m.handlers.text(it->second, msg->get_payload());

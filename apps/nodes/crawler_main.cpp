@@ -18,6 +18,7 @@
 #include "tecs/dds/codec.hpp"
 #include "tecs/exec/log.hpp"
 #include "tecs/core/text_file.hpp"
+#include "guarded_main.hpp"
 
 namespace {
 
@@ -95,7 +96,8 @@ int run(const tecs::nodes::NodeOptions& opt, const std::string& state_file) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+int run_main(int argc, char** argv) {
   tecs::nodes::NodeOptions opt;
   std::string state_file;
   CLI::App app{
@@ -114,4 +116,9 @@ int main(int argc, char** argv) {
     tecs::exec::log::error("{}", e.what());
     return 1;
   }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return tecs::apps::guarded_main("tecs-crawler", [&] { return run_main(argc, argv); });
 }

@@ -12,8 +12,10 @@
 #include "node_options.hpp"
 #include "plant_node.hpp"
 #include "tecs/exec/log.hpp"
+#include "guarded_main.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+int run_main(int argc, char** argv) {
   tecs::nodes::PlantNodeOptions opt;
   CLI::App app{
       "TECS plant node: simulates the scenario's plant and serves it over DDS at the control rate.\n"
@@ -64,4 +66,9 @@ int main(int argc, char** argv) {
     tecs::exec::log::error("{}", e.what());
     return 1;
   }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return tecs::apps::guarded_main("tecs-plant", [&] { return run_main(argc, argv); });
 }

@@ -7,8 +7,10 @@
 #include "node_options.hpp"
 #include "recorder.hpp"
 #include "tecs/exec/log.hpp"
+#include "guarded_main.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+int run_main(int argc, char** argv) {
   tecs::nodes::RecorderOptions opt;
   CLI::App app{
       "TECS recorder node: writes every TECS topic of a run to one MCAP file (CDR as DDS carried it,\n"
@@ -26,4 +28,9 @@ int main(int argc, char** argv) {
     tecs::exec::log::error("{}", e.what());
     return 1;
   }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return tecs::apps::guarded_main("tecs-recorder", [&] { return run_main(argc, argv); });
 }

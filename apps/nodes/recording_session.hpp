@@ -36,7 +36,7 @@ namespace tecs::nodes {
 struct RecordingChoice {
   std::vector<std::string> topics;   //!< topic names to record; empty: every TECS topic
   std::string compression = "zstd";  //!< zstd, lz4 or none
-  std::uint64_t chunk_size_bytes = 1024 * 1024;
+  std::uint64_t chunk_size_bytes = 1024 * 1024ULL;
   std::int64_t record_every = 1;           //!< per-tick topics: only ticks that are multiples of this
   std::optional<std::int64_t> first_tick;  //!< the run's first tick, when known (a launch: 0): earlier ones missing are lost
   bool commands_every_tick = false;        //!< lockstep: every tick has its commands (missing ones are lost)

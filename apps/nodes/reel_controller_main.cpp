@@ -14,6 +14,7 @@
 #include "tecs/core/timing.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/exec/log.hpp"
+#include "guarded_main.hpp"
 
 namespace {
 
@@ -71,7 +72,8 @@ int run(const Options& opt) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+int run_main(int argc, char** argv) {
   Options opt;
   std::string names;
   for (const auto& n : tecs::controllers::reel_controller_names()) names += (names.empty() ? "" : ", ") + n;
@@ -101,4 +103,9 @@ int main(int argc, char** argv) {
     tecs::exec::log::error("{}", e.what());
     return 1;
   }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return tecs::apps::guarded_main("tecs-reel-controller", [&] { return run_main(argc, argv); });
 }

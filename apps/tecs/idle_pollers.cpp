@@ -7,6 +7,7 @@
 #include <future>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 #include "tecs/exec/cpu_placement.hpp"
 
@@ -23,7 +24,7 @@ std::string become_idle_poller(int cpu) {
   }
   sched_param p{};
   if (const int rc = pthread_setschedparam(pthread_self(), SCHED_IDLE, &p); rc != 0) {
-    return "--idle-poll: CPU " + std::to_string(cpu) + ": SCHED_IDLE: " + std::strerror(rc);
+    return "--idle-poll: CPU " + std::to_string(cpu) + ": SCHED_IDLE: " + std::generic_category().message(rc);
   }
   pthread_setname_np(pthread_self(), "tecs-idle-poll");
   return "";

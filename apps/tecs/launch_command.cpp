@@ -34,6 +34,7 @@
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
+#include <system_error>
 
 #include "commands.hpp"
 #include "idle_pollers.hpp"
@@ -172,20 +173,28 @@ struct Child {
 
 fs::path self_dir() { return fs::read_symlink("/proc/self/exe").parent_path(); }
 
+// The signal's description ("Killed", "Segmentation fault"): glibc's sigdescr_np, which, unlike
+// strsignal, keeps no buffer that another thread could overwrite.
+std::string signal_description(int signal) {
+  const char* text = sigdescr_np(signal);
+  return text != nullptr ? text : "signal " + std::to_string(signal);
+}
+
 std::string describe(int status) {
   if (WIFEXITED(status)) return "exit status " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status))
-    return std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+    return std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" + signal_description(WTERMSIG(status)) + ")";
   return "status " + std::to_string(status);
 }
 
 pid_t spawn(const std::vector<std::string>& argv) {
   std::vector<char*> args;
+  args.reserve(argv.size());
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ);
-  if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
+  if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::generic_category().message(rc));
   return pid;
 }
 
@@ -410,7 +419,7 @@ LaunchPlan plan_launch(const LaunchOptions& opt) {
              {"--handover-timeout", std::to_string(opt.handover_timeout_s), "--failover-ticks", std::to_string(opt.failover_ticks)});
     if (plan.plant_records) {
       a.insert(a.end(), {"--record", (plan.out / "recording.mcap").string(), "--record-every", std::to_string(opt.record_every)});
-      a.push_back("--record-topics");
+      a.emplace_back("--record-topics");
       a.insert(a.end(), topics.begin(), topics.end());
       if (plan.cpus.count("recorder")) a.insert(a.end(), {"--record-cpus", plan.cpus.at("recorder")});
     }
@@ -427,7 +436,7 @@ LaunchPlan plan_launch(const LaunchOptions& opt) {
     } else if (binary == "reel-controller" && !opt.controller.empty()) {
       a.insert(a.end(), {"--controller", opt.controller});
     }
-    if (node == kStandbySource) a.push_back("--standby");
+    if (node == kStandbySource) a.emplace_back("--standby");
     if (node == "crawler") a.insert(a.end(), {"--state-file", (plan.out / "state" / "crawler.state").string()});
     const std::string placed = node == kStandbySource ? "reel-controller" : node;
     if (plan.cpus.count(placed)) a.insert(a.end(), {"--cpus", plan.cpus.at(placed)});
@@ -463,8 +472,8 @@ LaunchPlan plan_launch(const LaunchOptions& opt) {
                                   "--log-file",
                                   (logs / "recorder.log").string()};
     if (has_crawler) a.insert(a.end(), {"--wait-for", "tecs/Guidance"});
-    if (opt.mode == "lockstep") a.push_back("--commands-every-tick");
-    a.push_back("--topics");
+    if (opt.mode == "lockstep") a.emplace_back("--commands-every-tick");
+    a.emplace_back("--topics");
     a.insert(a.end(), topics.begin(), topics.end());
     a.insert(a.end(), dds.begin(), dds.end());
     if (plan.cpus.count("recorder")) a.insert(a.end(), {"--cpus", plan.cpus.at("recorder")});
@@ -529,7 +538,7 @@ int supervise(const LaunchPlan& plan, nlohmann::json& launch_record) {
   auto stop_deadline = std::chrono::steady_clock::time_point::max();
   while (std::any_of(children.begin(), children.end(), [](const Child& c) { return c.running; })) {
     if (exec::stop_requested() && !stopping) {
-      exec::log::warn("{}: stopping every node", strsignal(exec::stop_signal()));
+      exec::log::warn("{}: stopping every node", signal_description(exec::stop_signal()));
       stop_all(SIGTERM);
       stopping = true;
       exit_status = 128 + exec::stop_signal();

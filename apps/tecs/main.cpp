@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "node_options.hpp"
 #include "tecs/exec/log.hpp"
+#include "guarded_main.hpp"
 
 namespace {
 
@@ -28,7 +29,8 @@ std::string unknown_command(int argc, char** argv, const std::map<std::string, t
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+int run_main(int argc, char** argv) {
   CLI::App app{
       "TECS: simulate and control the Tether Elevator/Crawler System (Lorenzini et al.).\n"
       "Examples:\n  tecs sim scenarios/station_keeping.yaml --out out/station_keeping\n"
@@ -82,4 +84,9 @@ int main(int argc, char** argv) {
     }
   }
   return 2;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return tecs::apps::guarded_main("tecs", [&] { return run_main(argc, argv); });
 }

@@ -123,7 +123,7 @@ analysis::RunData McapRunReader::read(const fs::path& path, const std::optional<
   run.scenario_name = sc.name;
   for (const auto& s : sc.segments) {
     if (s.beads > 0) {
-      run.notes.push_back(
+      run.notes.emplace_back(
           "the tethers have mass (beads): the CMRF positions are relative to the bodies' centre of mass, without the beads");
       break;
     }

@@ -54,6 +54,7 @@ void ip(const std::vector<std::string>& args) {
   std::vector<std::string> argv = {ip_tool()};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> a;
+  a.reserve(argv.size());
   for (auto& s : argv) a.push_back(s.data());
   a.push_back(nullptr);
   pid_t pid = 0;
@@ -92,7 +93,8 @@ std::string ip_tool() {
 
 std::string find_ip_tool() {
   std::vector<std::string> dirs;
-  if (const char* path = std::getenv("PATH")) {
+  // getenv races only with setenv, which nothing in TECS calls.
+  if (const char* path = std::getenv("PATH")) {  // NOLINT(concurrency-mt-unsafe)
     std::string p = path;
     for (std::size_t from = 0; from <= p.size();) {
       const std::size_t colon = std::min(p.find(':', from), p.size());

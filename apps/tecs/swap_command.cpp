@@ -22,6 +22,7 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <unistd.h>
+#include <system_error>
 
 #include "commands.hpp"
 #include "node_options.hpp"
@@ -62,6 +63,7 @@ pid_t start_controller(const SwapOptions& opt, const std::string& source) {
   if (opt.dds.config) argv.insert(argv.end(), {"--dds-config", *opt.dds.config});
   if (opt.dds.keystore) argv.insert(argv.end(), {"--secure", fs::absolute(*opt.dds.keystore).string()});  // its identity: reel-controller
   std::vector<char*> args;
+  args.reserve(argv.size());
   for (auto& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
   posix_spawnattr_t attr;
@@ -77,7 +79,7 @@ pid_t start_controller(const SwapOptions& opt, const std::string& source) {
   const int rc = posix_spawn(&pid, args[0], &files, &attr, args.data(), environ);
   posix_spawn_file_actions_destroy(&files);
   posix_spawnattr_destroy(&attr);
-  if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
+  if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::generic_category().message(rc));
   std::string line;
   for (const auto& a : argv) line += (line.empty() ? "" : " ") + a;
   exec::log::info("started {} (pid {}): {}", source, pid, line);

@@ -7,6 +7,7 @@
 //   tecs sweep report DIR [--out OUT]
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -63,7 +64,7 @@ std::pair<std::size_t, std::size_t> parse_case_range(const std::string& text, st
 //! "1 h 02 min", "4 min 05 s", "12 s".
 std::string duration_text(double s) {
   char b[48];
-  const auto t = static_cast<long long>(s + 0.5);
+  const long long t = std::llround(s);
   if (t >= 3600)
     std::snprintf(b, sizeof b, "%lld h %02lld min", t / 3600, t / 60 % 60);
   else if (t >= 60)

@@ -29,6 +29,7 @@ std::string join(const std::vector<std::string>& names) {
 std::size_t body_by_name(const YamlNode& node, const std::vector<Body>& bodies) {
   const std::string name = node.as_string();
   std::vector<std::string> names;
+  names.reserve(bodies.size());
   for (const Body& b : bodies) names.push_back(b.name);
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (names[i] == name) return i;
@@ -213,7 +214,7 @@ int days_in_month(int year, int month) {
 
 //! ISO 8601 UTC, exactly "YYYY-MM-DDThh:mm:ssZ", every field in its range.
 std::string read_epoch(const YamlNode& node) {
-  const std::string s = node.as_string();
+  std::string s = node.as_string();
   const std::string format = "must be a UTC time \"YYYY-MM-DDThh:mm:ssZ\" (ISO 8601)";
   static constexpr std::string_view kPattern = "dddd-dd-ddTdd:dd:ddZ";
   bool shape = s.size() == kPattern.size();

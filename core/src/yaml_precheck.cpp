@@ -31,6 +31,23 @@ bool opens_block_scalar(std::string_view line) {
   return i == 1 || line[i - 2] == ' ' || line[i - 2] == '\t';
 }
 
+//! Whether a quote at line[i] opens a quoted scalar: only where a node begins (first on the
+//! line, after the "- ", "? " or ": " indicators, or in a flow collection after [ { , :). A
+//! quote inside a plain scalar is a character of it: `?":` is the plain key `?"` (scenario_fuzz
+//! found yaml-cpp looping forever on ` ?":` followed by a line beginning with ',', which this
+//! check took for the inside of a quoted scalar).
+bool opens_quoted_scalar(std::string_view line, std::size_t i, int flow_depth) {
+  std::size_t j = i;
+  while (j > 0 && (line[j - 1] == ' ' || line[j - 1] == '\t')) --j;
+  if (j == 0) return true;
+  const char before = line[j - 1];
+  if (flow_depth > 0 && std::string_view("[{,:").find(before) != std::string_view::npos) return true;
+  if (j == i) return false;  // no space between: inside a plain scalar
+  if (before == ':') return true;
+  const bool indicator_alone = j == 1 || line[j - 2] == ' ' || line[j - 2] == '\t';
+  return (before == '-' || before == '?') && indicator_alone;
+}
+
 //! Moves the state across one line's characters (quotes, flow brackets); returns the line up to
 //! its comment, for the block scalar test.
 std::string_view scan(std::string_view line, ScanState& s) {
@@ -48,7 +65,7 @@ std::string_view scan(std::string_view line, ScanState& s) {
     } else if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) {
       return line.substr(0, i);
     } else if (c == '\'' || c == '"') {
-      if (i == 0 || std::string_view(" \t[{,:-?").find(line[i - 1]) != std::string_view::npos) s.quote = c;
+      if (opens_quoted_scalar(line, i, s.flow_depth)) s.quote = c;
     } else if (c == '[' || c == '{') {
       ++s.flow_depth;
     } else if ((c == ']' || c == '}') && s.flow_depth > 0) {

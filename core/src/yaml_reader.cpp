@@ -259,7 +259,7 @@ std::vector<YamlNode> YamlNode::as_list() const {
   here.line = line() - 1;
   here.column = column() - 1;
   for (std::size_t i = 0; i < n.size(); ++i) {
-    items.push_back(YamlNode(make_impl(n[i], impl_->file, path() + "[" + std::to_string(i) + "]", here)));
+    items.emplace_back(make_impl(n[i], impl_->file, path() + "[" + std::to_string(i) + "]", here));
   }
   return items;
 }

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
+#include <system_error>
 
 namespace tecs::exec {
 
@@ -14,7 +15,7 @@ std::vector<int> cpus_of_thread(pid_t tid) {
   cpu_set_t set;
   CPU_ZERO(&set);
   if (sched_getaffinity(tid, sizeof set, &set) != 0) {
-    throw std::runtime_error("sched_getaffinity of thread " + std::to_string(tid) + ": " + std::strerror(errno));
+    throw std::runtime_error("sched_getaffinity of thread " + std::to_string(tid) + ": " + std::generic_category().message(errno));
   }
   std::vector<int> cpus;
   for (int c = 0; c < CPU_SETSIZE; ++c) {
@@ -43,7 +44,7 @@ void run_on_cpus(const std::vector<int>& cpus, const std::string& option) {
     CPU_SET(c, &set);
   }
   if (sched_setaffinity(0, sizeof set, &set) != 0) {
-    throw std::runtime_error(option + ": sched_setaffinity: " + std::strerror(errno));
+    throw std::runtime_error(option + ": sched_setaffinity: " + std::generic_category().message(errno));
   }
 }
 
@@ -56,7 +57,7 @@ void run_this_thread_on_cpus(const std::vector<int>& cpus, const std::string& op
     CPU_SET(c, &set);
   }
   if (sched_setaffinity(0, sizeof set, &set) != 0) {
-    throw std::runtime_error(option + ": sched_setaffinity: " + std::strerror(errno));
+    throw std::runtime_error(option + ": sched_setaffinity: " + std::generic_category().message(errno));
   }
 }
 

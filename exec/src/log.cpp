@@ -54,7 +54,9 @@ spdlog::level::level_enum effective_level(const std::string& asked, const char* 
 
 void init(const std::string& node, const Options& options) {
   shutdown();
-  const auto level = effective_level(options.level, std::getenv("SPDLOG_LEVEL"), isatty(STDERR_FILENO) == 1);
+  // getenv races only with setenv, which nothing in TECS calls.
+  const auto level =
+      effective_level(options.level, std::getenv("SPDLOG_LEVEL"), isatty(STDERR_FILENO) == 1);  // NOLINT(concurrency-mt-unsafe)
   std::vector<spdlog::sink_ptr> sinks;
   auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
   console->set_level(level);

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
+#include <system_error>
 
 namespace tecs::exec {
 
@@ -24,7 +25,7 @@ void run_at_rt_priority(int priority, const std::string& option) {
   p.sched_priority = priority;
   if (sched_setscheduler(0, SCHED_FIFO, &p) != 0) {
     const int error = errno;
-    std::string why = std::string("sched_setscheduler(SCHED_FIFO): ") + std::strerror(error);
+    std::string why = std::string("sched_setscheduler(SCHED_FIFO): ") + std::generic_category().message(error);
     if (error == EPERM) {
       rlimit limit{};
       getrlimit(RLIMIT_RTPRIO, &limit);

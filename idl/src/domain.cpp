@@ -6,6 +6,7 @@
 #include <memory>
 #include <utility>
 #include <sstream>
+#include <system_error>
 
 #include "loopback_config.hpp"
 #include "tecs/dds/dds_error.hpp"
@@ -20,7 +21,7 @@ const std::string& default_config_xml() {
 std::string load_config(const std::optional<std::string>& path) {
   if (!path) return default_config_xml();
   std::ifstream in(*path);
-  if (!in) throw DdsError("cannot read DDS configuration " + *path + ": " + std::strerror(errno));
+  if (!in) throw DdsError("cannot read DDS configuration " + *path + ": " + std::generic_category().message(errno));
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();

@@ -7,7 +7,7 @@
 
 namespace tecs::loop {
 
-ClosedLoop::ClosedLoop(const core::Scenario& scenario, std::optional<std::string> controller_name)
+ClosedLoop::ClosedLoop(const core::Scenario& scenario, const std::optional<std::string>& controller_name)
     : plant_(scenario), reference_body_(core::reference_body_index(scenario)), scenario_(scenario) {
   plant::sense(plant_.measure(), reference_body_, sensors_);
   add_controller(active_, controller_name.value_or(scenario.control.reel_controller), 0);

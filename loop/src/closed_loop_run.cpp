@@ -8,8 +8,8 @@
 namespace tecs::loop {
 
 double run_closed_loop_to_folder(const core::Scenario& scenario, const std::filesystem::path& dir,
-                                 std::optional<std::string> controller_name) {
-  ClosedLoop loop(scenario, std::move(controller_name));
+                                 const std::optional<std::string>& controller_name) {
+  ClosedLoop loop(scenario, controller_name);
   plant::Plant& plant = loop.plant();
   plant::RunOutput output(dir, scenario);
   output.write(plant.measure());

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
+#include <system_error>
 
 #include "tecs/core/constants.hpp"
 
@@ -32,8 +33,8 @@ std::vector<std::string> timeseries_columns(const core::Scenario& sc) {
     c.push_back(s.name + ".temperature[K]");
     c.push_back(s.name + ".reel_rate[m/s]");
   }
-  c.push_back("crawler.travel[m]");
-  c.push_back("crawler.rate[m/s]");
+  c.emplace_back("crawler.travel[m]");
+  c.emplace_back("crawler.rate[m/s]");
   return c;
 }
 
@@ -69,7 +70,7 @@ RunOutput::RunOutput(const std::filesystem::path& dir, const core::Scenario& sce
   if (ec) throw std::runtime_error("cannot create output folder " + dir_.string() + ": " + ec.message());
   const auto path = dir_ / "timeseries.csv";
   csv_.open(path);
-  if (!csv_) throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
+  if (!csv_) throw std::runtime_error("cannot write " + path.string() + ": " + std::generic_category().message(errno));
   for (std::size_t i = 0; i < columns_.size(); ++i) csv_ << (i ? "," : "") << columns_[i];
   csv_ << '\n' << std::setprecision(std::numeric_limits<double>::max_digits10);
   csv_.flush();
@@ -127,7 +128,7 @@ void RunOutput::finish(const Measurements& last, const IntegratorStats& stats, c
   }
   const auto path = dir_ / "summary.json";
   std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
+  if (!out) throw std::runtime_error("cannot write " + path.string() + ": " + std::generic_category().message(errno));
   out << j.dump(2) << '\n';
 }
 

@@ -77,7 +77,7 @@ double wire_view_factor(double rho, double cos_axis_to_nadir) {
   const int k = std::min(static_cast<int>(y), kPsiNodes - 2);
   const double fx = x - i, fy = y - k;
   const auto& r0 = t.f[static_cast<std::size_t>(i)];
-  const auto& r1 = t.f[static_cast<std::size_t>(i + 1)];
+  const auto& r1 = t.f[static_cast<std::size_t>(i) + 1];
   const auto ku = static_cast<std::size_t>(k);
   const double per_solid_angle = (1.0 - fx) * ((1.0 - fy) * r0[ku] + fy * r0[ku + 1]) + fx * ((1.0 - fy) * r1[ku] + fy * r1[ku + 1]);
   return per_solid_angle * (1.0 - std::cos(rho));

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 #include <string>
+#include <system_error>
 
 #include "tecs/recording/types.hpp"
 
@@ -14,7 +15,7 @@ namespace tecs::recording::detail {
 namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& path, const char* doing) {
-  throw RecordingError(path.string() + ": cannot " + doing + ": " + std::strerror(errno));
+  throw RecordingError(path.string() + ": cannot " + doing + ": " + std::generic_category().message(errno));
 }
 
 }  // namespace

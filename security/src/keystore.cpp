@@ -102,7 +102,7 @@ const std::vector<std::string>& tecs_topics() {
 
 const std::vector<NodeGrant>& tecs_node_grants() {
   static const std::vector<NodeGrant> grants = [] {
-    const std::vector<std::string> all = tecs_topics();
+    const std::vector<std::string>& all = tecs_topics();
     const std::vector<std::string> plant_writes = {"tecs/SegmentTelemetry", "tecs/AccelSample",      "tecs/NavSample",
                                                    "tecs/SensorFrame",      "tecs/ControlAuthority", "tecs/RunControl",
                                                    "tecs/RateGroupHealth",  "tecs/NodeStatus",       "tecs/Scenario"};

@@ -10,6 +10,7 @@
 #include <openssl/bio.h>
 #include <openssl/err.h>
 #include <openssl/pem.h>
+#include <system_error>
 
 namespace tecs::security {
 
@@ -35,7 +36,7 @@ std::string openssl_errors() {
 
 std::string read_file(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw SecurityError("cannot read " + file.string() + ": " + std::strerror(errno));
+  if (!in) throw SecurityError("cannot read " + file.string() + ": " + std::generic_category().message(errno));
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -45,12 +46,12 @@ void write_file(const fs::path& file, const std::string& text, bool private_file
   fs::create_directories(file.parent_path());
   {
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) throw SecurityError("cannot write " + file.string() + ": " + std::strerror(errno));
+    if (!out) throw SecurityError("cannot write " + file.string() + ": " + std::generic_category().message(errno));
     out << text;
-    if (!out) throw SecurityError("cannot write " + file.string() + ": " + std::strerror(errno));
+    if (!out) throw SecurityError("cannot write " + file.string() + ": " + std::generic_category().message(errno));
   }
   if (::chmod(file.c_str(), private_file ? 0600 : 0644) != 0) {
-    throw SecurityError("cannot set the mode of " + file.string() + ": " + std::strerror(errno));
+    throw SecurityError("cannot set the mode of " + file.string() + ": " + std::generic_category().message(errno));
   }
 }
 

@@ -38,7 +38,7 @@ YAML::Node element_of(YAML::Node list, const KeyStep& step, const std::string& w
                      true);
 }
 
-void write_setting(YAML::Node root, const Setting& s) {
+void write_setting(const YAML::Node& root, const Setting& s) {
   const std::vector<KeyStep> steps = parse_key_path(s.key);
   YAML::Node node = root;
   std::string where;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include <unistd.h>
+#include <system_error>
 
 #include "tecs/core/text_file.hpp"
 
@@ -43,7 +44,7 @@ void write_file_atomically(const fs::path& path, const std::string& text) {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out << text;
     out.flush();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string() + ": " + std::strerror(errno));
+    if (!out) throw std::runtime_error("cannot write " + temporary.string() + ": " + std::generic_category().message(errno));
   }
   std::error_code ec;
   fs::rename(temporary, path, ec);

@@ -118,6 +118,7 @@ std::vector<Series> axis_series(const Collected& c, std::size_t axis, const Axis
     std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return s.columns[0][a] < s.columns[0][b]; });
     for (auto& col : s.columns) {
       std::vector<double> sorted;
+      sorted.reserve(idx.size());
       for (std::size_t i : idx) sorted.push_back(col[i]);
       col = sorted;
     }

@@ -17,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(TECS_BINARY_DIR) / "test_output" / "analysis_reader" / name;
+  fs::path d = fs::path(TECS_BINARY_DIR) / "test_output" / "analysis_reader" / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

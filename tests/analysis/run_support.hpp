@@ -31,7 +31,7 @@ inline fs::path short_scenario(const fs::path& dir, const std::string& name,
     if (section == std::string::npos || at == std::string::npos) throw std::runtime_error(name + ".yaml: no simulation." + key);
     yaml.replace(at, yaml.find('\n', at) - at, "  " + key + ": " + value);
   }
-  const fs::path out = dir / (name + "_short.yaml");
+  fs::path out = dir / (name + "_short.yaml");
   std::ofstream(out) << yaml;
   return out;
 }

@@ -44,11 +44,19 @@ TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
   EXPECT_EQ(outcome("---\n, b").rfind("t.yaml:2:1" + why, 0), 0u);
   EXPECT_EQ(outcome("key: value\n---\n, b").rfind("t.yaml:3:1" + why, 0), 0u);
   EXPECT_EQ(outcome("- , b").rfind("t.yaml:1:3" + why, 0), 0u);
+  // A quote inside a plain scalar opens nothing: ` ?":` is the key `?"`, and the ',' after it
+  // begins a value (scenario_fuzz's hour-long run; yaml-cpp looped allocating, 2 GB in 10 min).
+  EXPECT_EQ(outcome(" ?\":\n,").rfind("t.yaml:2:1" + why, 0), 0u) << outcome(" ?\":\n,");
+  EXPECT_EQ(outcome("a: it\"s\n, b").rfind("t.yaml:2:1" + why, 0), 0u) << outcome("a: it\"s\n, b");
+  EXPECT_EQ(outcome("-\"x\n, b").rfind("t.yaml:2:1" + why, 0), 0u) << outcome("-\"x\n, b");
   // The fuzzer's own input (377 bytes) and its reduction, kept in fuzz/regressions.
   const fs::path regressions = fs::path(TECS_SOURCE_DIR) / "fuzz" / "regressions";
   EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang.yaml")).rfind("t.yaml:4:1" + why, 0), 0u)
       << outcome(text_of(regressions / "scenario_yaml_cpp_hang.yaml"));
   EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_minimal.yaml")).rfind("t.yaml:1:1" + why, 0), 0u);
+  EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_2.yaml")).rfind("t.yaml:3:1" + why, 0), 0u)
+      << outcome(text_of(regressions / "scenario_yaml_cpp_hang_2.yaml"));
+  EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_2_minimal.yaml")).rfind("t.yaml:2:1" + why, 0), 0u);
   // Through the scenario loader, as `tecs run` meets it.
   try {
     load_scenario((regressions / "scenario_yaml_cpp_hang.yaml").string());
@@ -61,7 +69,8 @@ TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
 
 TEST(YamlPrecheck, ValidCommasStillRead) {
   for (const char* yaml : {"a: [1\n, 2]", "a: {x: 1\n  , y: 2}", "a: |\n  , b\n", "a: >-\n  , b\n  more\nc: 1", "a: \"x\n  , y\"",
-                           "a: 'it''s\n  , y'", "a: x, y", "# , a comment\na: 1", "a: 1  # , b", "- [a\n, b]", "a: \"#\"\nb: [1\n, 2]"}) {
+                           "a: 'it''s\n  , y'", "a: x, y", "# , a comment\na: 1", "a: 1  # , b", "- [a\n, b]", "a: \"#\"\nb: [1\n, 2]",
+                           "a: {\"k\":\"x\n, y\"}", "- \"x\n  , y\"", "? \"k\n  , j\"\n: v"}) {
     EXPECT_EQ(outcome(yaml), "(parsed)") << yaml;
   }
 }

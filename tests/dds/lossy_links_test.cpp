@@ -17,7 +17,7 @@ fs::path hosts_with(const fs::path& dir, const std::string& name, const std::str
   std::string yaml = read_text(kHosts);
   const std::string reels = "nodes: [reel-controller]\n";
   yaml.replace(yaml.find(reels), reels.size(), reels + extra);
-  const fs::path p = dir / name;
+  fs::path p = dir / name;
   std::ofstream(p) << yaml;
   return p;
 }

@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 inline fs::path bin_dir() { return fs::path(TECS_BINARY_DIR) / "bin"; }
 
 inline fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(TECS_BINARY_DIR) / "test_output" / name;
+  fs::path d = fs::path(TECS_BINARY_DIR) / "test_output" / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -47,7 +47,7 @@ inline fs::path scenario_copy(const fs::path& dir, const std::string& shipped, d
     const auto e = yaml.find(extra_from);
     if (e != std::string::npos) yaml.replace(e, extra_from.size(), extra_to);
   }
-  const fs::path p = dir / shipped;
+  fs::path p = dir / shipped;
   std::ofstream(p) << yaml;
   return p;
 }
@@ -55,7 +55,7 @@ inline fs::path scenario_copy(const fs::path& dir, const std::string& shipped, d
 //! The shipped station keeping at 100 Hz (control, integration and output every 0.01 s) for
 //! duration_s, written to dir: a short real-time run.
 inline fs::path station_keeping_at_100_hz(const fs::path& dir, double duration_s) {
-  const fs::path scenario = scenario_copy(dir, "station_keeping.yaml", duration_s, "control_rate_Hz: 10", "control_rate_Hz: 100");
+  fs::path scenario = scenario_copy(dir, "station_keeping.yaml", duration_s, "control_rate_Hz: 10", "control_rate_Hz: 100");
   std::string yaml = read_text(scenario);
   for (const std::string key : {"step_s: 0.1", "output_interval_s: 10"}) {
     const auto at = yaml.find(key);

@@ -11,7 +11,7 @@ constexpr std::int64_t kStart = 7'000'000'000;  // any CLOCK_MONOTONIC origin [n
 
 TEST(WallSecondTicks, NothingBeforeTheFirstWholeSecond) {
   WallSecondTicks w(kStart);
-  for (int k = 0; k < 1000; ++k) w.tick_ended(kStart + k * 50'000);  // 50 ms of ticks
+  for (int k = 0; k < 1000; ++k) w.tick_ended(kStart + k * 50'000LL);  // 50 ms of ticks
   const auto s = w.summary();
   EXPECT_EQ(s.seconds, 0u);
   EXPECT_EQ(s.median, 0);

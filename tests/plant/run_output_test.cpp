@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(TECS_BINARY_DIR) / "test_output" / name;
+  fs::path d = fs::path(TECS_BINARY_DIR) / "test_output" / name;
   fs::remove_all(d);
   return d;
 }

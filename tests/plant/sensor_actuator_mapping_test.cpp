@@ -69,7 +69,7 @@ TEST(SensorActuatorMapping, ACommandThatDoesNotFitIsRefusedNamingTheField) {
   std::string why;
   EXPECT_TRUE(command_fits(c, sc, &why));
   EXPECT_TRUE(why.empty());
-  auto refused = [&](core::ActuatorCommand bad, const std::string& words) {
+  auto refused = [&](const core::ActuatorCommand& bad, const std::string& words) {
     std::string w;
     EXPECT_FALSE(command_fits(bad, sc, &w));
     EXPECT_NE(w.find(words), std::string::npos) << w;

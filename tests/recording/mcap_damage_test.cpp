@@ -49,7 +49,7 @@ class Damage : public ::testing::Test {
     sample_ = make_sample(3, 120);
     WriterOptions o;
     o.compression = Compression::zstd;
-    o.chunk_size_bytes = 8 * 1024;
+    o.chunk_size_bytes = 8 * 1024ULL;
     write_sample(path_, sample_, o);
     good_ = read_file(path_);
     layout_ = data_layout(good_);
@@ -77,7 +77,7 @@ class Damage : public ::testing::Test {
   }
 
   std::filesystem::path write_variant(const std::string& name, std::span<const std::byte> bytes) const {
-    const auto p = dir_ / name;
+    auto p = dir_ / name;
     write_file(p, bytes);
     return p;
   }
@@ -190,7 +190,7 @@ TEST_F(Damage, KilledRecorderLeavesCompleteChunks) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     WriterOptions o;
-    o.chunk_size_bytes = 8 * 1024;
+    o.chunk_size_bytes = 8 * 1024ULL;
     McapWriter w(p, o);
     for (const auto& s : sample_.schemas) w.add_schema(s.name, s.encoding, s.data);
     for (const auto& c : sample_.channels) w.add_channel(c.topic, c.message_encoding, c.schema_id, c.metadata);
@@ -215,7 +215,7 @@ TEST_F(Damage, CorruptedChunkCrcIsReportedWithTheChunkOffset) {
   Sample s = make_sample(2, 200);
   WriterOptions o;
   o.compression = Compression::none;
-  o.chunk_size_bytes = 4 * 1024;
+  o.chunk_size_bytes = 4 * 1024ULL;
   write_sample(dir_ / "plain.mcap", s, o);
   Buffer b = read_file(dir_ / "plain.mcap");
   const DataLayout l = data_layout(b);

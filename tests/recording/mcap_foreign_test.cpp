@@ -96,7 +96,7 @@ TEST(Foreign, SchemasAndChannelsInsideChunks) {
       recs.record(0x04, channel(2, 1, "/b"));
     }
     for (std::uint32_t i = 0; i < 3; ++i) {
-      const std::uint64_t t = 100 * i + 50 * static_cast<std::uint64_t>(k);
+      const std::uint64_t t = 100ULL * i + 50 * static_cast<std::uint64_t>(k);
       recs.record(0x05, message(static_cast<std::uint16_t>(k + 1), i, t, static_cast<unsigned>(10 * k + i)));
     }
     Builder chunk;

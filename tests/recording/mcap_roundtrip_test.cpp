@@ -21,7 +21,7 @@ TEST_P(RoundTrip, EverythingComesBackExactly) {
   const test::Sample s = test::make_sample(10, 300);  // 3000 messages, ~600 kB: several 64 kB chunks
   WriterOptions o;
   o.compression = GetParam();
-  o.chunk_size_bytes = 64 * 1024;
+  o.chunk_size_bytes = 64 * 1024ULL;
   test::write_sample(path, s, o);
 
   McapReader r(path);
@@ -69,7 +69,7 @@ TEST(RoundTripFilter, TopicsAndTimeRange) {
   const auto path = test::test_dir() / "run.mcap";
   const test::Sample s = test::make_sample(4, 500);
   WriterOptions o;
-  o.chunk_size_bytes = 16 * 1024;
+  o.chunk_size_bytes = 16 * 1024ULL;
   test::write_sample(path, s, o);
   McapReader r(path);
 
@@ -149,15 +149,16 @@ TEST(RoundTripWriter, ThreadsWriteConcurrently) {
   constexpr std::uint32_t kEach = 2000;
   {
     WriterOptions o;
-    o.chunk_size_bytes = 16 * 1024;
+    o.chunk_size_bytes = 16 * 1024ULL;
     McapWriter w(path, o);
     std::vector<std::thread> threads;
+    threads.reserve(kThreads);
     for (int t = 0; t < kThreads; ++t) {
       threads.emplace_back([&w, t] {
         const auto ch = w.add_channel("topic_" + std::to_string(t), "cdr", 0);
         for (std::uint32_t i = 0; i < kEach; ++i) {
           const Bytes data(64, static_cast<std::byte>(i));
-          w.write(ch, i, 1000u * i, 1000u * i, data);
+          w.write(ch, i, 1000ULL * i, 1000ULL * i, data);
         }
       });
     }

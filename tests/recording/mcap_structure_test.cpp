@@ -51,7 +51,7 @@ TEST_P(Structure, FileFollowsTheSpecification) {
   const Sample s = make_sample(3, 400);
   WriterOptions o;
   o.compression = GetParam();
-  o.chunk_size_bytes = 32 * 1024;
+  o.chunk_size_bytes = 32 * 1024ULL;
   write_sample(path, s, o);
   const Buffer file = read_file(path);
   const std::span<const std::byte> b(file);

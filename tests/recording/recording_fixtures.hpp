@@ -92,7 +92,7 @@ inline std::filesystem::path test_dir() {
   for (char& c : name) {
     if (c == '/') c = '_';
   }
-  const auto dir = scratch_root() / name;
+  auto dir = scratch_root() / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

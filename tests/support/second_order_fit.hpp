@@ -37,6 +37,7 @@ inline std::vector<std::complex<double>> autoregressive_poles(const std::vector<
   for (int i = 1; i < n; ++i) companion(i, i - 1) = 1.0;
   const Eigen::VectorXcd z = companion.eigenvalues();
   std::vector<std::complex<double>> s;
+  s.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) s.push_back(std::log(z[i]) / dt_s);
   return s;
 }

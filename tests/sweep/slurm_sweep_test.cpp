@@ -38,7 +38,7 @@ class SlurmCluster : public ::testing::Test {
 //! The job id sbatch printed ("Submitted batch job 12").
 std::string job_id(const std::string& sbatch_output) {
   const auto at = sbatch_output.rfind(' ');
-  return at == std::string::npos ? "" : sbatch_output.substr(at + 1, sbatch_output.find_last_not_of("\n") - at);
+  return at == std::string::npos ? "" : sbatch_output.substr(at + 1, sbatch_output.find_last_not_of('\n') - at);
 }
 
 TEST_F(SlurmCluster, AJobArrayGivesTheLocalSweepsRows) {

@@ -28,6 +28,7 @@ std::string refusal(const std::string& body) {
 
 std::vector<std::string> values_of(const std::vector<SweepCase>& cases, std::size_t axis) {
   std::vector<std::string> v;
+  v.reserve(cases.size());
   for (const auto& c : cases) v.push_back(c.settings[axis].value);
   return v;
 }

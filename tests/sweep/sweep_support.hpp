@@ -14,7 +14,7 @@ namespace tecs::testing {
 //! DIR/NAME.yaml: the paper's crawl over `axes` (YAML list items, indented two spaces), sampled
 //! every 10 s.
 inline fs::path write_sweep_file(const fs::path& dir, const std::string& name, const std::string& axes) {
-  const fs::path path = dir / (name + ".yaml");
+  fs::path path = dir / (name + ".yaml");
   std::ofstream(path) << "name: " << name << "\nbase: " << TECS_SOURCE_DIR << "/scenarios/crawl_1km_to_5km.yaml\naxes:\n"
                       << axes << "  - key: simulation.output_interval_s\n    values: [10]\n";
   return path;

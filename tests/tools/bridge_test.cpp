@@ -10,11 +10,15 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <map>
 #include <optional>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <system_error>
 
 #include <nlohmann/json.hpp>
 
@@ -35,10 +39,10 @@ int free_port() {
   a.sin_family = AF_INET;
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   a.sin_port = 0;
-  bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
   socklen_t n = sizeof a;
-  getsockname(s, reinterpret_cast<sockaddr*>(&a), &n);
+  const bool bound = bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 && getsockname(s, reinterpret_cast<sockaddr*>(&a), &n) == 0;
   close(s);
+  if (!bound) throw std::runtime_error(std::string("no free TCP port on loopback: ") + std::generic_category().message(errno));
   return ntohs(a.sin_port);
 }
 

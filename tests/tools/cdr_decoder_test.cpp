@@ -129,6 +129,7 @@ TEST(CdrDecoder, DecodesStringsSequencesArraysNestedStructsAndEnums) {
   x.at<std::uint32_t>(80, 1).at<char>(84, 'Z').at<std::uint64_t>(88, 18446744073709551615ULL).at<float>(96, 0.5f);
   const auto f = d.decode(x.b);
   std::vector<std::string> paths;
+  paths.reserve(f.size());
   for (const auto& fl : f) paths.push_back(fl.path);
   EXPECT_EQ(paths, (std::vector<std::string>{"name", "v[0]", "v[1]", "arr[0]", "arr[1]", "inner.s", "inner.d", "items[0].s", "items[0].d",
                                              "mode", "c", "big", "f"}));

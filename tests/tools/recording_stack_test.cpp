@@ -291,7 +291,7 @@ TEST_F(RecordedStack, VerifyingAnotherControllerFindsTheFirstDivergence) {
 // and field, and the ticks before it agree.
 // A copy of the recording whose command of tick 5000 has one bit of its crawler rate flipped.
 fs::path tampered_copy(const fs::path& mcap, const fs::path& dir) {
-  const fs::path tampered = dir / ("tampered_" + std::to_string(getpid()) + ".mcap");
+  fs::path tampered = dir / ("tampered_" + std::to_string(getpid()) + ".mcap");
   rec::McapReader r(mcap);
   rec::McapWriter w(tampered);
   std::map<std::uint16_t, std::uint16_t> channel;

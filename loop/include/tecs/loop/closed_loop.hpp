@@ -27,7 +27,7 @@ class ClosedLoop {
  public:
   //! The first reel controller, source "reel-controller": the scenario's control.reel_controller
   //! unless controller_name is given. Planner "mht" when the scenario has a crawler.
-  explicit ClosedLoop(const core::Scenario& scenario, std::optional<std::string> controller_name = std::nullopt);
+  explicit ClosedLoop(const core::Scenario& scenario, const std::optional<std::string>& controller_name = std::nullopt);
 
   //! Another reel controller, implementation `name`, as source `source`, activated on the frame
   //! of tick from_tick and updated every tick from then on (as tecs-reel-controller

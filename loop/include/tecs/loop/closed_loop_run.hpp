@@ -14,6 +14,6 @@ namespace tecs::loop {
 //! Runs `scenario` to its end with the reel controller `controller_name` (the scenario's when
 //! none) and writes every output interval to `dir`. Returns the wall time of the loop [s].
 double run_closed_loop_to_folder(const core::Scenario& scenario, const std::filesystem::path& dir,
-                                 std::optional<std::string> controller_name = std::nullopt);
+                                 const std::optional<std::string>& controller_name = std::nullopt);
 
 }  // namespace tecs::loop

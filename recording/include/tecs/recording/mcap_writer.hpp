@@ -25,13 +25,13 @@
 namespace tecs::recording {
 
 struct WriterOptions {
-  std::string profile;                           //!< Header profile; "" = no well-known profile
-  std::string library;                           //!< Header library; "" = "tecs <version>"
-  Compression compression = Compression::zstd;   //!< of every chunk
-  int compression_level = 0;                     //!< 0: the algorithm's default (zstd 3, lz4 fast)
-  std::uint64_t chunk_size_bytes = 1024 * 1024;  //!< [byte] a chunk closes once its uncompressed records reach this
-  bool compute_crcs = true;                      //!< chunk, data section and summary CRCs (0 = "not available" when off)
-  bool sync_chunks = false;                      //!< fdatasync after each chunk (survives power loss, costs time)
+  std::string profile;                              //!< Header profile; "" = no well-known profile
+  std::string library;                              //!< Header library; "" = "tecs <version>"
+  Compression compression = Compression::zstd;      //!< of every chunk
+  int compression_level = 0;                        //!< 0: the algorithm's default (zstd 3, lz4 fast)
+  std::uint64_t chunk_size_bytes = 1024 * 1024ULL;  //!< [byte] a chunk closes once its uncompressed records reach this
+  bool compute_crcs = true;                         //!< chunk, data section and summary CRCs (0 = "not available" when off)
+  bool sync_chunks = false;                         //!< fdatasync after each chunk (survives power loss, costs time)
 };
 
 //! What the writer has done so far.
