@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Runs every fuzz target of BUILD_DIR for SECONDS each (libFuzzer, -max_total_time) from its
 # seed corpus (fuzz/corpus/NAME, read only; what the run finds goes to BUILD_DIR/fuzz-corpus/NAME),
-# with limits: 10 s per input (a hang), 2 GB of memory, no single allocation above 256 MB.
+# with limits: 10 s per input (a hang; TECS_FUZZ_TIMEOUT, in wall time: on a machine busy with
+# other work give more, or a starved input is taken for a hang), 2 GB of memory, no single
+# allocation above 256 MB.
 # A finding leaves its input in BUILD_DIR/fuzz-artifacts/NAME- and fails the run; make it a
 # regression test (docs/quality.md).
 #   bash fuzz/run_fuzzers.sh BUILD_DIR [SECONDS] [NAME...]
@@ -18,14 +20,15 @@ for name in "${names[@]}"; do
   artifacts=$build/fuzz-artifacts
   mkdir -p "$corpus" "$artifacts"
   log=$build/fuzz-$name.log
+  started=$(date +%s)
   set +e
-  "$build/bin/$name" "$corpus" "$top/fuzz/corpus/$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  "$build/bin/$name" "$corpus" "$top/fuzz/corpus/$name" -max_total_time="$seconds" -timeout="${TECS_FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 \
     -malloc_limit_mb=256 -artifact_prefix="$artifacts/$name-" -print_final_stats=1 > "$log" 2>&1
   code=$?
   set -e
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo "?")
-  echo "$name: exit $code, $runs inputs in $seconds s, coverage $cov edges, corpus $(ls "$corpus" | wc -l) new inputs"
+  echo "$name: exit $code, $runs inputs in $(($(date +%s) - started)) s, coverage $cov edges, corpus $(ls "$corpus" | wc -l) new inputs"
   if [ "$code" != 0 ]; then
     tail -40 "$log"
     status=1
