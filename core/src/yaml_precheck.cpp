@@ -1,6 +1,7 @@
 #include "tecs/core/yaml_precheck.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <string_view>
 
 #include "tecs/core/yaml_reader.hpp"
@@ -83,9 +84,30 @@ std::size_t node_start(std::string_view line) {
   }
   return i;
 }
+//! YAML allows tab, line feed and carriage return of the C0 controls, and not DEL (YAML 1.2,
+//! c-printable); yaml-cpp looped forever on "\0\0\0," (scenario_fuzz).
+void refuse_control_characters(const std::string& text, const std::string& file) {
+  int line = 1;
+  int column = 1;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
+      char code[8];
+      std::snprintf(code, sizeof code, "0x%02X", c);
+      throw YamlError(file, line, column, "", std::string("control character ") + code + " is not allowed in YAML (a binary file?)");
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+}
 }  // namespace
 
 void refuse_yaml_that_hangs_the_parser(const std::string& text, const std::string& file) {
+  refuse_control_characters(text, file);
   ScanState s;
   std::size_t start = 0;
   for (int line_number = 1; start <= text.size(); ++line_number) {

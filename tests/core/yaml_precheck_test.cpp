@@ -54,9 +54,17 @@ TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
   EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang.yaml")).rfind("t.yaml:4:1" + why, 0), 0u)
       << outcome(text_of(regressions / "scenario_yaml_cpp_hang.yaml"));
   EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_minimal.yaml")).rfind("t.yaml:1:1" + why, 0), 0u);
-  EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_2.yaml")).rfind("t.yaml:3:1" + why, 0), 0u)
+  // (the fuzzer's input also holds a control character, before the comma)
+  EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_2.yaml")).rfind("t.yaml:1:23: control character 0x19", 0), 0u)
       << outcome(text_of(regressions / "scenario_yaml_cpp_hang_2.yaml"));
   EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_2_minimal.yaml")).rfind("t.yaml:2:1" + why, 0), 0u);
+  // A control character YAML does not allow: "\0\0\0," also looped (the hour-long run's second
+  // finding, 30 bytes, in fuzz/regressions).
+  EXPECT_EQ(outcome(std::string("\0\0\0,", 4)), "t.yaml:1:1: control character 0x00 is not allowed in YAML (a binary file?)");
+  EXPECT_EQ(outcome("a: 1\nb: x\x7f"), "t.yaml:2:5: control character 0x7F is not allowed in YAML (a binary file?)");
+  EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_3.yaml")).rfind("t.yaml:1:1: control character 0x00", 0), 0u)
+      << outcome(text_of(regressions / "scenario_yaml_cpp_hang_3.yaml"));
+  EXPECT_EQ(outcome("a: 1\r\nb:\t2\r\n"), "(parsed)");
   // Through the scenario loader, as `tecs run` meets it.
   try {
     load_scenario((regressions / "scenario_yaml_cpp_hang.yaml").string());

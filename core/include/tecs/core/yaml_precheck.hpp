@@ -7,12 +7,15 @@
 // TECS file uses (long texts are block scalars, `>` or `|`). So a line whose first character
 // after its indentation, and after any "- ", "? " or ": " indicators, is ',' outside a flow
 // collection, a quoted scalar and a block scalar's content is refused with its line and column.
+// So is a control character YAML does not allow in a stream (any below 0x20 but tab, line feed
+// and carriage return, and DEL): a ',' after NUL bytes also made yaml-cpp loop.
 
 #include <string>
 
 namespace tecs::core {
 
-//! Throws YamlError(file, line, column, "", ...) at the first such ','. Linear in the text.
+//! Throws YamlError(file, line, column, "", ...) at the first such ',' or control character.
+//! Linear in the text.
 void refuse_yaml_that_hangs_the_parser(const std::string& text, const std::string& file);
 
 }  // namespace tecs::core
