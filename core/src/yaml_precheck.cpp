@@ -10,9 +10,10 @@ namespace tecs::core {
 
 namespace {
 struct ScanState {
-  int flow_depth = 0;     //!< open [ and { outside quotes
-  char quote = 0;         //!< ' or " while inside a quoted scalar (across lines)
-  int block_indent = -1;  //!< >= 0: inside a block scalar's content, its header line's indentation
+  int flow_depth = 0;                                      //!< open [ and { outside quotes
+  char quote = 0;                                          //!< ' or " while inside a quoted scalar (across lines)
+  int block_indent = -1;                                   //!< >= 0: inside a block scalar's content, its header line's indentation
+  std::size_t comma_after_quote = std::string_view::npos;  //!< the line's ',' just after a closed quoted scalar, outside [ ] { }
 };
 
 std::size_t indentation(std::string_view line) {
@@ -58,8 +59,15 @@ std::string_view scan(std::string_view line, ScanState& s) {
       if (c == s.quote) {
         if (s.quote == '\'' && i + 1 < line.size() && line[i + 1] == '\'')
           ++i;  // '' inside '...'
-        else
+        else {
           s.quote = 0;
+          // A ',' after a quoted scalar outside a flow collection: yaml-cpp loops on "'',".
+          std::size_t next = i + 1;
+          while (next < line.size() && (line[next] == ' ' || line[next] == '\t')) ++next;
+          if (s.flow_depth == 0 && next < line.size() && line[next] == ',' && s.comma_after_quote == std::string_view::npos) {
+            s.comma_after_quote = next;
+          }
+        }
       } else if (c == '\\' && s.quote == '"') {
         ++i;
       }
@@ -128,7 +136,12 @@ void refuse_yaml_that_hangs_the_parser(const std::string& text, const std::strin
         }
       }
       const bool in_quote_before = s.quote != 0;
+      s.comma_after_quote = std::string_view::npos;
       const std::string_view code = scan(line, s);
+      if (s.comma_after_quote != std::string_view::npos) {
+        throw YamlError(file, line_number, static_cast<int>(s.comma_after_quote) + 1, "",
+                        "',' after a quoted value outside [ ] or { } (a list written without its brackets?)");
+      }
       if (!in_quote_before && !s.quote && s.flow_depth == 0 && opens_block_scalar(code)) s.block_indent = static_cast<int>(indent);
     }
     if (end == text.size()) break;

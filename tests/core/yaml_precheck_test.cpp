@@ -65,6 +65,13 @@ TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
   EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_3.yaml")).rfind("t.yaml:1:1: control character 0x00", 0), 0u)
       << outcome(text_of(regressions / "scenario_yaml_cpp_hang_3.yaml"));
   EXPECT_EQ(outcome("a: 1\r\nb:\t2\r\n"), "(parsed)");
+  // A ',' after a quoted scalar outside a flow collection: "''," looped too (3 bytes, the hour's
+  // third finding, in fuzz/regressions).
+  const std::string after_quote = ": ',' after a quoted value outside [ ] or { }";
+  EXPECT_EQ(outcome("'',").rfind("t.yaml:1:3" + after_quote, 0), 0u) << outcome("'',");
+  EXPECT_EQ(outcome("a: \"x\" , b").rfind("t.yaml:1:8" + after_quote, 0), 0u) << outcome("a: \"x\" , b");
+  EXPECT_EQ(outcome("a: 'x\n  y', b").rfind("t.yaml:2:5" + after_quote, 0), 0u) << outcome("a: 'x\n  y', b");
+  EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_4.yaml")).rfind("t.yaml:1:3" + after_quote, 0), 0u);
   // Through the scenario loader, as `tecs run` meets it.
   try {
     load_scenario((regressions / "scenario_yaml_cpp_hang.yaml").string());
