@@ -3,25 +3,17 @@
 // and the places a ',' may begin a line in valid YAML (flow collections, quoted and block
 // scalars, comments), still reads.
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "tecs/core/scenario_loader.hpp"
+#include "tecs/core/text_file.hpp"
 #include "tecs/core/yaml_reader.hpp"
 
 namespace tecs::core {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string text_of(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 //! "(parsed)" or the refusal's what().
 std::string outcome(const std::string& yaml) {
@@ -51,19 +43,19 @@ TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
   EXPECT_EQ(outcome("-\"x\n, b").rfind("t.yaml:2:1" + why, 0), 0u) << outcome("-\"x\n, b");
   // The fuzzer's own input (377 bytes) and its reduction, kept in fuzz/regressions.
   const fs::path regressions = fs::path(TECS_SOURCE_DIR) / "fuzz" / "regressions";
-  EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang.yaml")).rfind("t.yaml:4:1" + why, 0), 0u)
-      << outcome(text_of(regressions / "scenario_yaml_cpp_hang.yaml"));
-  EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_minimal.yaml")).rfind("t.yaml:1:1" + why, 0), 0u);
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang.yaml")).rfind("t.yaml:4:1" + why, 0), 0u)
+      << outcome(read_text_file(regressions / "scenario_yaml_cpp_hang.yaml"));
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_minimal.yaml")).rfind("t.yaml:1:1" + why, 0), 0u);
   // (the fuzzer's input also holds a control character, before the comma)
-  EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_2.yaml")).rfind("t.yaml:1:23: control character 0x19", 0), 0u)
-      << outcome(text_of(regressions / "scenario_yaml_cpp_hang_2.yaml"));
-  EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_2_minimal.yaml")).rfind("t.yaml:2:1" + why, 0), 0u);
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_2.yaml")).rfind("t.yaml:1:23: control character 0x19", 0), 0u)
+      << outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_2.yaml"));
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_2_minimal.yaml")).rfind("t.yaml:2:1" + why, 0), 0u);
   // A control character YAML does not allow: "\0\0\0," also looped (the hour-long run's second
   // finding, 30 bytes, in fuzz/regressions).
   EXPECT_EQ(outcome(std::string("\0\0\0,", 4)), "t.yaml:1:1: control character 0x00 is not allowed in YAML (a binary file?)");
   EXPECT_EQ(outcome("a: 1\nb: x\x7f"), "t.yaml:2:5: control character 0x7F is not allowed in YAML (a binary file?)");
-  EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_3.yaml")).rfind("t.yaml:1:1: control character 0x00", 0), 0u)
-      << outcome(text_of(regressions / "scenario_yaml_cpp_hang_3.yaml"));
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_3.yaml")).rfind("t.yaml:1:1: control character 0x00", 0), 0u)
+      << outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_3.yaml"));
   EXPECT_EQ(outcome("a: 1\r\nb:\t2\r\n"), "(parsed)");
   // A ',' after a quoted scalar outside a flow collection: "''," looped too (3 bytes, the hour's
   // third finding, in fuzz/regressions).
@@ -71,7 +63,7 @@ TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
   EXPECT_EQ(outcome("'',").rfind("t.yaml:1:3" + after_quote, 0), 0u) << outcome("'',");
   EXPECT_EQ(outcome("a: \"x\" , b").rfind("t.yaml:1:8" + after_quote, 0), 0u) << outcome("a: \"x\" , b");
   EXPECT_EQ(outcome("a: 'x\n  y', b").rfind("t.yaml:2:5" + after_quote, 0), 0u) << outcome("a: 'x\n  y', b");
-  EXPECT_EQ(outcome(text_of(regressions / "scenario_yaml_cpp_hang_4.yaml")).rfind("t.yaml:1:3" + after_quote, 0), 0u);
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_4.yaml")).rfind("t.yaml:1:3" + after_quote, 0), 0u);
   // Through the scenario loader, as `tecs run` meets it.
   try {
     load_scenario((regressions / "scenario_yaml_cpp_hang.yaml").string());
@@ -94,7 +86,7 @@ TEST(YamlPrecheck, EveryShippedYamlFileStillReads) {
   std::size_t files = 0;
   for (const auto& e : fs::recursive_directory_iterator(fs::path(TECS_SOURCE_DIR) / "scenarios")) {
     if (e.path().extension() != ".yaml") continue;
-    EXPECT_EQ(outcome(text_of(e.path())), "(parsed)") << e.path();
+    EXPECT_EQ(outcome(read_text_file(e.path())), "(parsed)") << e.path();
     ++files;
   }
   EXPECT_GE(files, 4u);

@@ -11,8 +11,6 @@
 
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,6 +19,7 @@
 #include "tecs/cdr/cdr_decoder.hpp"
 #include "tecs/cdr/idl_schema.hpp"
 #include "tecs/core/scenario_loader.hpp"
+#include "tecs/core/text_file.hpp"
 #include "tecs/recording/mcap_reader.hpp"
 
 namespace tecs::testing {
@@ -40,12 +39,7 @@ constexpr std::size_t kMcapBytesPerFileByte = ZSTD_BLOCKSIZE_MAX / 4 + 64;
 constexpr std::size_t kScenarioBytesPerTextByte = 512;
 constexpr std::size_t kKiB = 1024;
 
-std::string source_text(const std::string& relative) {
-  std::ifstream in(std::string(TECS_SOURCE_DIR) + "/" + relative);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string source_text(const std::string& relative) { return core::read_text_file(std::string(TECS_SOURCE_DIR) + "/" + relative); }
 
 void put_u32(Buffer& b, std::size_t at, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) b[at + static_cast<std::size_t>(i)] = static_cast<std::byte>(v >> (8 * i));

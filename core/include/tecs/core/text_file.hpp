@@ -15,7 +15,7 @@ class FileError : public std::runtime_error {
         opening_(opening),
         reason_(reason) {}
   bool opening() const { return opening_; }              //!< it could not be opened (else: not read to its end)
-  const std::string& reason() const { return reason_; }  //!< the system's word (strerror)
+  const std::string& reason() const { return reason_; }  //!< the system's word for why
 
  private:
   bool opening_;
