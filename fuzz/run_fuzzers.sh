@@ -3,7 +3,10 @@
 # seed corpus (fuzz/corpus/NAME, read only; what the run finds goes to BUILD_DIR/fuzz-corpus/NAME),
 # with limits: 10 s per input (a hang; TECS_FUZZ_TIMEOUT, in wall time: on a machine busy with
 # other work give more, or a starved input is taken for a hang), 2 GB of memory, no single
-# allocation above 256 MB.
+# allocation above 256 MB. The memory limit is AddressSanitizer's (hard_rss_limit_mb), not
+# libFuzzer's -rss_limit_mb: libFuzzer prints a heap profile before it saves the input, and on
+# a 2 GB sanitized heap that ran for more than 20 minutes and saved nothing; ASan's limit ends
+# the run at once, and libFuzzer's death callback saves the input as a crash-.
 # A finding leaves its input in BUILD_DIR/fuzz-artifacts/NAME- and fails the run; make it a
 # regression test (docs/quality.md).
 #   bash fuzz/run_fuzzers.sh BUILD_DIR [SECONDS] [NAME...]
@@ -22,7 +25,8 @@ for name in "${names[@]}"; do
   log=$build/fuzz-$name.log
   started=$(date +%s)
   set +e
-  "$build/bin/$name" "$corpus" "$top/fuzz/corpus/$name" -max_total_time="$seconds" -timeout="${TECS_FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 \
+  ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}hard_rss_limit_mb=2048 \
+  "$build/bin/$name" "$corpus" "$top/fuzz/corpus/$name" -max_total_time="$seconds" -timeout="${TECS_FUZZ_TIMEOUT:-10}" -rss_limit_mb=0 \
     -malloc_limit_mb=256 -artifact_prefix="$artifacts/$name-" -print_final_stats=1 > "$log" 2>&1
   code=$?
   set -e

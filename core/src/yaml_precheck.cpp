@@ -10,10 +10,11 @@ namespace tecs::core {
 
 namespace {
 struct ScanState {
-  int flow_depth = 0;                                      //!< open [ and { outside quotes
-  char quote = 0;                                          //!< ' or " while inside a quoted scalar (across lines)
-  int block_indent = -1;                                   //!< >= 0: inside a block scalar's content, its header line's indentation
-  std::size_t comma_after_quote = std::string_view::npos;  //!< the line's ',' just after a closed quoted scalar, outside [ ] { }
+  int flow_depth = 0;     //!< open [ and { outside quotes
+  char quote = 0;         //!< ' or " while inside a quoted scalar (across lines)
+  int block_indent = -1;  //!< >= 0: inside a block scalar's content, its header line's indentation
+  std::size_t after_quote =
+      std::string_view::npos;  //!< the line's first text after a closed quoted scalar outside [ ] { } but ':' or a comment
 };
 
 std::size_t indentation(std::string_view line) {
@@ -50,6 +51,17 @@ bool opens_quoted_scalar(std::string_view line, std::size_t i, int flow_depth) {
   return (before == '-' || before == '?') && indicator_alone;
 }
 
+//! Outside a flow collection a quoted scalar is a whole node: after its closing quote (at
+//! line[i - 1]) come only blanks, then ':' (it was a key), a comment or the line's end. The
+//! position of anything else, or npos. YAML refuses such text; yaml-cpp loops forever on "'',"
+//! and on "'a' &b, c", and allocates without end on "''''''&',:''''" (scenario_fuzz).
+std::size_t text_after_quoted_scalar(std::string_view line, std::size_t i) {
+  std::size_t next = i;
+  while (next < line.size() && (line[next] == ' ' || line[next] == '\t')) ++next;
+  if (next == line.size() || line[next] == ':' || (line[next] == '#' && next > i)) return std::string_view::npos;
+  return next;
+}
+
 //! Moves the state across one line's characters (quotes, flow brackets); returns the line up to
 //! its comment, for the block scalar test.
 std::string_view scan(std::string_view line, ScanState& s) {
@@ -61,12 +73,7 @@ std::string_view scan(std::string_view line, ScanState& s) {
           ++i;  // '' inside '...'
         else {
           s.quote = 0;
-          // A ',' after a quoted scalar outside a flow collection: yaml-cpp loops on "'',".
-          std::size_t next = i + 1;
-          while (next < line.size() && (line[next] == ' ' || line[next] == '\t')) ++next;
-          if (s.flow_depth == 0 && next < line.size() && line[next] == ',' && s.comma_after_quote == std::string_view::npos) {
-            s.comma_after_quote = next;
-          }
+          if (s.flow_depth == 0 && s.after_quote == std::string_view::npos) s.after_quote = text_after_quoted_scalar(line, i + 1);
         }
       } else if (c == '\\' && s.quote == '"') {
         ++i;
@@ -92,6 +99,13 @@ std::size_t node_start(std::string_view line) {
   }
   return i;
 }
+[[noreturn]] void refuse_text_after_quoted_scalar(std::string_view line, std::size_t at, int line_number, const std::string& file) {
+  const std::string hint =
+      line[at] == ',' ? " (a list written without its brackets?)" : " (a quoted value ends its node: only ':' or a comment may follow)";
+  throw YamlError(file, line_number, static_cast<int>(at) + 1, "",
+                  "'" + std::string(1, line[at]) + "' after a quoted value outside [ ] or { }" + hint);
+}
+
 //! YAML allows tab, line feed and carriage return of the C0 controls, and not DEL (YAML 1.2,
 //! c-printable); yaml-cpp looped forever on "\0\0\0," (scenario_fuzz).
 void refuse_control_characters(const std::string& text, const std::string& file) {
@@ -136,12 +150,9 @@ void refuse_yaml_that_hangs_the_parser(const std::string& text, const std::strin
         }
       }
       const bool in_quote_before = s.quote != 0;
-      s.comma_after_quote = std::string_view::npos;
+      s.after_quote = std::string_view::npos;
       const std::string_view code = scan(line, s);
-      if (s.comma_after_quote != std::string_view::npos) {
-        throw YamlError(file, line_number, static_cast<int>(s.comma_after_quote) + 1, "",
-                        "',' after a quoted value outside [ ] or { } (a list written without its brackets?)");
-      }
+      if (s.after_quote != std::string_view::npos) refuse_text_after_quoted_scalar(line, s.after_quote, line_number, file);
       if (!in_quote_before && !s.quote && s.flow_depth == 0 && opens_block_scalar(code)) s.block_indent = static_cast<int>(indent);
     }
     if (end == text.size()) break;

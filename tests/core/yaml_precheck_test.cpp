@@ -64,6 +64,14 @@ TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
   EXPECT_EQ(outcome("a: \"x\" , b").rfind("t.yaml:1:8" + after_quote, 0), 0u) << outcome("a: \"x\" , b");
   EXPECT_EQ(outcome("a: 'x\n  y', b").rfind("t.yaml:2:5" + after_quote, 0), 0u) << outcome("a: 'x\n  y', b");
   EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_4.yaml")).rfind("t.yaml:1:3" + after_quote, 0), 0u);
+  // Any text after a quoted scalar but ':' or a comment: yaml-cpp loops on "'a' &b, c" and, on
+  // the 14 bytes of the fifth finding (an anchor after a quoted scalar, in fuzz/regressions),
+  // allocates until std::bad_alloc (2 GB in the fuzzer). It even reads "'a' &b" as two documents.
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_oom_5.yaml")),
+            "t.yaml:1:7: '&' after a quoted value outside [ ] or { } (a quoted value ends its node: only ':' or a comment may follow)");
+  EXPECT_EQ(outcome("'a' &b, c").rfind("t.yaml:1:5: '&' after a quoted value", 0), 0u) << outcome("'a' &b, c");
+  EXPECT_EQ(outcome("- 'a' x").rfind("t.yaml:1:7: 'x' after a quoted value", 0), 0u) << outcome("- 'a' x");
+  EXPECT_EQ(outcome("a: \"x\"#c").rfind("t.yaml:1:7: '#' after a quoted value", 0), 0u) << outcome("a: \"x\"#c");
   // Through the scenario loader, as `tecs run` meets it.
   try {
     load_scenario((regressions / "scenario_yaml_cpp_hang.yaml").string());
@@ -75,9 +83,26 @@ TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
 }
 
 TEST(YamlPrecheck, ValidCommasStillRead) {
-  for (const char* yaml : {"a: [1\n, 2]", "a: {x: 1\n  , y: 2}", "a: |\n  , b\n", "a: >-\n  , b\n  more\nc: 1", "a: \"x\n  , y\"",
-                           "a: 'it''s\n  , y'", "a: x, y", "# , a comment\na: 1", "a: 1  # , b", "- [a\n, b]", "a: \"#\"\nb: [1\n, 2]",
-                           "a: {\"k\":\"x\n, y\"}", "- \"x\n  , y\"", "? \"k\n  , j\"\n: v"}) {
+  for (const char* yaml : {"a: [1\n, 2]",
+                           "a: {x: 1\n  , y: 2}",
+                           "a: |\n  , b\n",
+                           "a: >-\n  , b\n  more\nc: 1",
+                           "a: \"x\n  , y\"",
+                           "a: 'it''s\n  , y'",
+                           "a: x, y",
+                           "# , a comment\na: 1",
+                           "a: 1  # , b",
+                           "- [a\n, b]",
+                           "a: \"#\"\nb: [1\n, 2]",
+                           "a: {\"k\":\"x\n, y\"}",
+                           "- \"x\n  , y\"",
+                           "? \"k\n  , j\"\n: v",
+                           "'k': v",
+                           "\"k\" : v",
+                           "a: 'x' # c",
+                           "a: 'x'  \t",
+                           "a: ['x', \"y\"]",
+                           "- 'x'\n- \"y\""}) {
     EXPECT_EQ(outcome(yaml), "(parsed)") << yaml;
   }
 }
