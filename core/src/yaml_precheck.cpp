@@ -91,19 +91,56 @@ std::string_view scan(std::string_view line, ScanState& s) {
   return line;
 }
 
-//! Where a node starts on the line: after indentation and any "- ", "? ", ": " indicators.
+bool is_blank(char c) { return c == ' ' || c == '\t'; }
+
+std::size_t skip_blanks(std::string_view line, std::size_t i) {
+  while (i < line.size() && is_blank(line[i])) ++i;
+  return i;
+}
+
+//! Past a document marker (--- or ...) at the start of the line and the blanks after it; 0 if none.
+std::size_t after_document_marker(std::string_view line) {
+  const std::string_view marker = line.substr(0, 3);
+  if ((marker != "---" && marker != "...") || (line.size() > 3 && !is_blank(line[3]))) return 0;
+  return skip_blanks(line, 3);
+}
+
+//! Past a node's properties at line[i] and the blanks after each: tags (!x, !!x, !<verbatim>)
+//! and anchors (&x), whose names end at a blank or a flow indicator.
+std::size_t skip_properties(std::string_view line, std::size_t i) {
+  while (i < line.size() && (line[i] == '!' || line[i] == '&')) {
+    if (line[i] == '!' && i + 1 < line.size() && line[i + 1] == '<') {
+      const std::size_t close = line.find('>', i);
+      i = close == std::string_view::npos ? line.size() : close + 1;
+    } else {
+      ++i;
+      while (i < line.size() && !is_blank(line[i]) && std::string_view(",[]{}").find(line[i]) == std::string_view::npos) ++i;
+    }
+    i = skip_blanks(line, i);
+  }
+  return i;
+}
+
+//! Where a node's content starts on the line: after indentation or a document marker, and any
+//! "- ", "? ", ": " indicators and properties. yaml-cpp loops on a ',' there, at the top level
+//! after a property ("!t ,", "&a,") or a marker ("--- ,") too (scenario_fuzz: "!,\xF0").
 std::size_t node_start(std::string_view line) {
-  std::size_t i = indentation(line);
-  while (i + 1 < line.size() && (line[i] == '-' || line[i] == '?' || line[i] == ':') && (line[i + 1] == ' ' || line[i + 1] == '\t')) {
-    i = i + 1 + indentation(line.substr(i + 1));
+  std::size_t i = std::max(indentation(line), after_document_marker(line));
+  for (std::size_t before = std::string_view::npos; i != before;) {
+    before = i;
+    while (i + 1 < line.size() && (line[i] == '-' || line[i] == '?' || line[i] == ':') && is_blank(line[i + 1]))
+      i = skip_blanks(line, i + 1);
+    i = skip_properties(line, i);
   }
   return i;
 }
 [[noreturn]] void refuse_text_after_quoted_scalar(std::string_view line, std::size_t at, int line_number, const std::string& file) {
-  const std::string hint =
+  std::string message = "'";
+  message += line[at];
+  message += "' after a quoted value outside [ ] or { }";
+  message +=
       line[at] == ',' ? " (a list written without its brackets?)" : " (a quoted value ends its node: only ':' or a comment may follow)";
-  throw YamlError(file, line_number, static_cast<int>(at) + 1, "",
-                  "'" + std::string(1, line[at]) + "' after a quoted value outside [ ] or { }" + hint);
+  throw YamlError(file, line_number, static_cast<int>(at) + 1, "", message);
 }
 
 //! YAML allows tab, line feed and carriage return of the C0 controls, and not DEL (YAML 1.2,

@@ -72,6 +72,20 @@ TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
   EXPECT_EQ(outcome("'a' &b, c").rfind("t.yaml:1:5: '&' after a quoted value", 0), 0u) << outcome("'a' &b, c");
   EXPECT_EQ(outcome("- 'a' x").rfind("t.yaml:1:7: 'x' after a quoted value", 0), 0u) << outcome("- 'a' x");
   EXPECT_EQ(outcome("a: \"x\"#c").rfind("t.yaml:1:7: '#' after a quoted value", 0), 0u) << outcome("a: \"x\"#c");
+  // A ',' where a node begins after its properties (a tag, an anchor) or a document marker:
+  // yaml-cpp loops at the top level, allocating ("!,\xF0", the sixth finding, 3 bytes, in
+  // fuzz/regressions); in a sequence or a map it refuses them itself, and so do we.
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_6.yaml")).rfind("t.yaml:1:2" + why, 0), 0u)
+      << outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_6.yaml"));
+  EXPECT_EQ(outcome("!t ,").rfind("t.yaml:1:4" + why, 0), 0u) << outcome("!t ,");
+  EXPECT_EQ(outcome("&a,").rfind("t.yaml:1:3" + why, 0), 0u) << outcome("&a,");
+  EXPECT_EQ(outcome("!!str &a , b").rfind("t.yaml:1:10" + why, 0), 0u) << outcome("!!str &a , b");
+  EXPECT_EQ(outcome("!<tag:x,2002:y> ,").rfind("t.yaml:1:17" + why, 0), 0u) << outcome("!<tag:x,2002:y> ,");
+  EXPECT_EQ(outcome("--- ,").rfind("t.yaml:1:5" + why, 0), 0u) << outcome("--- ,");
+  EXPECT_EQ(outcome("--- &a ,").rfind("t.yaml:1:8" + why, 0), 0u) << outcome("--- &a ,");
+  EXPECT_EQ(outcome("a: 1\n... ,").rfind("t.yaml:2:5" + why, 0), 0u) << outcome("a: 1\n... ,");
+  EXPECT_EQ(outcome("- &a ,").rfind("t.yaml:1:6" + why, 0), 0u) << outcome("- &a ,");
+  EXPECT_EQ(outcome("a: !t &x ,"), "t.yaml:1:10: YAML syntax error: end of map not found");  // yaml-cpp's own
   // Through the scenario loader, as `tecs run` meets it.
   try {
     load_scenario((regressions / "scenario_yaml_cpp_hang.yaml").string());
@@ -102,7 +116,15 @@ TEST(YamlPrecheck, ValidCommasStillRead) {
                            "a: 'x' # c",
                            "a: 'x'  \t",
                            "a: ['x', \"y\"]",
-                           "- 'x'\n- \"y\""}) {
+                           "- 'x'\n- \"y\"",
+                           "a: !t &x b, c",
+                           "&x [a, b]",
+                           "!t a, b",
+                           "--- a, b",
+                           "---\na: 1\n...\n",
+                           "- &a x\n- *a",
+                           "a: !!str 1, 2",
+                           "!<tag:x,2002:y> v"}) {
     EXPECT_EQ(outcome(yaml), "(parsed)") << yaml;
   }
 }
