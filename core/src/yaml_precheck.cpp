@@ -124,15 +124,24 @@ std::size_t skip_properties(std::string_view line, std::size_t i) {
 //! Where a node's content starts on the line: after indentation or a document marker, and any
 //! "- ", "? ", ": " indicators and properties. yaml-cpp loops on a ',' there, at the top level
 //! after a property ("!t ,", "&a,") or a marker ("--- ,") too (scenario_fuzz: "!,\xF0").
-std::size_t node_start(std::string_view line) {
+struct NodeStart {
+  std::size_t content = 0;                            //!< the node's first character (or the line's end)
+  std::size_t explicit_key = std::string_view::npos;  //!< a "? " indicator on the way, if any
+};
+
+NodeStart node_start(std::string_view line) {
+  NodeStart n;
   std::size_t i = std::max(indentation(line), after_document_marker(line));
   for (std::size_t before = std::string_view::npos; i != before;) {
     before = i;
-    while (i + 1 < line.size() && (line[i] == '-' || line[i] == '?' || line[i] == ':') && is_blank(line[i + 1]))
+    while (i < line.size() && (line[i] == '-' || line[i] == '?' || line[i] == ':') && (i + 1 == line.size() || is_blank(line[i + 1]))) {
+      if (line[i] == '?' && n.explicit_key == std::string_view::npos) n.explicit_key = i;
       i = skip_blanks(line, i + 1);
+    }
     i = skip_properties(line, i);
   }
-  return i;
+  n.content = i;
+  return n;
 }
 [[noreturn]] void refuse_text_after_quoted_scalar(std::string_view line, std::size_t at, int line_number, const std::string& file) {
   std::string message = "'";
@@ -180,10 +189,14 @@ void refuse_yaml_that_hangs_the_parser(const std::string& text, const std::strin
     } else {
       s.block_indent = -1;
       if (!s.quote && s.flow_depth == 0) {
-        const std::size_t at = node_start(line);
-        if (at < line.size() && line[at] == ',') {
-          throw YamlError(file, line_number, static_cast<int>(at) + 1, "",
+        const NodeStart at = node_start(line);
+        if (at.content < line.size() && line[at.content] == ',') {
+          throw YamlError(file, line_number, static_cast<int>(at.content) + 1, "",
                           "',' cannot begin a value outside [ ] or { } (a stray comma? the list or map it belongs to is not open)");
+        }
+        if (at.explicit_key != std::string_view::npos) {
+          throw YamlError(file, line_number, static_cast<int>(at.explicit_key) + 1, "",
+                          "explicit keys ('? ') are not used in TECS files (write 'key: value')");
         }
       }
       const bool in_quote_before = s.quote != 0;

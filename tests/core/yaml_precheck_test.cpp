@@ -86,6 +86,17 @@ TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
   EXPECT_EQ(outcome("a: 1\n... ,").rfind("t.yaml:2:5" + why, 0), 0u) << outcome("a: 1\n... ,");
   EXPECT_EQ(outcome("- &a ,").rfind("t.yaml:1:6" + why, 0), 0u) << outcome("- &a ,");
   EXPECT_EQ(outcome("a: !t &x ,"), "t.yaml:1:10: YAML syntax error: end of map not found");  // yaml-cpp's own
+  // An explicit key ('? '), which no TECS file needs: yaml-cpp loops on a tagged or anchored
+  // scalar document followed by one ("! o\n? ", reduced from the seventh finding's 230 bytes,
+  // both in fuzz/regressions).
+  const std::string explicit_key = ": explicit keys ('? ') are not used in TECS files (write 'key: value')";
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_7.yaml")), "t.yaml:9:1" + explicit_key);
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_7_minimal.yaml")), "t.yaml:2:1" + explicit_key);
+  EXPECT_EQ(outcome("&a o\n? x"), "t.yaml:2:1" + explicit_key);
+  EXPECT_EQ(outcome("? \"k\n  , j\"\n: v"), "t.yaml:1:1" + explicit_key);
+  EXPECT_EQ(outcome("a:\n  - ? b\n    : c"), "t.yaml:2:5" + explicit_key);
+  EXPECT_EQ(outcome("?"), "t.yaml:1:1" + explicit_key);
+  EXPECT_EQ(outcome("a: ?b\nc: x?"), "(parsed)");  // a '?' inside a plain scalar is a character of it
   // Through the scenario loader, as `tecs run` meets it.
   try {
     load_scenario((regressions / "scenario_yaml_cpp_hang.yaml").string());
@@ -110,7 +121,6 @@ TEST(YamlPrecheck, ValidCommasStillRead) {
                            "a: \"#\"\nb: [1\n, 2]",
                            "a: {\"k\":\"x\n, y\"}",
                            "- \"x\n  , y\"",
-                           "? \"k\n  , j\"\n: v",
                            "'k': v",
                            "\"k\" : v",
                            "a: 'x' # c",
