@@ -15,8 +15,14 @@ if [ "${1:-}" = --all ]; then
 fi
 start=$(date +%s)
 bash "$top/scripts/build.sh"
+if [ $gates = 1 ]; then
+  # The gates' steps; the sanitized tree builds at idle priority beside the plain suite.
+  source "$top/scripts/quality.sh"
+  trap stop_idle_builds EXIT
+  start_idle_builds asan
+fi
 ctest --test-dir "$top/build" --output-on-failure -j "$(nproc)" -LE long "$@"
 echo "== test: the plain suite passed in $(($(date +%s) - start)) s"
 if [ $gates = 1 ]; then
-  bash "$top/scripts/quality.sh"
+  run_quality_steps
 fi

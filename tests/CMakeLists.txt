@@ -1,12 +1,17 @@
 # Tests mirror the code: core/src/x.cpp <-> tests/core/x_test.cpp.
 include(GoogleTest)
 
-# tecs_add_test(NAME SOURCE LIBS... [LABELS label...] [RESOURCE_LOCK name])
+# tecs_add_test(NAME SOURCE LIBS... [LABELS label...] [RESOURCE_LOCK name] [LONG])
 # LABELS threads: a test of a multi-threaded part, also run under ThreadSanitizer
 # (scripts/quality.sh tsan builds them alone: the target tecs_threads_tests).
 # RESOURCE_LOCK: ctest runs no two tests holding the same lock at once (under -j2).
+# LONG: a test binary whose cases take tens of seconds (minutes under the sanitizers).
+# ctest -j starts tests in descending COST (a fresh clone has no timings of its own): first the
+# tests of a lock, which run one after another and are the suite's longest chain (the
+# recorded_stack chain is about three quarters of the plain suite's test time), then the LONG
+# ones, so the short tests fill the other CPU and no long test starts last.
 function(tecs_add_test name source)
-  cmake_parse_arguments(ARG "" "RESOURCE_LOCK" "LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "LONG" "RESOURCE_LOCK" "LIBS;LABELS" ${ARGN})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
@@ -19,7 +24,9 @@ function(tecs_add_test name source)
     list(APPEND properties LABELS "${ARG_LABELS}")
   endif()
   if(ARG_RESOURCE_LOCK)
-    list(APPEND properties RESOURCE_LOCK "${ARG_RESOURCE_LOCK}")
+    list(APPEND properties RESOURCE_LOCK "${ARG_RESOURCE_LOCK}" COST 1000)
+  elseif(ARG_LONG)
+    list(APPEND properties COST 100)
   endif()
   gtest_discover_tests(${name} PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
   if("threads" IN_LIST ARG_LABELS)

@@ -3,11 +3,11 @@ tecs_add_test(sweep_file_test sweep_file_test.cpp LIBS ${SWEEP_TEST_LIBS})
 tecs_add_test(case_scenario_test case_scenario_test.cpp LIBS ${SWEEP_TEST_LIBS})
 tecs_add_test(pareto_test pareto_test.cpp LIBS ${SWEEP_TEST_LIBS})
 # In process: short sweeps of the paper's crawl on worker threads (~20 s).
-tecs_add_test(sweep_runner_test sweep_runner_test.cpp LIBS ${SWEEP_TEST_LIBS} tecs::loop LABELS threads)
+tecs_add_test(sweep_runner_test sweep_runner_test.cpp LIBS ${SWEEP_TEST_LIBS} tecs::loop LABELS threads LONG)
 
 # These run the `tecs` executable: build it with them.
 foreach(t sweep_command_test)
-  tecs_add_test(${t} ${t}.cpp LIBS ${SWEEP_TEST_LIBS} nlohmann_json::nlohmann_json)
+  tecs_add_test(${t} ${t}.cpp LIBS ${SWEEP_TEST_LIBS} nlohmann_json::nlohmann_json LONG)
   target_compile_definitions(${t} PRIVATE TECS_EXE="$<TARGET_FILE:tecs>")
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../analysis)
   add_dependencies(${t} tecs)
