@@ -34,12 +34,13 @@ bool opens_block_scalar(std::string_view line) {
   return i == 1 || line[i - 2] == ' ' || line[i - 2] == '\t';
 }
 
-//! Whether a quote at line[i] opens a quoted scalar: only where a node begins (first on the
-//! line, after the "- ", "? " or ": " indicators, or in a flow collection after [ { , :). A
-//! quote inside a plain scalar is a character of it: `?":` is the plain key `?"` (scenario_fuzz
-//! found yaml-cpp looping forever on ` ?":` followed by a line beginning with ',', which this
-//! check took for the inside of a quoted scalar).
-bool opens_quoted_scalar(std::string_view line, std::size_t i, int flow_depth) {
+//! Whether a node begins at line[i], so that a quote there opens a quoted scalar and a [ or {
+//! a flow collection: first on the line, after the "- ", "? " or ": " indicators or a node's
+//! properties (a tag, an anchor), or in a flow collection after [ { , :. A quote or bracket
+//! inside a plain scalar is a character of it: `?":` is the plain key `?"`, `x[` the plain
+//! `x[` (scenario_fuzz found yaml-cpp looping on a ',' beginning the next line of each, which
+//! this check took for the inside of a quoted scalar, then of a flow collection).
+bool begins_node(std::string_view line, std::size_t i, int flow_depth) {
   std::size_t j = i;
   while (j > 0 && (line[j - 1] == ' ' || line[j - 1] == '\t')) --j;
   if (j == 0) return true;
@@ -48,7 +49,10 @@ bool opens_quoted_scalar(std::string_view line, std::size_t i, int flow_depth) {
   if (j == i) return false;  // no space between: inside a plain scalar
   if (before == ':') return true;
   const bool indicator_alone = j == 1 || line[j - 2] == ' ' || line[j - 2] == '\t';
-  return (before == '-' || before == '?') && indicator_alone;
+  if ((before == '-' || before == '?') && indicator_alone) return true;
+  std::size_t word = j;  // the word before the blanks: a property when it begins with ! or &
+  while (word > 0 && line[word - 1] != ' ' && line[word - 1] != '\t') --word;
+  return (line[word] == '!' || line[word] == '&') && begins_node(line, word, flow_depth);
 }
 
 //! Outside a flow collection a quoted scalar is a whole node: after its closing quote (at
@@ -81,8 +85,8 @@ std::string_view scan(std::string_view line, ScanState& s) {
     } else if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) {
       return line.substr(0, i);
     } else if (c == '\'' || c == '"') {
-      if (opens_quoted_scalar(line, i, s.flow_depth)) s.quote = c;
-    } else if (c == '[' || c == '{') {
+      if (begins_node(line, i, s.flow_depth)) s.quote = c;
+    } else if ((c == '[' || c == '{') && (s.flow_depth > 0 || begins_node(line, i, s.flow_depth))) {
       ++s.flow_depth;
     } else if ((c == ']' || c == '}') && s.flow_depth > 0) {
       --s.flow_depth;

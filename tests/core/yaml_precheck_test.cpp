@@ -86,6 +86,12 @@ TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
   EXPECT_EQ(outcome("a: 1\n... ,").rfind("t.yaml:2:5" + why, 0), 0u) << outcome("a: 1\n... ,");
   EXPECT_EQ(outcome("- &a ,").rfind("t.yaml:1:6" + why, 0), 0u) << outcome("- &a ,");
   EXPECT_EQ(outcome("a: !t &x ,"), "t.yaml:1:10: YAML syntax error: end of map not found");  // yaml-cpp's own
+  // A bracket inside a plain scalar opens nothing either: `x[` is the plain `x[`, and a ',' on
+  // the next line begins a value (the eighth finding, 330 bytes, in fuzz/regressions).
+  const std::string stray = " (a stray comma? the list or map it belongs to is not open)";
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_8.yaml")), "t.yaml:20:1" + why + stray);
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_8_minimal.yaml")), "t.yaml:2:1" + why + stray);
+  EXPECT_EQ(outcome("a: x{\n, b").rfind("t.yaml:2:1" + why, 0), 0u) << outcome("a: x{\n, b");
   // An explicit key ('? '), which no TECS file needs: yaml-cpp loops on a tagged or anchored
   // scalar document followed by one ("! o\n? ", reduced from the seventh finding's 230 bytes,
   // both in fuzz/regressions).
@@ -134,7 +140,11 @@ TEST(YamlPrecheck, ValidCommasStillRead) {
                            "---\na: 1\n...\n",
                            "- &a x\n- *a",
                            "a: !!str 1, 2",
-                           "!<tag:x,2002:y> v"}) {
+                           "!<tag:x,2002:y> v",
+                           "&a [x\n, y]",
+                           "a: &b [1\n, 2]",
+                           "- !t {k: 1\n  , j: 2}",
+                           "a: !t &c 'x\n  , y'"}) {
     EXPECT_EQ(outcome(yaml), "(parsed)") << yaml;
   }
 }
