@@ -14,10 +14,10 @@
 #          the limits fails
 #   bash scripts/quality.sh [STEP...]   (default: every step, in that order)
 # A test run keeps about one of the two CPUs busy (its longest part, the DDS stack tests, runs
-# one stack at a time), so the next steps' trees build beside it at idle priority: build-tsan
-# and build-fuzz while the sanitized suite runs (and build-asan while the plain suite runs,
-# when scripts/test.sh --all sources this file). A step whose tree was not started that way
-# builds it itself.
+# one stack at a time), so the next steps' work runs beside it at idle priority: build-tsan,
+# build-fuzz and the fuzzers while the sanitized suite runs (and build-asan while the plain
+# suite runs, when scripts/test.sh --all sources this file). A step whose work was not started
+# that way does it itself.
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=${TECS_JOBS:-$(nproc)}
@@ -37,7 +37,8 @@ configure() {  # DIR ARGS...
     -DCMAKE_C_FLAGS="-O1 -g1" -DCMAKE_CXX_FLAGS="-O1 -g1" -DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld "$@" > /dev/null
 }
 
-# Each sanitized tree: configure and build what its step runs.
+# The jobs of the steps: each sanitized tree configured and built for what its step runs, and
+# the fuzzers' run. Any of them can run at idle priority beside a test run (start_idle_jobs).
 build_asan() {
   configure build-asan -DTECS_SANITIZE=address,undefined
   cmake --build "$top/build-asan" -j "$jobs"
@@ -50,37 +51,44 @@ build_fuzz() {
   configure build-fuzz -DTECS_FUZZ=ON
   cmake --build "$top/build-fuzz" -j "$jobs" --target fuzzers
 }
+# Each target for TECS_FUZZ_SECONDS, two at a time; an input may take 60 s of wall time before
+# it counts as a hang (TECS_FUZZ_TIMEOUT: the fuzzers may run beside the sanitized suite).
+run_fuzzers() {
+  TECS_FUZZ_JOBS=${TECS_FUZZ_JOBS:-$jobs} TECS_FUZZ_TIMEOUT=${TECS_FUZZ_TIMEOUT:-60} \
+    bash "$top/fuzz/run_fuzzers.sh" "$top/build-fuzz" "${TECS_FUZZ_SECONDS:-60}"
+}
 
-# Builds started at idle priority: tree name -> pid, and the log each writes.
-declare -A idle_build_pid=()
-idle_build_log() { mkdir -p "$top/build-$1" && echo "$top/build-$1/idle-build.log"; }
+# Jobs started at idle priority: job -> pid of the session running it, and the log each writes.
+declare -A idle_job_pid=()
+idle_job_log() { mkdir -p "$top/build-idle" && echo "$top/build-idle/$1.log"; }
 
-# Starts the trees' builds, one after another, in a session of their own whose scheduling
-# group runs at nice 19 (Linux's autogroup; plain nice where there is none), so that a test
-# beside them gets the CPU whenever it wants it.
-start_idle_builds() {  # TREE...
-  local tree
-  for tree in "$@"; do
-    : > "$(idle_build_log "$tree")"
+# Starts the jobs, one after another, in a session of their own whose scheduling group runs at
+# nice 19 (Linux's autogroup; plain nice where there is none), so that a test beside them gets
+# the CPU whenever it wants it.
+start_idle_jobs() {  # JOB...
+  local job
+  for job in "$@"; do
+    : > "$(idle_job_log "$job")"
   done
-  setsid -w bash "$top/scripts/quality.sh" --idle-build "$@" &
-  for tree in "$@"; do
-    idle_build_pid[$tree]=$!
+  setsid -w bash "$top/scripts/quality.sh" --idle "$@" &
+  for job in "$@"; do
+    idle_job_pid[$job]=$!
   done
 }
 
-# Waits until the tree's idle build is done (its log shown if it failed), or builds it now.
-await_build() {  # TREE
-  local tree=$1 pid=${idle_build_pid[$1]:-} log
+# Waits until the job started at idle priority is done (its log shown if it failed), or runs it
+# now when it was not started.
+await_job() {  # JOB
+  local job=$1 pid=${idle_job_pid[$1]:-} log
   if [ -z "$pid" ]; then
-    "build_$tree"
+    "$job"
     return
   fi
-  unset "idle_build_pid[$tree]"
-  log=$(idle_build_log "$tree")
-  until grep -q "^== idle build: $tree done" "$log"; do
-    if ! kill -0 "$pid" 2> /dev/null && ! grep -q "^== idle build: $tree done" "$log"; then
-      echo "== quality: build-$tree failed (built at idle priority; its log, $log):" >&2
+  unset "idle_job_pid[$job]"
+  log=$(idle_job_log "$job")
+  until grep -q "^== idle job: $job done" "$log"; do
+    if ! kill -0 "$pid" 2> /dev/null && ! grep -q "^== idle job: $job done" "$log"; then
+      echo "== quality: $job failed (run at idle priority; its log, $log):" >&2
       cat "$log" >&2
       return 1
     fi
@@ -88,9 +96,9 @@ await_build() {  # TREE
   done
 }
 
-# On the way out, idle builds still running stop: their session's process group, by the pid
-# of its leader, this shell's own background job.
-stop_idle_builds() {
+# On the way out, idle jobs still running stop: their session's process group, by the pid of
+# its leader, this shell's own background job.
+stop_idle_jobs() {
   local pid
   for pid in $(jobs -p); do
     kill -- "-$pid" 2> /dev/null || kill "$pid" 2> /dev/null || true
@@ -98,19 +106,24 @@ stop_idle_builds() {
 }
 
 step_asan() {
-  await_build asan
-  start_idle_builds tsan fuzz
+  await_job build_asan
+  start_idle_jobs build_tsan build_fuzz run_fuzzers
   ctest --test-dir "$top/build-asan" --output-on-failure -j "$jobs" -LE long --timeout 900
 }
 
 step_tsan() {
-  await_build tsan
+  await_job build_tsan
   ctest --test-dir "$top/build-tsan" --output-on-failure -j "$jobs" -L threads --timeout 900
 }
 
 step_fuzz() {
-  await_build fuzz
-  TECS_FUZZ_JOBS=${TECS_FUZZ_JOBS:-$jobs} bash "$top/fuzz/run_fuzzers.sh" "$top/build-fuzz" "${TECS_FUZZ_SECONDS:-60}"
+  await_job build_fuzz
+  if [ -n "${idle_job_pid[run_fuzzers]:-}" ]; then
+    await_job run_fuzzers
+    grep -v '^== idle job' "$(idle_job_log run_fuzzers)"
+  else
+    run_fuzzers
+  fi
 }
 
 step_tidy() {
@@ -137,24 +150,24 @@ run_quality_steps() {  # [STEP...]
   done
 }
 
-# The idle builds' own process: lower its session's priority, then build each tree in turn.
-idle_build_main() {  # TREE...
+# The idle jobs' own process: lower its session's priority, then run each job in turn.
+idle_main() {  # JOB...
   echo 19 > /proc/self/autogroup 2> /dev/null || renice -n 19 $$ > /dev/null
-  local tree start
-  for tree in "$@"; do
+  local job start
+  for job in "$@"; do
     start=$(date +%s)
-    "build_$tree" >> "$(idle_build_log "$tree")" 2>&1
-    echo "== idle build: $tree done in $(($(date +%s) - start)) s" >> "$(idle_build_log "$tree")"
-    echo "== quality: build-$tree built at idle priority in $(($(date +%s) - start)) s"
+    "$job" >> "$(idle_job_log "$job")" 2>&1
+    echo "== idle job: $job done in $(($(date +%s) - start)) s" >> "$(idle_job_log "$job")"
+    echo "== quality: $job done at idle priority in $(($(date +%s) - start)) s"
   done
 }
 
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then
-  if [ "${1:-}" = --idle-build ]; then
+  if [ "${1:-}" = --idle ]; then
     shift
-    idle_build_main "$@"
+    idle_main "$@"
   else
-    trap stop_idle_builds EXIT
+    trap stop_idle_jobs EXIT
     run_quality_steps "$@"
   fi
 fi

@@ -18,8 +18,8 @@ bash "$top/scripts/build.sh"
 if [ $gates = 1 ]; then
   # The gates' steps; the sanitized tree builds at idle priority beside the plain suite.
   source "$top/scripts/quality.sh"
-  trap stop_idle_builds EXIT
-  start_idle_builds asan
+  trap stop_idle_jobs EXIT
+  start_idle_jobs build_asan
 fi
 ctest --test-dir "$top/build" --output-on-failure -j "$(nproc)" -LE long "$@"
 echo "== test: the plain suite passed in $(($(date +%s) - start)) s"
