@@ -13,8 +13,9 @@ struct ScanState {
   int flow_depth = 0;     //!< open [ and { outside quotes
   char quote = 0;         //!< ' or " while inside a quoted scalar (across lines)
   int block_indent = -1;  //!< >= 0: inside a block scalar's content, its header line's indentation
-  std::size_t after_quote =
-      std::string_view::npos;  //!< the line's first text after a closed quoted scalar outside [ ] { } but ':' or a comment
+  std::size_t after_node = std::string_view::
+      npos;  //!< the line's first text after a closed quoted scalar or flow collection outside [ ] { } but ':' or a comment
+  const char* node_kind = "";  //!< what closed there: "a quoted value" or "a [ ] or { } collection"
 };
 
 std::size_t indentation(std::string_view line) {
@@ -55,15 +56,22 @@ bool begins_node(std::string_view line, std::size_t i, int flow_depth) {
   return (line[word] == '!' || line[word] == '&') && begins_node(line, word, flow_depth);
 }
 
-//! Outside a flow collection a quoted scalar is a whole node: after its closing quote (at
-//! line[i - 1]) come only blanks, then ':' (it was a key), a comment or the line's end. The
-//! position of anything else, or npos. YAML refuses such text; yaml-cpp loops forever on "'',"
-//! and on "'a' &b, c", and allocates without end on "''''''&',:''''" (scenario_fuzz).
-std::size_t text_after_quoted_scalar(std::string_view line, std::size_t i) {
+//! Outside a flow collection a quoted scalar, as a flow collection, is a whole node: after its
+//! closing quote or bracket (at line[i - 1]) come only blanks, then ':' (it was a key), a
+//! comment or the line's end. The position of anything else, or npos. YAML refuses such text;
+//! yaml-cpp loops forever on "''," and on "'a' &b, c", allocates without end on
+//! "''''''&',:''''", and loops on "[a]," (scenario_fuzz).
+std::size_t text_after_node(std::string_view line, std::size_t i) {
   std::size_t next = i;
   while (next < line.size() && (line[next] == ' ' || line[next] == '\t')) ++next;
   if (next == line.size() || line[next] == ':' || (line[next] == '#' && next > i)) return std::string_view::npos;
   return next;
+}
+
+void note_text_after_node(std::string_view line, std::size_t i, const char* kind, ScanState& s) {
+  if (s.after_node != std::string_view::npos) return;
+  s.after_node = text_after_node(line, i);
+  s.node_kind = kind;
 }
 
 //! Moves the state across one line's characters (quotes, flow brackets); returns the line up to
@@ -77,7 +85,7 @@ std::string_view scan(std::string_view line, ScanState& s) {
           ++i;  // '' inside '...'
         else {
           s.quote = 0;
-          if (s.flow_depth == 0 && s.after_quote == std::string_view::npos) s.after_quote = text_after_quoted_scalar(line, i + 1);
+          if (s.flow_depth == 0) note_text_after_node(line, i + 1, "a quoted value", s);
         }
       } else if (c == '\\' && s.quote == '"') {
         ++i;
@@ -89,7 +97,7 @@ std::string_view scan(std::string_view line, ScanState& s) {
     } else if ((c == '[' || c == '{') && (s.flow_depth > 0 || begins_node(line, i, s.flow_depth))) {
       ++s.flow_depth;
     } else if ((c == ']' || c == '}') && s.flow_depth > 0) {
-      --s.flow_depth;
+      if (--s.flow_depth == 0) note_text_after_node(line, i + 1, "a [ ] or { } collection", s);
     }
   }
   return line;
@@ -147,13 +155,15 @@ NodeStart node_start(std::string_view line) {
   n.content = i;
   return n;
 }
-[[noreturn]] void refuse_text_after_quoted_scalar(std::string_view line, std::size_t at, int line_number, const std::string& file) {
+[[noreturn]] void refuse_text_after_node(std::string_view line, const ScanState& s, int line_number, const std::string& file) {
+  const char c = line[s.after_node];
   std::string message = "'";
-  message += line[at];
-  message += "' after a quoted value outside [ ] or { }";
-  message +=
-      line[at] == ',' ? " (a list written without its brackets?)" : " (a quoted value ends its node: only ':' or a comment may follow)";
-  throw YamlError(file, line_number, static_cast<int>(at) + 1, "", message);
+  message += c;
+  message += "' after ";
+  message += s.node_kind;
+  message += " outside [ ] or { }";
+  message += c == ',' ? " (a list written without its brackets?)" : " (it ends its node: only ':' or a comment may follow)";
+  throw YamlError(file, line_number, static_cast<int>(s.after_node) + 1, "", message);
 }
 
 //! YAML allows tab, line feed and carriage return of the C0 controls, and not DEL (YAML 1.2,
@@ -204,9 +214,9 @@ void refuse_yaml_that_hangs_the_parser(const std::string& text, const std::strin
         }
       }
       const bool in_quote_before = s.quote != 0;
-      s.after_quote = std::string_view::npos;
+      s.after_node = std::string_view::npos;
       const std::string_view code = scan(line, s);
-      if (s.after_quote != std::string_view::npos) refuse_text_after_quoted_scalar(line, s.after_quote, line_number, file);
+      if (s.after_node != std::string_view::npos) refuse_text_after_node(line, s, line_number, file);
       if (!in_quote_before && !s.quote && s.flow_depth == 0 && opens_block_scalar(code)) s.block_indent = static_cast<int>(indent);
     }
     if (end == text.size()) break;

@@ -68,7 +68,7 @@ TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
   // the 14 bytes of the fifth finding (an anchor after a quoted scalar, in fuzz/regressions),
   // allocates until std::bad_alloc (2 GB in the fuzzer). It even reads "'a' &b" as two documents.
   EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_oom_5.yaml")),
-            "t.yaml:1:7: '&' after a quoted value outside [ ] or { } (a quoted value ends its node: only ':' or a comment may follow)");
+            "t.yaml:1:7: '&' after a quoted value outside [ ] or { } (it ends its node: only ':' or a comment may follow)");
   EXPECT_EQ(outcome("'a' &b, c").rfind("t.yaml:1:5: '&' after a quoted value", 0), 0u) << outcome("'a' &b, c");
   EXPECT_EQ(outcome("- 'a' x").rfind("t.yaml:1:7: 'x' after a quoted value", 0), 0u) << outcome("- 'a' x");
   EXPECT_EQ(outcome("a: \"x\"#c").rfind("t.yaml:1:7: '#' after a quoted value", 0), 0u) << outcome("a: \"x\"#c");
@@ -86,6 +86,16 @@ TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
   EXPECT_EQ(outcome("a: 1\n... ,").rfind("t.yaml:2:5" + why, 0), 0u) << outcome("a: 1\n... ,");
   EXPECT_EQ(outcome("- &a ,").rfind("t.yaml:1:6" + why, 0), 0u) << outcome("- &a ,");
   EXPECT_EQ(outcome("a: !t &x ,"), "t.yaml:1:10: YAML syntax error: end of map not found");  // yaml-cpp's own
+  // Text after a flow collection, as after a quoted scalar: yaml-cpp loops on "[a]," (the ninth
+  // finding, 58 bytes, and its reduction, in fuzz/regressions).
+  const std::string after_flow = " after a [ ] or { } collection outside [ ] or { }";
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_9.yaml")).rfind("t.yaml:2:29: ','" + after_flow, 0), 0u)
+      << outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_9.yaml"));
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_9_minimal.yaml")),
+            "t.yaml:1:4: ','" + after_flow + " (a list written without its brackets?)");
+  EXPECT_EQ(outcome("{a: 1} ,").rfind("t.yaml:1:8: ','" + after_flow, 0), 0u) << outcome("{a: 1} ,");
+  EXPECT_EQ(outcome("[a] x"), "t.yaml:1:5: 'x'" + after_flow + " (it ends its node: only ':' or a comment may follow)");
+  EXPECT_EQ(outcome("a: [1,\n  2], 3").rfind("t.yaml:2:5: ','" + after_flow, 0), 0u) << outcome("a: [1,\n  2], 3");
   // A bracket inside a plain scalar opens nothing either: `x[` is the plain `x[`, and a ',' on
   // the next line begins a value (the eighth finding, 330 bytes, in fuzz/regressions).
   const std::string stray = " (a stray comma? the list or map it belongs to is not open)";
@@ -141,6 +151,10 @@ TEST(YamlPrecheck, ValidCommasStillRead) {
                            "- &a x\n- *a",
                            "a: !!str 1, 2",
                            "!<tag:x,2002:y> v",
+                           "[a]: b",
+                           "[a] # c",
+                           "a: [[1, 2], [3]]  # m",
+                           "- {a: [1]}\n- [2]",
                            "&a [x\n, y]",
                            "a: &b [1\n, 2]",
                            "- !t {k: 1\n  , j: 2}",

@@ -1,0 +1,2 @@
+# wTRa
+[ls i aneuvs": the syste@,,],,,,,,,,,þÿìt¡r
