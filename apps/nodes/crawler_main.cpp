@@ -4,7 +4,6 @@
 // the tecs/ManeuverRequest topic. Links the control laws and the executive, no plant code.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -25,15 +24,7 @@ namespace {
 // The planner's state file (its non-volatile memory): written whole, atomically (a new file
 // renamed over the old), when its state changes, so that a planner started again mid-run flies
 // on where the one before was.
-void save_state(const std::string& path, const std::string& state) {
-  const std::string tmp = path + ".new";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << state;
-    if (!out) throw std::runtime_error(tmp + ": cannot write the planner's state");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot replace the planner's state");
-}
+void save_state(const std::string& path, const std::string& state) { tecs::core::write_text_file_atomically(path, state); }
 
 int run(const tecs::nodes::NodeOptions& opt, const std::string& state_file) {
   using namespace tecs;

@@ -45,6 +45,7 @@
 #include "tecs/exec/real_time_priority.hpp"
 #include "tecs/exec/stop_signal.hpp"
 #include "tecs/core/scenario_loader.hpp"
+#include "tecs/core/text_file.hpp"
 #include "tecs/dds/domain.hpp"
 #include "tecs/dds/network_config.hpp"
 #include "tecs/dds/topic_registry.hpp"
@@ -218,7 +219,7 @@ void gather_rate_groups(const fs::path& out) {
     const nlohmann::json node = nlohmann::json::parse(node_in, nullptr, false);
     if (!node.is_discarded() && node.contains("node")) rg["nodes"][node["node"].get<std::string>()] = node;
   }
-  std::ofstream(rate_group) << rg.dump(2) << "\n";
+  core::write_text_file_atomically(rate_group, rg.dump(2) + "\n");
 }
 
 // The plant's record of its handovers (rate_group.json), for launch.json.
@@ -526,7 +527,7 @@ int supervise(const LaunchPlan& plan, nlohmann::json& launch_record) {
     children.push_back({node, spawn(argv), argv});
     launch_record["nodes"][node] = {{"pid", children.back().pid}, {"command", quoted(argv)}};
   }
-  std::ofstream(plan.out / "launch.json") << launch_record.dump(2) << "\n";
+  core::write_text_file_atomically(plan.out / "launch.json", launch_record.dump(2) + "\n");
 
   auto stop_all = [&](int sig) {
     for (auto& c : children) {
@@ -578,7 +579,7 @@ int supervise(const LaunchPlan& plan, nlohmann::json& launch_record) {
           launch_record["respawns"].push_back({{"node", c.node}, {"pid", old_pid}, {"exit", describe(status)}, {"new_pid", c.pid}});
           launch_record["nodes"][c.node]["pid"] = c.pid;
           launch_record["nodes"][c.node].erase("exit");
-          std::ofstream(plan.out / "launch.json") << launch_record.dump(2) << "\n";
+          core::write_text_file_atomically(plan.out / "launch.json", launch_record.dump(2) + "\n");
           continue;
         }
         // The active reel controller, or its standby, may die: the plant fails over to (or goes on
@@ -666,7 +667,7 @@ int launch(const LaunchOptions& opt) {
   if (record && exit_status == 0 && recording_lost(plan.out)) exit_status = 1;
   gather_rate_groups(plan.out);
   launch_record["handovers"] = handovers_of(plan.out / "rate_group.json");
-  std::ofstream(plan.out / "launch.json") << launch_record.dump(2) << "\n";
+  core::write_text_file_atomically(plan.out / "launch.json", launch_record.dump(2) + "\n");
   if (opt.mode == "realtime" && std::find(opt.without.begin(), opt.without.end(), "plant") == opt.without.end()) {
     report_real_time(plan.out / "rate_group.json", opt.idle_poll);
   }

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 #include <system_error>
 
 namespace tecs::core {
@@ -16,6 +17,19 @@ std::string read_text_file(const std::filesystem::path& path) {
   while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, n);
   if (std::ferror(file.get())) throw FileError(path, false, std::generic_category().message(errno));
   return text;
+}
+
+void write_text_file_atomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".new";
+  {
+    const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(tmp.c_str(), "wb"), &std::fclose);
+    if (!file || std::fwrite(text.data(), 1, text.size(), file.get()) != text.size() || std::fflush(file.get()) != 0) {
+      throw std::runtime_error(tmp.string() + ": cannot be written: " + std::generic_category().message(errno));
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    throw std::runtime_error(path.string() + ": cannot be replaced: " + std::generic_category().message(errno));
+  }
 }
 
 }  // namespace tecs::core

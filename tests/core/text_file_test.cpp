@@ -1,0 +1,45 @@
+// The project's one file reader and its atomic writer: a reader of a file being replaced sees
+// the old text or the new, and every failure names the file and the reason.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "test_output_dir.hpp"
+#include "tecs/core/text_file.hpp"
+
+namespace tecs::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(TextFile, AnAtomicWriteReplacesTheFileWholeAndLeavesNoTemporary) {
+  const fs::path dir = testing::fresh_test_dir("text_file_atomic");
+  const fs::path file = dir / "launch.json";
+  write_text_file_atomically(file, "{\"old\": 1}\n");
+  EXPECT_EQ(read_text_file(file), "{\"old\": 1}\n");
+  const std::string bigger(1 << 20, 'x');  // more than one write() of the C library's buffer
+  write_text_file_atomically(file, bigger);
+  EXPECT_EQ(read_text_file(file), bigger);
+  EXPECT_FALSE(fs::exists(dir / "launch.json.new"));
+}
+
+TEST(TextFile, FailuresNameTheFileAndTheReason) {
+  const fs::path dir = testing::fresh_test_dir("text_file_failures");
+  try {
+    write_text_file_atomically(dir / "missing" / "x.json", "{}");
+    FAIL() << "wrote into a folder that does not exist";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "missing" / "x.json.new").string() + ": cannot be written: No such file or directory");
+  }
+  try {
+    read_text_file(dir / "absent.yaml");
+    FAIL() << "read a file that does not exist";
+  } catch (const FileError& e) {
+    EXPECT_TRUE(e.opening());
+    EXPECT_EQ(std::string(e.what()), (dir / "absent.yaml").string() + ": cannot be opened: No such file or directory");
+  }
+}
+
+}  // namespace
+}  // namespace tecs::core
