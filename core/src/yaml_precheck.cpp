@@ -13,26 +13,29 @@ struct ScanState {
   int flow_depth = 0;     //!< open [ and { outside quotes
   char quote = 0;         //!< ' or " while inside a quoted scalar (across lines)
   int block_indent = -1;  //!< >= 0: inside a block scalar's content, its header line's indentation
-  std::size_t after_node = std::string_view::
-      npos;  //!< the line's first text after a closed quoted scalar or flow collection outside [ ] { } but ':' or a comment
+  //! the line's first text after a closed quoted scalar or flow collection outside [ ] { } but ':' or a comment
+  std::size_t after_node = std::string_view::npos;
   const char* node_kind = "";  //!< what closed there: "a quoted value" or "a [ ] or { } collection"
 };
 
-std::size_t indentation(std::string_view line) {
-  std::size_t i = 0;
-  while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+bool is_blank(char c) { return c == ' ' || c == '\t'; }
+
+std::size_t skip_blanks(std::string_view line, std::size_t i) {
+  while (i < line.size() && is_blank(line[i])) ++i;
   return i;
 }
+
+std::size_t indentation(std::string_view line) { return skip_blanks(line, 0); }
 
 //! Whether the line, read up to a comment, ends with a block scalar header (| or >, with
 //! chomping and indentation indicators).
 bool opens_block_scalar(std::string_view line) {
   std::size_t end = line.size();
-  while (end > 0 && (line[end - 1] == ' ' || line[end - 1] == '\t')) --end;
+  while (end > 0 && is_blank(line[end - 1])) --end;
   std::size_t i = end;
   while (i > 0 && (line[i - 1] == '+' || line[i - 1] == '-' || (line[i - 1] >= '1' && line[i - 1] <= '9'))) --i;
   if (i == 0 || (line[i - 1] != '|' && line[i - 1] != '>')) return false;
-  return i == 1 || line[i - 2] == ' ' || line[i - 2] == '\t';
+  return i == 1 || is_blank(line[i - 2]);
 }
 
 //! Whether a node begins at line[i], so that a quote there opens a quoted scalar and a [ or {
@@ -43,16 +46,16 @@ bool opens_block_scalar(std::string_view line) {
 //! this check took for the inside of a quoted scalar, then of a flow collection).
 bool begins_node(std::string_view line, std::size_t i, int flow_depth) {
   std::size_t j = i;
-  while (j > 0 && (line[j - 1] == ' ' || line[j - 1] == '\t')) --j;
+  while (j > 0 && is_blank(line[j - 1])) --j;
   if (j == 0) return true;
   const char before = line[j - 1];
   if (flow_depth > 0 && std::string_view("[{,:").find(before) != std::string_view::npos) return true;
   if (j == i) return false;  // no space between: inside a plain scalar
   if (before == ':') return true;
-  const bool indicator_alone = j == 1 || line[j - 2] == ' ' || line[j - 2] == '\t';
+  const bool indicator_alone = j == 1 || is_blank(line[j - 2]);
   if ((before == '-' || before == '?') && indicator_alone) return true;
   std::size_t word = j;  // the word before the blanks: a property when it begins with ! or &
-  while (word > 0 && line[word - 1] != ' ' && line[word - 1] != '\t') --word;
+  while (word > 0 && !is_blank(line[word - 1])) --word;
   return (line[word] == '!' || line[word] == '&') && begins_node(line, word, flow_depth);
 }
 
@@ -62,8 +65,7 @@ bool begins_node(std::string_view line, std::size_t i, int flow_depth) {
 //! yaml-cpp loops forever on "''," and on "'a' &b, c", allocates without end on
 //! "''''''&',:''''", and loops on "[a]," (scenario_fuzz).
 std::size_t text_after_node(std::string_view line, std::size_t i) {
-  std::size_t next = i;
-  while (next < line.size() && (line[next] == ' ' || line[next] == '\t')) ++next;
+  const std::size_t next = skip_blanks(line, i);
   if (next == line.size() || line[next] == ':' || (line[next] == '#' && next > i)) return std::string_view::npos;
   return next;
 }
@@ -90,7 +92,7 @@ std::string_view scan(std::string_view line, ScanState& s) {
       } else if (c == '\\' && s.quote == '"') {
         ++i;
       }
-    } else if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) {
+    } else if (c == '#' && (i == 0 || is_blank(line[i - 1]))) {
       return line.substr(0, i);
     } else if (c == '\'' || c == '"') {
       if (begins_node(line, i, s.flow_depth)) s.quote = c;
@@ -101,13 +103,6 @@ std::string_view scan(std::string_view line, ScanState& s) {
     }
   }
   return line;
-}
-
-bool is_blank(char c) { return c == ' ' || c == '\t'; }
-
-std::size_t skip_blanks(std::string_view line, std::size_t i) {
-  while (i < line.size() && is_blank(line[i])) ++i;
-  return i;
 }
 
 //! Past a document marker (--- or ...) at the start of the line and the blanks after it; 0 if none.
