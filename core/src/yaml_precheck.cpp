@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cstdio>
 #include <string_view>
+#include <vector>
 
 #include "tecs/core/yaml_reader.hpp"
 
 namespace tecs::core {
 
 namespace {
+constexpr int kNoPlainScalar = -2;
+
 struct ScanState {
   int flow_depth = 0;     //!< open [ and { outside quotes
   char quote = 0;         //!< ' or " while inside a quoted scalar (across lines)
@@ -16,6 +19,13 @@ struct ScanState {
   //! the line's first text after a closed quoted scalar or flow collection outside [ ] { } but ':' or a comment
   std::size_t after_node = std::string_view::npos;
   const char* node_kind = "";  //!< what closed there: "a quoted value" or "a [ ] or { } collection"
+  //! the line's last mapping indicator (': ' or a ':' ending the line) outside quotes and [ ] { }
+  std::size_t mapping_colon = std::string_view::npos;
+  //! the columns of the block collections (sequences, maps) open at the line: yaml-cpp's indents
+  std::vector<int> block_columns;
+  //! after a line that ends in a plain scalar: the column of the collection holding it (-1 at a
+  //! document's root), and a line indented past it continues that scalar; else kNoPlainScalar
+  int plain_owner = kNoPlainScalar;
 };
 
 bool is_blank(char c) { return c == ' ' || c == '\t'; }
@@ -76,9 +86,10 @@ void note_text_after_node(std::string_view line, std::size_t i, const char* kind
   s.node_kind = kind;
 }
 
-//! Moves the state across one line's characters (quotes, flow brackets); returns the line up to
-//! its comment, for the block scalar test.
-std::string_view scan(std::string_view line, ScanState& s) {
+//! Moves the state across one line's characters (quotes, flow brackets, mapping indicators);
+//! returns the line up to its comment. A continuation line of a plain scalar is text: a quote or
+//! bracket there opens nothing (`a: b` then `  [x`, where yaml-cpp reads "b [x").
+std::string_view scan(std::string_view line, bool continuation, ScanState& s) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (s.quote) {
@@ -94,12 +105,16 @@ std::string_view scan(std::string_view line, ScanState& s) {
       }
     } else if (c == '#' && (i == 0 || is_blank(line[i - 1]))) {
       return line.substr(0, i);
+    } else if (continuation) {
+      // text
     } else if (c == '\'' || c == '"') {
       if (begins_node(line, i, s.flow_depth)) s.quote = c;
     } else if ((c == '[' || c == '{') && (s.flow_depth > 0 || begins_node(line, i, s.flow_depth))) {
       ++s.flow_depth;
     } else if ((c == ']' || c == '}') && s.flow_depth > 0) {
       if (--s.flow_depth == 0) note_text_after_node(line, i + 1, "a [ ] or { } collection", s);
+    } else if (c == ':' && s.flow_depth == 0 && (i + 1 == line.size() || is_blank(line[i + 1]))) {
+      s.mapping_colon = i;
     }
   }
   return line;
@@ -132,20 +147,26 @@ std::size_t skip_properties(std::string_view line, std::size_t i) {
 //! "- ", "? ", ": " indicators and properties. yaml-cpp loops on a ',' there, at the top level
 //! after a property ("!t ,", "&a,") or a marker ("--- ,") too (scenario_fuzz: "!,\xF0").
 struct NodeStart {
-  std::size_t content = 0;                            //!< the node's first character (or the line's end)
+  std::size_t node = 0;                               //!< the node's first character, its properties included
+  std::size_t content = 0;                            //!< its first character past them (or the line's end)
   std::size_t explicit_key = std::string_view::npos;  //!< a "? " indicator on the way, if any
+  std::vector<int> indicator_columns;                 //!< of each "- ", "? ", ": " on the way
 };
 
 NodeStart node_start(std::string_view line) {
   NodeStart n;
   std::size_t i = std::max(indentation(line), after_document_marker(line));
+  n.node = i;
   for (std::size_t before = std::string_view::npos; i != before;) {
     before = i;
     while (i < line.size() && (line[i] == '-' || line[i] == '?' || line[i] == ':') && (i + 1 == line.size() || is_blank(line[i + 1]))) {
       if (line[i] == '?' && n.explicit_key == std::string_view::npos) n.explicit_key = i;
+      n.indicator_columns.push_back(static_cast<int>(i));
       i = skip_blanks(line, i + 1);
     }
+    const std::size_t properties = i;
     i = skip_properties(line, i);
+    if (i != before) n.node = properties;
   }
   n.content = i;
   return n;
@@ -181,6 +202,76 @@ void refuse_control_characters(const std::string& text, const std::string& file)
     }
   }
 }
+
+//! Whether the line ends in a plain scalar (its last node not quoted, a flow
+//! collection, an alias, a block scalar header or empty, and no comment after it).
+bool ends_in_plain_scalar(std::string_view line, std::string_view code, const NodeStart& at, const ScanState& s) {
+  if (code.size() != line.size() || s.quote || s.flow_depth > 0) return false;
+  const std::size_t value = s.mapping_colon != std::string_view::npos ? s.mapping_colon + 1 : at.content;
+  const std::size_t first = skip_properties(line, skip_blanks(line, value));
+  if (first == line.size() || (first == 0 && line[0] == '%')) return false;  // empty, or a directive
+  return std::string_view("'\"[{|>*").find(line[first]) == std::string_view::npos;
+}
+
+//! yaml-cpp's indents after a line that starts outside quotes and [ ] { }: the collections
+//! indented past its first character close; its "- " indicators and its key, if it has one,
+//! open or continue theirs.
+void track_block_columns(std::string_view line, const NodeStart& at, ScanState& s) {
+  const int indent = static_cast<int>(indentation(line));
+  while (!s.block_columns.empty() && s.block_columns.back() > indent) s.block_columns.pop_back();
+  std::vector<int> opened = at.indicator_columns;
+  if (s.mapping_colon != std::string_view::npos) opened.push_back(static_cast<int>(at.node));
+  for (const int column : opened) {
+    if (s.block_columns.empty() || column > s.block_columns.back()) s.block_columns.push_back(column);
+  }
+}
+
+void refuse_node_start(std::string_view line, const NodeStart& at, int line_number, const std::string& file) {
+  if (at.content < line.size() && line[at.content] == ',') {
+    throw YamlError(file, line_number, static_cast<int>(at.content) + 1, "",
+                    "',' cannot begin a value outside [ ] or { } (a stray comma? the list or map it belongs to is not open)");
+  }
+  if (at.explicit_key != std::string_view::npos) {
+    throw YamlError(file, line_number, static_cast<int>(at.explicit_key) + 1, "",
+                    "explicit keys ('? ') are not used in TECS files (write 'key: value')");
+  }
+}
+
+//! Outside a block scalar's content: refuses what hangs yaml-cpp on the line and moves the state.
+void check_structure(std::string_view line, int line_number, const std::string& file, ScanState& s) {
+  const std::size_t indent = indentation(line);
+  const bool outside = !s.quote && s.flow_depth == 0;
+  const bool blank = indent == line.size();
+  if (outside && after_document_marker(line) > 0) {  // a new document: its root opens nothing yet
+    s.block_columns.clear();
+    s.plain_owner = kNoPlainScalar;
+  }
+  const bool continuation = outside && !blank && s.plain_owner != kNoPlainScalar && static_cast<int>(indent) > s.plain_owner;
+  if (outside && !blank && !continuation) s.plain_owner = kNoPlainScalar;
+  const NodeStart at = outside ? node_start(line) : NodeStart{};
+  if (outside) refuse_node_start(line, at, line_number, file);
+  s.after_node = std::string_view::npos;
+  s.mapping_colon = std::string_view::npos;
+  const std::string_view code = scan(line, continuation, s);
+  if (s.after_node != std::string_view::npos) refuse_text_after_node(line, s, line_number, file);
+  if (continuation) {
+    if (code.size() != line.size()) s.plain_owner = kNoPlainScalar;  // a comment ends the scalar
+    return;
+  }
+  if (outside && !blank && line[indent] != '#') {
+    track_block_columns(line, at, s);
+    if (ends_in_plain_scalar(line, code, at, s)) s.plain_owner = s.block_columns.empty() ? -1 : s.block_columns.back();
+  }
+  if (outside && !s.quote && s.flow_depth == 0 && opens_block_scalar(code)) s.block_indent = static_cast<int>(indent);
+}
+
+void check_line(std::string_view line, int line_number, const std::string& file, ScanState& s) {
+  const std::size_t indent = indentation(line);
+  if (s.block_indent >= 0 && (indent == line.size() || static_cast<int>(indent) > s.block_indent))
+    return;  // a block scalar's content: any text
+  s.block_indent = -1;
+  check_structure(line, line_number, file, s);
+}
 }  // namespace
 
 void refuse_yaml_that_hangs_the_parser(const std::string& text, const std::string& file) {
@@ -191,29 +282,7 @@ void refuse_yaml_that_hangs_the_parser(const std::string& text, const std::strin
     const std::size_t end = std::min(text.find('\n', start), text.size());
     std::string_view line(text.data() + start, end - start);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    const std::size_t indent = indentation(line);
-    const bool blank = indent == line.size();
-    if (s.block_indent >= 0 && (blank || static_cast<int>(indent) > s.block_indent)) {
-      // a block scalar's content: any text
-    } else {
-      s.block_indent = -1;
-      if (!s.quote && s.flow_depth == 0) {
-        const NodeStart at = node_start(line);
-        if (at.content < line.size() && line[at.content] == ',') {
-          throw YamlError(file, line_number, static_cast<int>(at.content) + 1, "",
-                          "',' cannot begin a value outside [ ] or { } (a stray comma? the list or map it belongs to is not open)");
-        }
-        if (at.explicit_key != std::string_view::npos) {
-          throw YamlError(file, line_number, static_cast<int>(at.explicit_key) + 1, "",
-                          "explicit keys ('? ') are not used in TECS files (write 'key: value')");
-        }
-      }
-      const bool in_quote_before = s.quote != 0;
-      s.after_node = std::string_view::npos;
-      const std::string_view code = scan(line, s);
-      if (s.after_node != std::string_view::npos) refuse_text_after_node(line, s, line_number, file);
-      if (!in_quote_before && !s.quote && s.flow_depth == 0 && opens_block_scalar(code)) s.block_indent = static_cast<int>(indent);
-    }
+    check_line(line, line_number, file, s);
     if (end == text.size()) break;
     start = end + 1;
   }

@@ -113,6 +113,17 @@ TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
   EXPECT_EQ(outcome("a:\n  - ? b\n    : c"), "t.yaml:2:5" + explicit_key);
   EXPECT_EQ(outcome("?"), "t.yaml:1:1" + explicit_key);
   EXPECT_EQ(outcome("a: ?b\nc: x?"), "(parsed)");  // a '?' inside a plain scalar is a character of it
+  // A quote or bracket on a continuation line of a plain scalar opens nothing either: `[` begins
+  // the third line of the root scalar "=C [\xC5r" and yaml-cpp loops on the ',' two lines down
+  // (the tenth finding, 18 bytes, reduced to "C\n[\n#\n,", both in fuzz/regressions).
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_10.yaml")), "t.yaml:5:1" + why + stray);
+  EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_10_minimal.yaml")), "t.yaml:4:1" + why + stray);
+  EXPECT_EQ(outcome("- a: hello\n   [x\n,"), "t.yaml:3:1" + why + stray);  // yaml-cpp loops on it too
+  EXPECT_EQ(outcome("a: hello\n  'x\n, y'"), "t.yaml:3:1" + why + stray);
+  EXPECT_EQ(outcome("--- hello\n{x\n,"), "t.yaml:3:1" + why + stray);
+  // A comment ends a plain scalar (yaml-cpp agrees): the bracket after it opens a collection.
+  EXPECT_EQ(outcome("a: b\n# c\n  [x\n, y]"), "t.yaml:3:3: YAML syntax error: end of map not found");
+  EXPECT_EQ(outcome("a: b # c\n  [x\n, y]"), "t.yaml:2:3: YAML syntax error: end of map not found");
   // Through the scenario loader, as `tecs run` meets it.
   try {
     load_scenario((regressions / "scenario_yaml_cpp_hang.yaml").string());
@@ -159,6 +170,16 @@ TEST(YamlPrecheck, ValidCommasStillRead) {
                            "a: &b [1\n, 2]",
                            "- !t {k: 1\n  , j: 2}",
                            "a: !t &c 'x\n  , y'"}) {
+    EXPECT_EQ(outcome(yaml), "(parsed)") << yaml;
+  }
+}
+
+// A plain scalar may go on over several lines (indented past its collection); brackets and
+// quotes in it are text, and the collections after it still read.
+TEST(YamlPrecheck, PlainScalarsOverSeveralLinesStillRead) {
+  for (const char* yaml :
+       {"description: runs the elevator\n  up [to] the 'middle'\nb: [1\n, 2]", "=C\n[x", "- hello\n [x\n- {a: 1\n  , b: 2}",
+        "a:\n  hello\n  [x\nb: 1", "- a: hello\n   \"x\n  b: [1\n  , 2]", "a:\n  - b: c\n    [d]: e", "a: x\n\n  [y\nb: 'z'"}) {
     EXPECT_EQ(outcome(yaml), "(parsed)") << yaml;
   }
 }

@@ -8,7 +8,11 @@
 // after its indentation, and after any "- ", "? " or ": " indicators, is ',' outside a flow
 // collection, a quoted scalar and a block scalar's content is refused with its line and column.
 // So is a control character YAML does not allow in a stream (any below 0x20 but tab, line feed
-// and carriage return, and DEL): a ',' after NUL bytes also made yaml-cpp loop.
+// and carriage return, and DEL): a ',' after NUL bytes also made yaml-cpp loop. To know where
+// nodes begin, the check follows quotes, flow collections, block scalars and the continuation
+// lines of plain scalars (a line indented past the collection holding a plain scalar that ended
+// the line before, as yaml-cpp reads it), and refuses the other forms that hang yaml-cpp:
+// text after a quoted scalar or flow collection, and explicit keys (docs/scenarios.md).
 
 #include <string>
 
