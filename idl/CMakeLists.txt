@@ -3,6 +3,11 @@
 find_package(CycloneDDS REQUIRED)
 
 idlc_generate(TARGET tecs_idl_types FILES tecs.idl WARNINGS no-implicit-extensibility)
+# Every target linking the types compiles idlc's C source; a target with a precompiled header
+# (C++) compiles it without one.
+function(tecs_idl_source_without_pch target)
+  set_source_files_properties(${PROJECT_BINARY_DIR}/idl/tecs.c TARGET_DIRECTORY ${target} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endfunction()
 
 # The loopback configuration is built into the binaries from the shipped file (a change to it,
 # or to tecs.idl, re-runs the configuration).

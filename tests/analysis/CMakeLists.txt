@@ -6,7 +6,6 @@ tecs_add_test(ideal_elevator_test ideal_elevator_test.cpp LIBS ${ANALYSIS_TEST_L
 # These run the `tecs` executable (short real runs, then `tecs analyze`): build it with them.
 foreach(t station_keeping_analysis_test analyze_command_test)
   tecs_add_test(${t} ${t}.cpp LIBS ${ANALYSIS_TEST_LIBS} nlohmann_json::nlohmann_json LONG)
-  target_compile_definitions(${t} PRIVATE TECS_EXE="$<TARGET_FILE:tecs>")
   add_dependencies(${t} tecs)
 endforeach()
 

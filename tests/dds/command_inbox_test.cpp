@@ -129,8 +129,12 @@ TEST(CommandInbox, LockstepDeliversEveryTickOnceWhileTheActiveSourceIsSwapped) {
     ASSERT_EQ(d.tick, t) << "delivered out of order or twice";
     // Ticks delivered before the swap are a's; from the one after the swap on, b's. The tick in
     // flight at the swap may be either's.
-    if (t < static_cast<std::int64_t>(before_swap)) EXPECT_EQ(d.rate_m_per_s, rate_of("a", t)) << "tick " << t;
-    if (t > static_cast<std::int64_t>(before_swap)) EXPECT_EQ(d.rate_m_per_s, rate_of("b", t)) << "tick " << t;
+    if (t < static_cast<std::int64_t>(before_swap)) {
+      EXPECT_EQ(d.rate_m_per_s, rate_of("a", t)) << "tick " << t;
+    }
+    if (t > static_cast<std::int64_t>(before_swap)) {
+      EXPECT_EQ(d.rate_m_per_s, rate_of("b", t)) << "tick " << t;
+    }
     if (t == static_cast<std::int64_t>(before_swap)) {
       EXPECT_TRUE(d.rate_m_per_s == rate_of("a", t) || d.rate_m_per_s == rate_of("b", t)) << "tick " << t;
     }

@@ -8,7 +8,6 @@ tecs_add_test(sweep_runner_test sweep_runner_test.cpp LIBS ${SWEEP_TEST_LIBS} te
 # These run the `tecs` executable: build it with them.
 foreach(t sweep_command_test)
   tecs_add_test(${t} ${t}.cpp LIBS ${SWEEP_TEST_LIBS} nlohmann_json::nlohmann_json LONG)
-  target_compile_definitions(${t} PRIVATE TECS_EXE="$<TARGET_FILE:tecs>")
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../analysis)
   add_dependencies(${t} tecs)
 endforeach()
@@ -16,6 +15,5 @@ endforeach()
 # A one-node Slurm cluster (scripts/slurm_cluster.sh: munged, slurmctld, slurmd on loopback),
 # the sweep as a job array, sbatch --wait, collect: the rows equal the local sweep's (~40 s).
 tecs_add_test(slurm_sweep_test slurm_sweep_test.cpp LIBS ${SWEEP_TEST_LIBS} nlohmann_json::nlohmann_json LABELS slurm RESOURCE_LOCK slurm)
-target_compile_definitions(slurm_sweep_test PRIVATE TECS_EXE="$<TARGET_FILE:tecs>")
 target_include_directories(slurm_sweep_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../analysis)
 add_dependencies(slurm_sweep_test tecs)

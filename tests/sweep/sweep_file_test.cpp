@@ -102,8 +102,10 @@ TEST(SweepFile, RandomSampleIsReproducibleAndExtendsWithItsSize) {
   const auto other = expand_cases(parse(random_file(200, 8)));
   ASSERT_EQ(a.size(), 200u);
   for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].settings, b[i].settings) << "case " << i;                            // the same seed, the same sample
-    if (i < small.size()) EXPECT_EQ(a[i].settings, small[i].settings) << "case " << i;  // a larger sample extends a smaller
+    EXPECT_EQ(a[i].settings, b[i].settings) << "case " << i;  // the same seed, the same sample
+    if (i < small.size()) {
+      EXPECT_EQ(a[i].settings, small[i].settings) << "case " << i;  // a larger sample extends a smaller
+    }
   }
   std::size_t same = 0;
   for (std::size_t i = 0; i < a.size(); ++i) same += a[i].settings[0] == other[i].settings[0];

@@ -742,7 +742,9 @@ TEST(RecordingLaunch, ADecimatedRecordingExportsAndAnalyses) {
   EXPECT_EQ(stats["topics"]["tecs/Scenario"]["messages"], 1);
   rec::McapReader r(dir / "stack/recording.mcap");
   for (const auto& [id, c] : r.channels()) {
-    if (c.topic == "tecs/SensorFrame") EXPECT_EQ(c.metadata.at("tecs.record_every"), "20");
+    if (c.topic == "tecs/SensorFrame") {
+      EXPECT_EQ(c.metadata.at("tecs.record_every"), "20");
+    }
   }
   ASSERT_EQ(
       run_logged(kTecs + " export " + (dir / "stack/recording.mcap").string() + " --csv " + (dir / "csv").string(), dir / "export.log", 30),
