@@ -13,6 +13,22 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# A compiler cache (ccache, when installed; -DTECS_CCACHE=OFF to go without, or pass a launcher of
+# your own): of the trees CI builds (plain, ASan, TSan, fuzz), a unit is compiled again only when
+# its input changed, in this clone or another one (paths under the source folder are hashed
+# relative to it, and debug information names them relative to it too). The units using the
+# tests' precompiled header are cached with the sloppiness ccache's manual asks for precompiled
+# headers (docs/quality.md, CI's time).
+option(TECS_CCACHE "Compile through ccache when it is installed" ON)
+find_program(TECS_CCACHE_PROGRAM ccache)
+if(TECS_CCACHE AND TECS_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(tecs_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_SLOPPINESS=pch_defines,time_macros
+                    CCACHE_MAXSIZE=20G ${TECS_CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${tecs_launcher})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${tecs_launcher})
+  add_compile_options(-fdebug-prefix-map=${PROJECT_SOURCE_DIR}=.)
+endif()
+
 # Warnings on and clean in our own code.
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 

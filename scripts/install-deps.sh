@@ -29,10 +29,10 @@ done
 # A one-node Slurm cluster for the sweep's job-array test (tests/sweep, scripts/slurm_cluster.sh
 # starts and stops it); not in the container images either.
 # The quality gates (scripts/quality.sh, docs/quality.md): clang with its sanitizer and
-# libFuzzer runtimes, lld, clang-format, clang-tidy (python3 reads its compilation database);
-# not in the container images either.
+# libFuzzer runtimes, lld, clang-format, clang-tidy (python3 reads its compilation database),
+# and ccache, which every tree compiles through (CMakeLists.txt); not in the container images either.
 if [ -z "${TECS_NO_TEST_CLIENT:-}" ]; then
-  for p in slurm-wlm munge clang libclang-rt-14-dev lld clang-format clang-tidy python3; do
+  for p in slurm-wlm munge clang libclang-rt-14-dev lld clang-format clang-tidy python3 ccache; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
   done
 fi

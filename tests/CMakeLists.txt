@@ -10,22 +10,14 @@ include(GoogleTest)
 # tests of a lock, which run one after another and are the suite's longest chain (the
 # recorded_stack chain is about three quarters of the plain suite's test time), then the LONG
 # ones, so the short tests fill the other CPU and no long test starts last.
-# Every test is compiled with the same definitions, so that all of them can use one
-# precompiled header: the tree's folders and the tecs executable.
-function(tecs_test_definitions target)
-  target_compile_definitions(${target} PRIVATE
-    TECS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    TECS_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    TECS_EXE="$<TARGET_FILE:tecs>")
-endfunction()
 
 # The precompiled header every test uses: gtest, nlohmann/json, Eigen and the standard library
 # headers the tests include (these headers were a third to a half of a test's compile time;
-# docs/quality.md, CI's time). Built once with the definitions every test has; a test may add
-# its own (spdlog's, Cyclone's), which touch none of these headers.
+# docs/quality.md, CI's time). Built once with the definitions every test has (a test finds its
+# tree's folders when it runs, support/tree_paths.hpp); a test may add its own (spdlog's,
+# Cyclone's), which touch none of these headers.
 add_library(tecs_test_pch OBJECT support/test_pch.cpp)
 target_link_libraries(tecs_test_pch PRIVATE GTest::gtest Eigen3::Eigen nlohmann_json::nlohmann_json)
-tecs_test_definitions(tecs_test_pch)
 target_precompile_headers(tecs_test_pch PRIVATE
   <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core> <Eigen/Geometry>
   <algorithm> <atomic> <chrono> <cmath> <cstdlib> <filesystem> <fstream> <functional> <map>
@@ -36,7 +28,6 @@ function(tecs_add_test name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-  tecs_test_definitions(${name})
   target_precompile_headers(${name} REUSE_FROM tecs_test_pch)
   tecs_idl_source_without_pch(${name})
   # The tests read what the nodes and tecs log at info (off a terminal the default is warn).

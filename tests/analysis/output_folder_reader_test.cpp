@@ -10,6 +10,7 @@
 
 #include "tecs/analysis/output_folder_reader.hpp"
 #include "tecs/analysis/run_kind.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::analysis {
 namespace {
@@ -17,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  fs::path d = fs::path(TECS_BINARY_DIR) / "test_output" / "analysis_reader" / name;
+  fs::path d = tecs::testing::binary_dir() / "test_output" / "analysis_reader" / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -119,7 +120,7 @@ TEST(OutputFolderReader, FindsTheScenarioFromAFolderAbove) {
   const fs::path top = fresh_dir("tree");
   fs::create_directories(top / "scenarios");
   fs::create_directories(top / "out/run");
-  fs::copy_file(fs::path(TECS_SOURCE_DIR) / "scenarios/station_keeping.yaml", top / "scenarios/sk.yaml");
+  fs::copy_file(tecs::testing::source_dir() / "scenarios/station_keeping.yaml", top / "scenarios/sk.yaml");
   std::ofstream(top / "out/run/timeseries.csv") << kHeader << "0,1,0\n10,2,0\n";
   std::ofstream(top / "out/run/summary.json") << R"({"scenario": {"name": "station_keeping", "file": "scenarios/sk.yaml"}})";
   const RunData run = read_run(top / "out/run");

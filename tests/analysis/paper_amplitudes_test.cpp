@@ -23,6 +23,7 @@
 #include "tecs/analysis/spectrum.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/loop/closed_loop_run.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::analysis {
 namespace {
@@ -35,7 +36,9 @@ std::string sci(double v) {
   return b;
 }
 
-core::Scenario shipped_station_keeping() { return core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml"); }
+core::Scenario shipped_station_keeping() {
+  return core::load_scenario(tecs::testing::source_dir().string() + "/scenarios/station_keeping.yaml");
+}
 
 Analysis run_and_analyze(const core::Scenario& sc, const std::string& name) {
   const auto dir = testing::fresh_test_dir("paper_amplitudes_" + name);

@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 
 #include "test_output_dir.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::testing {
 
@@ -17,14 +18,14 @@ namespace fs = std::filesystem;
 
 //! Runs `tecs ARGS` (the executable this build made), output to LOG; returns the exit status.
 inline int run_tecs(const std::string& args, const fs::path& log) {
-  const std::string command = "timeout 300 " + std::string(TECS_EXE) + " " + args + " > " + log.string() + " 2>&1";  // bounded
+  const std::string command = "timeout 300 " + tecs::testing::tecs_exe().string() + " " + args + " > " + log.string() + " 2>&1";  // bounded
   return WEXITSTATUS(std::system(command.c_str()));
 }
 
 //! Copies scenarios/NAME.yaml into DIR with simulation.KEY replaced, e.g. {"duration_s", "16845"}.
 inline fs::path short_scenario(const fs::path& dir, const std::string& name,
                                const std::vector<std::pair<std::string, std::string>>& simulation) {
-  std::string yaml = read_text(fs::path(TECS_SOURCE_DIR) / "scenarios" / (name + ".yaml"));
+  std::string yaml = read_text(tecs::testing::source_dir() / "scenarios" / (name + ".yaml"));
   const auto section = yaml.find("\nsimulation:");
   for (const auto& [key, value] : simulation) {
     const auto at = yaml.find("  " + key + ":", section);

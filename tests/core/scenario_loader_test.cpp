@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "tecs/core/constants.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::core {
 namespace {
@@ -136,7 +137,7 @@ TEST(ScenarioLoader, SyntaxErrorIsAScenarioErrorWithLine) {
 }
 
 TEST(ScenarioLoader, FileThatCannotBeOpenedNamesPathAndReason) {
-  const std::string path = std::string(TECS_SOURCE_DIR) + "/scenarios/no_such_file.yaml";
+  const std::string path = tecs::testing::source_dir().string() + "/scenarios/no_such_file.yaml";
   try {
     load_scenario(path);
     FAIL() << "a missing file was accepted";
@@ -687,7 +688,7 @@ void expect_paper_system(const Scenario& s) {
 }
 
 TEST(ShippedScenarios, StationKeepingIsThePapersFirstRun) {
-  const std::string path = std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml";
+  const std::string path = tecs::testing::source_dir().string() + "/scenarios/station_keeping.yaml";
   const Scenario s = load_scenario(path);
   EXPECT_EQ(s.name, "station_keeping");
   EXPECT_EQ(s.source_file, path);
@@ -699,7 +700,7 @@ TEST(ShippedScenarios, StationKeepingIsThePapersFirstRun) {
 }
 
 TEST(ShippedScenarios, CrawlIsThePapersSecondRun) {
-  const Scenario s = load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/crawl_1km_to_5km.yaml");
+  const Scenario s = load_scenario(tecs::testing::source_dir().string() + "/scenarios/crawl_1km_to_5km.yaml");
   EXPECT_EQ(s.name, "crawl_1km_to_5km");
   expect_paper_system(s);
   EXPECT_FALSE(s.environment.thermal);  // "have been neglected"

@@ -9,6 +9,7 @@
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/core/text_file.hpp"
 #include "tecs/core/yaml_reader.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::core {
 namespace {
@@ -42,7 +43,7 @@ TEST(YamlPrecheck, InputThatHangsYamlCppIsRefusedAtItsComma) {
   EXPECT_EQ(outcome("a: it\"s\n, b").rfind("t.yaml:2:1" + why, 0), 0u) << outcome("a: it\"s\n, b");
   EXPECT_EQ(outcome("-\"x\n, b").rfind("t.yaml:2:1" + why, 0), 0u) << outcome("-\"x\n, b");
   // The fuzzer's own input (377 bytes) and its reduction, kept in fuzz/regressions.
-  const fs::path regressions = fs::path(TECS_SOURCE_DIR) / "fuzz" / "regressions";
+  const fs::path regressions = tecs::testing::source_dir() / "fuzz" / "regressions";
   EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang.yaml")).rfind("t.yaml:4:1" + why, 0), 0u)
       << outcome(read_text_file(regressions / "scenario_yaml_cpp_hang.yaml"));
   EXPECT_EQ(outcome(read_text_file(regressions / "scenario_yaml_cpp_hang_minimal.yaml")).rfind("t.yaml:1:1" + why, 0), 0u);
@@ -186,7 +187,7 @@ TEST(YamlPrecheck, PlainScalarsOverSeveralLinesStillRead) {
 
 TEST(YamlPrecheck, EveryShippedYamlFileStillReads) {
   std::size_t files = 0;
-  for (const auto& e : fs::recursive_directory_iterator(fs::path(TECS_SOURCE_DIR) / "scenarios")) {
+  for (const auto& e : fs::recursive_directory_iterator(tecs::testing::source_dir() / "scenarios")) {
     if (e.path().extension() != ".yaml") continue;
     EXPECT_EQ(outcome(read_text_file(e.path())), "(parsed)") << e.path();
     ++files;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "process_helpers.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::testing {
 namespace {
@@ -22,7 +23,7 @@ TEST(CommandLine, AnUnknownCommandIsAnErrorEvenWithHelp) {
 
 TEST(CommandLine, AnUnknownLogLevelIsRefusedNamingTheOption) {
   const fs::path dir = fresh_dir("command_line_level");
-  const std::string scenario = (fs::path(TECS_SOURCE_DIR) / "scenarios/station_keeping.yaml").string();
+  const std::string scenario = (tecs::testing::source_dir() / "scenarios/station_keeping.yaml").string();
   EXPECT_NE(run_logged(kTecs + " sim " + scenario + " --out " + (dir / "sim").string() + " --log-level loud", dir / "sim.log", 30), 0);
   EXPECT_NE(read_text(dir / "sim.log").find("--log-level"), std::string::npos) << read_text(dir / "sim.log");
   EXPECT_NE(run_logged((bin_dir() / "tecs-plant").string() + " " + scenario + " --domain 1 --partition p --out " + (dir / "p").string() +

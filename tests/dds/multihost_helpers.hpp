@@ -9,11 +9,12 @@
 #include <nlohmann/json.hpp>
 
 #include "process_helpers.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::testing {
 
 inline const std::string kTecs = (bin_dir() / "tecs").string();
-inline const std::string kHosts = (fs::path(TECS_SOURCE_DIR) / "scenarios" / "hosts" / "three_hosts.yaml").string();
+inline const std::string kHosts = (tecs::testing::source_dir() / "scenarios" / "hosts" / "three_hosts.yaml").string();
 
 inline nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(read_text(p)); }
 

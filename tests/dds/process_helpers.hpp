@@ -14,6 +14,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "tree_paths.hpp"
 
 extern char** environ;
 
@@ -21,10 +22,10 @@ namespace tecs::testing {
 
 namespace fs = std::filesystem;
 
-inline fs::path bin_dir() { return fs::path(TECS_BINARY_DIR) / "bin"; }
+inline fs::path bin_dir() { return tecs::testing::binary_dir() / "bin"; }
 
 inline fs::path fresh_dir(const std::string& name) {
-  fs::path d = fs::path(TECS_BINARY_DIR) / "test_output" / name;
+  fs::path d = tecs::testing::binary_dir() / "test_output" / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -40,7 +41,7 @@ inline std::string read_text(const fs::path& p) {
 //! A shipped scenario with its duration (and optionally other lines) replaced, written to dir.
 inline fs::path scenario_copy(const fs::path& dir, const std::string& shipped, double duration_s, const std::string& extra_from = "",
                               const std::string& extra_to = "") {
-  std::string yaml = read_text(fs::path(TECS_SOURCE_DIR) / "scenarios" / shipped);
+  std::string yaml = read_text(tecs::testing::source_dir() / "scenarios" / shipped);
   const auto at = yaml.find("duration_s:");
   yaml.replace(at, yaml.find('\n', at) - at, "duration_s: " + std::to_string(duration_s));
   if (!extra_from.empty()) {

@@ -11,6 +11,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include "tree_paths.hpp"
 
 namespace tecs::exec::log {
 namespace {
@@ -25,7 +26,7 @@ std::string read_all(const fs::path& p) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(TECS_BINARY_DIR) / "test_output" / "log_test";
+  const fs::path dir = tecs::testing::binary_dir() / "test_output" / "log_test";
   fs::create_directories(dir);
   fs::remove(dir / name);
   return dir / name;
@@ -98,9 +99,9 @@ TEST(Log, AFullQueueDropsLinesCountedNeverSilently) {
 TEST(Log, LoggingAfterShutdownStillReachesStderr) {
   init("crawler", {"info", ""});
   shutdown();
-  testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStderr();
   error("late line");
-  const std::string err = testing::internal::GetCapturedStderr();
+  const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("crawler [tick -] late line"), std::string::npos) << err;
 }
 

@@ -8,6 +8,7 @@
 #include "tecs/core/constants.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/loop/closed_loop.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::loop {
 namespace {
@@ -25,7 +26,7 @@ struct CrawlRecord {
 
 const CrawlRecord& paper_crawl() {
   static const CrawlRecord record = [] {
-    core::Scenario sc = core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/crawl_1km_to_5km.yaml");
+    core::Scenario sc = core::load_scenario(tecs::testing::source_dir().string() + "/scenarios/crawl_1km_to_5km.yaml");
     sc.environment.drag = false;
     sc.environment.tether_drag = false;
     sc.environment.thermal = false;

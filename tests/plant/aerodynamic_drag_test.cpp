@@ -13,6 +13,7 @@
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/plant/aerodynamic_drag.hpp"
 #include "tecs/plant/earth_rotation.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::plant {
 namespace {
@@ -121,7 +122,7 @@ struct Watched {
 
 //! Per watched body, the largest |held - evaluated| of each SBRF component over one orbit [g].
 std::vector<Eigen::Vector3d> held_against_evaluated(core::IntegratorSettings::Method method, const std::vector<Watched>& watched) {
-  core::Scenario held_sc = core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml");
+  core::Scenario held_sc = core::load_scenario(tecs::testing::source_dir().string() + "/scenarios/station_keeping.yaml");
   held_sc.environment.tether_drag = true;
   held_sc.simulation.integrator.method = method;
   EXPECT_EQ(held_sc.environment.density_update, core::Environment::DensityUpdate::tick);  // the default

@@ -12,6 +12,7 @@
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/core/signals.hpp"
 #include "tecs/plant/plant.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::plant {
 namespace {
@@ -20,7 +21,7 @@ using Method = core::IntegratorSettings::Method;
 
 //! The shipped station keeping, every environment model on, one orbit (past one shadow).
 core::Scenario one_orbit() {
-  core::Scenario sc = core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml");
+  core::Scenario sc = core::load_scenario(tecs::testing::source_dir().string() + "/scenarios/station_keeping.yaml");
   sc.simulation.duration_s = 5620.0;
   sc.environment.density_update = core::Environment::DensityUpdate::evaluation;
   return sc;

@@ -13,6 +13,7 @@
 #include "test_systems.hpp"
 #include "tecs/core/orbit_geometry.hpp"
 #include "tecs/plant/run_output.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::plant {
 namespace {
@@ -20,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  fs::path d = fs::path(TECS_BINARY_DIR) / "test_output" / name;
+  fs::path d = tecs::testing::binary_dir() / "test_output" / name;
   fs::remove_all(d);
   return d;
 }
@@ -110,12 +111,12 @@ int run(const std::string& command) { return WEXITSTATUS(std::system(command.c_s
 TEST(TecsSim, RunsAShortScenarioAndRefusesABadOne) {
   const fs::path dir = fresh_dir("tecs_sim");
   fs::create_directories(dir);
-  std::string yaml = read_file(fs::path(TECS_SOURCE_DIR) / "scenarios/station_keeping.yaml");
+  std::string yaml = read_file(tecs::testing::source_dir() / "scenarios/station_keeping.yaml");
   const auto at = yaml.find("duration_s:");
   ASSERT_NE(at, std::string::npos);
   yaml.replace(at, yaml.find('\n', at) - at, "duration_s: 60");
   std::ofstream(dir / "short.yaml") << yaml;
-  const std::string tecs = std::string(TECS_BINARY_DIR) + "/bin/tecs";
+  const std::string tecs = tecs::testing::binary_dir().string() + "/bin/tecs";
   EXPECT_EQ(run(tecs + " sim " + (dir / "short.yaml").string() + " --out " + (dir / "out").string() + " > " + (dir / "log.txt").string() +
                 " 2>&1"),
             0)
@@ -165,7 +166,7 @@ std::vector<double> csv_column(const fs::path& csv, const std::string& name) {
 TEST(TecsSim, Dopri45StepsAcrossTicks) {
   const fs::path dir = fresh_dir("tecs_sim_free");
   fs::create_directories(dir);
-  std::string yaml = read_file(fs::path(TECS_SOURCE_DIR) / "scenarios/station_keeping.yaml");
+  std::string yaml = read_file(tecs::testing::source_dir() / "scenarios/station_keeping.yaml");
   auto set = [&](const std::string& key, const std::string& value) {
     const auto at = yaml.find(key);
     ASSERT_NE(at, std::string::npos) << key;
@@ -174,7 +175,7 @@ TEST(TecsSim, Dopri45StepsAcrossTicks) {
   set("duration_s:", "600");
   set("method:", "dopri45\n    relative_tolerance: 1e-14\n    absolute_tolerance_m: 1e-9");
   std::ofstream(dir / "dopri45.yaml") << yaml;
-  const std::string tecs = std::string(TECS_BINARY_DIR) + "/bin/tecs sim " + (dir / "dopri45.yaml").string();
+  const std::string tecs = tecs::testing::binary_dir().string() + "/bin/tecs sim " + (dir / "dopri45.yaml").string();
   ASSERT_EQ(run(tecs + " --out " + (dir / "free").string() + " > " + (dir / "free.txt").string() + " 2>&1"), 0)
       << read_file(dir / "free.txt");
   ASSERT_EQ(run(tecs + " --every-tick --out " + (dir / "tick").string() + " > " + (dir / "tick.txt").string() + " 2>&1"), 0)

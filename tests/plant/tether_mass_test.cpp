@@ -19,6 +19,7 @@
 #include "tecs/core/signals.hpp"
 #include "tecs/plant/aerodynamic_drag.hpp"
 #include "tecs/plant/plant.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::plant {
 namespace {
@@ -144,7 +145,7 @@ INSTANTIATE_TEST_SUITE_P(Integrators, TetherModes,
 // its highest mode and the longest step: 10 beads on the 1 km upper_inner, 78.4 rad/s, need
 // RK4 at <= 2.5/78.4 = 0.0319 s and the leapfrog at <= 1.8/78.4 = 0.0230 s.
 TEST(TetherMass, AStepTooLongForTheLinksIsRefused) {
-  core::Scenario sc = core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml");
+  core::Scenario sc = core::load_scenario(tecs::testing::source_dir().string() + "/scenarios/station_keeping.yaml");
   for (auto& s : sc.segments) s.beads = 10;
   auto refusal = [&](core::IntegratorSettings::Method method, double step_s) {
     sc.simulation.integrator.method = method;
@@ -182,7 +183,7 @@ TEST(TetherMass, AStepTooLongForTheLinksIsRefused) {
 // (the tethers' inertia). Measured: 4e-6 massless; 8.4e-5, 2.4e-5, 1.0e-5 with 2, 5, 10 beads.
 TEST(TetherMass, StationDcConvergesWithTheBeads) {
   auto station_dc = [](std::size_t beads, double* closed_form) {
-    core::Scenario sc = core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml");
+    core::Scenario sc = core::load_scenario(tecs::testing::source_dir().string() + "/scenarios/station_keeping.yaml");
     for (auto& s : sc.segments) s.beads = beads;
     sc.environment = core::Environment{};
     sc.environment.j2 = false;
@@ -237,7 +238,7 @@ TEST(TetherMass, StationDcConvergesWithTheBeads) {
 // 2.671e-3 N with 10 and 20 beads, 2.678e-3 N massless).
 TEST(TetherMass, TetherDragOnEveryBead) {
   auto wire_drag_N = [](std::size_t beads) {
-    core::Scenario sc = core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml");
+    core::Scenario sc = core::load_scenario(tecs::testing::source_dir().string() + "/scenarios/station_keeping.yaml");
     for (auto& s : sc.segments) s.beads = beads;
     sc.simulation.integrator.step_s = 0.01;
     sc.environment.density_update = core::Environment::DensityUpdate::evaluation;
@@ -267,7 +268,7 @@ TEST(TetherMass, TetherDragOnEveryBead) {
 // segment, at its first state, the wires' drag (the whole drag less the bodies') agrees to
 // 1e-3 (the log-density's bend over 10 km, estimated ~5e-4; measured 1.1e-4).
 TEST(TetherMass, BeadDensitiesBetweenTheBodiesMatchTheAtmosphere) {
-  core::Scenario sc = core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml");
+  core::Scenario sc = core::load_scenario(tecs::testing::source_dir().string() + "/scenarios/station_keeping.yaml");
   for (auto& s : sc.segments) s.beads = 10;
   sc.simulation.integrator.step_s = 0.025;
   const Plant plant(sc);
@@ -309,7 +310,7 @@ TEST(TetherMass, BeadDensitiesBetweenTheBodiesMatchTheAtmosphere) {
 // difference is below 1e-9 g.
 TEST(TetherMass, LeapfrogAgreesWithRk4OnTheDcs) {
   auto means = [](core::IntegratorSettings::Method method, double step_s) {
-    core::Scenario sc = core::load_scenario(std::string(TECS_SOURCE_DIR) + "/scenarios/station_keeping.yaml");
+    core::Scenario sc = core::load_scenario(tecs::testing::source_dir().string() + "/scenarios/station_keeping.yaml");
     for (auto& s : sc.segments) s.beads = 10;
     sc.environment.tether_drag = true;
     sc.simulation.duration_s = 2000.0;

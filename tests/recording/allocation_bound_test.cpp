@@ -21,6 +21,7 @@
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/core/text_file.hpp"
 #include "tecs/recording/mcap_reader.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::testing {
 namespace {
@@ -39,7 +40,7 @@ constexpr std::size_t kMcapBytesPerFileByte = ZSTD_BLOCKSIZE_MAX / 4 + 64;
 constexpr std::size_t kScenarioBytesPerTextByte = 512;
 constexpr std::size_t kKiB = 1024;
 
-std::string source_text(const std::string& relative) { return core::read_text_file(std::string(TECS_SOURCE_DIR) + "/" + relative); }
+std::string source_text(const std::string& relative) { return core::read_text_file(tecs::testing::source_dir().string() + "/" + relative); }
 
 void put_u32(Buffer& b, std::size_t at, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) b[at + static_cast<std::size_t>(i)] = static_cast<std::byte>(v >> (8 * i));

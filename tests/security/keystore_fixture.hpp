@@ -7,14 +7,15 @@
 
 #include "tecs/security/keystore.hpp"
 #include "tecs/security/keystore_layout.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::testing {
 
 namespace fs = std::filesystem;
 
-//! A fresh keystore at TECS_BINARY_DIR/test_output/NAME with every TECS node (valid now).
+//! A fresh keystore at BUILD/test_output/NAME with every TECS node (valid now).
 inline security::KeystoreLayout fresh_keystore(const std::string& name) {
-  const fs::path dir = fs::path(TECS_BINARY_DIR) / "test_output" / name;
+  const fs::path dir = tecs::testing::binary_dir() / "test_output" / name;
   fs::remove_all(dir);
   security::init_keystore(dir, security::Validity{});
   return security::KeystoreLayout{dir};

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include "tree_paths.hpp"
 
 namespace tecs::testing {
 
@@ -16,7 +17,7 @@ inline std::string read_text(const std::filesystem::path& p) {
 
 //! A new, empty folder under the build tree's test_output.
 inline std::filesystem::path fresh_test_dir(const std::string& name) {
-  std::filesystem::path d = std::filesystem::path(TECS_BINARY_DIR) / "test_output" / name;
+  std::filesystem::path d = tecs::testing::binary_dir() / "test_output" / name;
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;

@@ -4,12 +4,13 @@
 
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/sweep/case_scenario.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::sweep {
 namespace {
 
-const std::string kCrawl = std::string(TECS_SOURCE_DIR) + "/scenarios/crawl_1km_to_5km.yaml";
-const std::string kFolder = std::string(TECS_SOURCE_DIR) + "/scenarios/sweeps";
+const std::string kCrawl = tecs::testing::source_dir().string() + "/scenarios/crawl_1km_to_5km.yaml";
+const std::string kFolder = tecs::testing::source_dir().string() + "/scenarios/sweeps";
 
 TEST(CaseScenario, SettingsReachTheScenario) {
   const BaseScenario base(kCrawl);

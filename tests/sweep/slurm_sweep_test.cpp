@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "sweep_support.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::testing {
 namespace {
@@ -23,13 +24,13 @@ class SlurmCluster : public ::testing::Test {
   void SetUp() override {
     dir_ = fresh_test_dir("slurm_sweep");
     cluster_ = dir_ / "c";
-    const std::string start = "bash " + std::string(TECS_SOURCE_DIR) + "/scripts/slurm_cluster.sh start " + cluster_.string() + " > " +
-                              (dir_ / "cluster.log").string() + " 2>&1";
+    const std::string start = "bash " + tecs::testing::source_dir().string() + "/scripts/slurm_cluster.sh start " + cluster_.string() +
+                              " > " + (dir_ / "cluster.log").string() + " 2>&1";
     ASSERT_EQ(WEXITSTATUS(std::system(start.c_str())), 0) << read_text(dir_ / "cluster.log");
   }
   void TearDown() override {
-    const std::string stop = "bash " + std::string(TECS_SOURCE_DIR) + "/scripts/slurm_cluster.sh stop " + cluster_.string() + " >> " +
-                             (dir_ / "cluster.log").string() + " 2>&1";
+    const std::string stop = "bash " + tecs::testing::source_dir().string() + "/scripts/slurm_cluster.sh stop " + cluster_.string() +
+                             " >> " + (dir_ / "cluster.log").string() + " 2>&1";
     EXPECT_EQ(WEXITSTATUS(std::system(stop.c_str())), 0) << read_text(dir_ / "cluster.log");
   }
   fs::path dir_, cluster_;

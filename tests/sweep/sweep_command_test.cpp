@@ -13,6 +13,7 @@
 #include "tecs/analysis/run_data.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/sweep/case_run.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::testing {
 namespace {
@@ -91,14 +92,15 @@ TEST(TecsSweep, ReportDrawsTheParetoFrontAndEveryAxis) {
 
 //! Starts `tecs ARGS...` as a child (output to LOG); returns its pid.
 pid_t spawn_tecs(const std::vector<std::string>& args, const fs::path& log) {
+  const std::string exe = tecs::testing::tecs_exe().string();  // before fork: the child only execs
+  std::vector<char*> argv = {const_cast<char*>(exe.c_str())};
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
     std::freopen(log.c_str(), "w", stderr);
     std::freopen(log.c_str(), "a", stdout);
-    std::vector<char*> argv = {const_cast<char*>(TECS_EXE)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(TECS_EXE, argv.data());
+    execv(exe.c_str(), argv.data());
     _exit(127);
   }
   return pid;

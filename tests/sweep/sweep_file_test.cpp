@@ -8,11 +8,12 @@
 #include "tecs/core/yaml_reader.hpp"
 #include "tecs/sweep/key_path.hpp"
 #include "tecs/sweep/sweep_file.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::sweep {
 namespace {
 
-const std::string kFolder = std::string(TECS_SOURCE_DIR) + "/scenarios/sweeps";
+const std::string kFolder = tecs::testing::source_dir().string() + "/scenarios/sweeps";
 
 SweepFile parse(const std::string& body) { return parse_sweep_file("base: ../crawl_1km_to_5km.yaml\n" + body, "test.yaml", kFolder); }
 
@@ -41,7 +42,7 @@ TEST(SweepFile, GridIsEveryCombinationFirstAxisSlowest) {
       "  - key: control.reel_controller\n    values: [paper, passive]\n");
   EXPECT_EQ(s.mode, SweepMode::grid);
   EXPECT_EQ(s.name, "test");
-  EXPECT_EQ(s.base_scenario, std::string(TECS_SOURCE_DIR) + "/scenarios/crawl_1km_to_5km.yaml");
+  EXPECT_EQ(s.base_scenario, tecs::testing::source_dir().string() + "/scenarios/crawl_1km_to_5km.yaml");
   const auto cases = expand_cases(s);
   ASSERT_EQ(cases.size(), 12u);
   ASSERT_EQ(case_count(s), 12u);

@@ -7,6 +7,7 @@
 
 #include "test_output_dir.hpp"
 #include "tecs/sweep/sweep_runner.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::sweep {
 namespace {
@@ -14,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::fresh_test_dir;
 
-const std::string kFolder = std::string(TECS_SOURCE_DIR) + "/scenarios/sweeps";
+const std::string kFolder = tecs::testing::source_dir().string() + "/scenarios/sweeps";
 
 struct Sweep {
   SweepFile file;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_support.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::testing {
 
@@ -15,7 +16,8 @@ namespace tecs::testing {
 //! every 10 s.
 inline fs::path write_sweep_file(const fs::path& dir, const std::string& name, const std::string& axes) {
   fs::path path = dir / (name + ".yaml");
-  std::ofstream(path) << "name: " << name << "\nbase: " << TECS_SOURCE_DIR << "/scenarios/crawl_1km_to_5km.yaml\naxes:\n"
+  std::ofstream(path) << "name: " << name << "\nbase: " << tecs::testing::source_dir().string()
+                      << "/scenarios/crawl_1km_to_5km.yaml\naxes:\n"
                       << axes << "  - key: simulation.output_interval_s\n    values: [10]\n";
   return path;
 }

@@ -23,12 +23,13 @@
 #include <nlohmann/json.hpp>
 
 #include "../dds/process_helpers.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::testing {
 namespace {
 
 const std::string kTecs = (bin_dir() / "tecs").string();
-const fs::path kClient = fs::path(TECS_SOURCE_DIR) / "tests/bridge/live_client.mjs";
+const fs::path kClient = tecs::testing::source_dir() / "tests/bridge/live_client.mjs";
 
 nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(read_text(p)); }
 

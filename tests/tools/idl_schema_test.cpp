@@ -6,12 +6,13 @@
 #include <sstream>
 
 #include "tecs/cdr/idl_schema.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::cdr {
 namespace {
 
 std::string read_tecs_idl() {
-  std::ifstream in(std::string(TECS_SOURCE_DIR) + "/idl/tecs.idl");
+  std::ifstream in(tecs::testing::source_dir().string() + "/idl/tecs.idl");
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();

@@ -33,6 +33,7 @@
 #include "tecs/core/timing.hpp"
 #include "tecs/recording/mcap_reader.hpp"
 #include "tecs/recording/mcap_writer.hpp"
+#include "tree_paths.hpp"
 
 namespace tecs::testing {
 namespace {
@@ -682,7 +683,7 @@ TEST_F(RecordedStack, AnalysedFromTheRecordingItGivesTheOutputFoldersReport) {
 // Node.js (tests/bridge/read_mcap.mjs): every frame, in order, and on each output row's tick the
 // plant's own numbers, bit for bit.
 TEST_F(RecordedStack, FoxglovesOwnMcapReaderOpensIt) {
-  const fs::path script = fs::path(TECS_SOURCE_DIR) / "tests/bridge/read_mcap.mjs";
+  const fs::path script = tecs::testing::source_dir() / "tests/bridge/read_mcap.mjs";
   ASSERT_EQ(run_logged("node " + script.string() + " " + mcap.string() + " tecs/SensorFrame " + (dir / "foxglove.json").string(),
                        dir / "foxglove.log", 120),
             0)
