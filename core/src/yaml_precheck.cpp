@@ -219,11 +219,11 @@ bool ends_in_plain_scalar(std::string_view line, std::string_view code, const No
 void track_block_columns(std::string_view line, const NodeStart& at, ScanState& s) {
   const int indent = static_cast<int>(indentation(line));
   while (!s.block_columns.empty() && s.block_columns.back() > indent) s.block_columns.pop_back();
-  std::vector<int> opened = at.indicator_columns;
-  if (s.mapping_colon != std::string_view::npos) opened.push_back(static_cast<int>(at.node));
-  for (const int column : opened) {
+  const auto open = [&s](int column) {
     if (s.block_columns.empty() || column > s.block_columns.back()) s.block_columns.push_back(column);
-  }
+  };
+  for (const int column : at.indicator_columns) open(column);
+  if (s.mapping_colon != std::string_view::npos) open(static_cast<int>(at.node));
 }
 
 void refuse_node_start(std::string_view line, const NodeStart& at, int line_number, const std::string& file) {
@@ -238,8 +238,7 @@ void refuse_node_start(std::string_view line, const NodeStart& at, int line_numb
 }
 
 //! Outside a block scalar's content: refuses what hangs yaml-cpp on the line and moves the state.
-void check_structure(std::string_view line, int line_number, const std::string& file, ScanState& s) {
-  const std::size_t indent = indentation(line);
+void check_structure(std::string_view line, std::size_t indent, int line_number, const std::string& file, ScanState& s) {
   const bool outside = !s.quote && s.flow_depth == 0;
   const bool blank = indent == line.size();
   if (outside && after_document_marker(line) > 0) {  // a new document: its root opens nothing yet
@@ -270,7 +269,7 @@ void check_line(std::string_view line, int line_number, const std::string& file,
   if (s.block_indent >= 0 && (indent == line.size() || static_cast<int>(indent) > s.block_indent))
     return;  // a block scalar's content: any text
   s.block_indent = -1;
-  check_structure(line, line_number, file, s);
+  check_structure(line, indent, line_number, file, s);
 }
 }  // namespace
 

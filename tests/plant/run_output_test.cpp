@@ -116,7 +116,7 @@ TEST(TecsSim, RunsAShortScenarioAndRefusesABadOne) {
   ASSERT_NE(at, std::string::npos);
   yaml.replace(at, yaml.find('\n', at) - at, "duration_s: 60");
   std::ofstream(dir / "short.yaml") << yaml;
-  const std::string tecs = tecs::testing::binary_dir().string() + "/bin/tecs";
+  const std::string tecs = tecs::testing::tecs_exe().string();
   EXPECT_EQ(run(tecs + " sim " + (dir / "short.yaml").string() + " --out " + (dir / "out").string() + " > " + (dir / "log.txt").string() +
                 " 2>&1"),
             0)
