@@ -3,14 +3,20 @@
 # what it starts.
 #  1. the paper's 20-orbit station keeping at 10 Hz (1,123,000 ticks) in lockstep, --pin
 #     --no-record, through two builds alternated (BASE, the build before the change, and NEW),
-#     RUNS each, every run bracketed by ddsperf listener round trips and tick floors as in
-#     stack_bench.sh: wall time, per-tick cost, its ratio to the round trip, its excess over
-#     the floor, per build and as medians;
+#     RUNS pairs in the order base-new, new-base, base-new, ... (a drift of the host's speed
+#     then weighs on both alike), every run bracketed by ddsperf listener round trips and tick
+#     floors as in stack_bench.sh: wall time, per-tick cost, its ratio to the round trip, its
+#     excess over the floor, per build and as medians; and each pair's new/base per-tick
+#     ratio, their median and its 95 % bootstrap interval (the host's minutes swing a run by
+#     ±15 %: the interval says what the bench can tell apart);
 #  2. real time with every node on its own rate group, --rt-priority 20 --idle-poll (when this
 #     user may use SCHED_FIFO), at 100 Hz and at 1 kHz for RT_MINUTES each: every rate group's
 #     median, p99 and maximum period error, late commands and inputs, held commands, slips.
 #   bash bench/contract_bench.sh BASE_BUILD NEW_BUILD [RUNS] [RT_MINUTES]
 #   (RUNS 3, RT_MINUTES 10: about 30 minutes on the 2-core build machine; RT_MINUTES 0 skips part 2)
+#   TECS_BENCH_SCENARIO: another scenario (e.g. the base build's own, when the new one's keys are
+#   new to it); TECS_BENCH_ORBITS: that many orbits of it instead of its duration (more, shorter
+#   pairs for the same time)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 base=$(cd "$1" && pwd)
@@ -21,15 +27,21 @@ bin=$new/bin
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 scenario=${TECS_BENCH_SCENARIO:-$top/scenarios/station_keeping.yaml}
+if [ -n "${TECS_BENCH_ORBITS:-}" ]; then
+  sed -E "s/^  duration_s: [0-9.]+/  duration_s: $((TECS_BENCH_ORBITS * 5615))/" "$scenario" > "$work/bench.yaml"
+  scenario=$work/bench.yaml
+fi
 domain=$(( ($$ % 200) + 20 ))
 config="file://$top/idl/cyclonedds-loopback.xml"
 . "$top/bench/stack_bench_lib.sh"
 
-echo "== 20-orbit station keeping, lockstep, --pin --no-record: $base (base) and $new (new) alternated, $runs runs each"
+echo "== $(basename "$scenario") ($(sed -nE 's/^  duration_s: ([0-9.]+).*/\1/p' "$scenario") s), lockstep, --pin --no-record: $base (base) and $new (new) alternated, $runs pairs"
 before=$(bracket)
 : > "$work/runs.txt"
 for i in $(seq 1 "$runs"); do
-  for which in base new; do
+  order="base new"
+  [ $((i % 2)) = 0 ] && order="new base"
+  for which in $order; do
     build_bin=$base/bin
     [ "$which" = new ] && build_bin=$new/bin
     result=$(bin=$build_bin launch "$which-$i" --pin --no-record)
@@ -54,7 +66,18 @@ for which in ('base', 'new'):
           % (which, len(r), statistics.median(w), min(w), max(w), statistics.median(us), statistics.median(ratio), min(ratio), max(ratio),
              statistics.median(over), min(over), max(over)))
 b = statistics.median([float(x[2]) for x in rows if x[0] == 'base']); n = statistics.median([float(x[2]) for x in rows if x[0] == 'new'])
-print('new / base per-tick cost: %.3f' % (n / b))
+print('new / base per-tick cost: %.3f (medians)' % (n / b))
+# Pairs: the runs in order, two by two (base-new, new-base, ...).
+ratios = []
+for i in range(0, len(rows) - 1, 2):
+    a, c = rows[i], rows[i + 1]
+    pair = {a[0]: float(a[2]), c[0]: float(c[2])}
+    ratios.append(pair['new'] / pair['base'])
+import random
+rng = random.Random(1)
+boot = sorted(statistics.median(rng.choices(ratios, k=len(ratios))) for _ in range(2000))
+print('new / base per-tick cost, pair by pair: %s; median %.3f, 95 %% bootstrap interval %.3f-%.3f'
+      % (' '.join('%.3f' % r for r in ratios), statistics.median(ratios), boot[50], boot[1949]))
 PY
 
 rt_options=()

@@ -1,14 +1,17 @@
-// The floor under a lockstep tick (issue: DDS stack): the tick's message pattern with no DDS
-// and no physics. Three processes, as in `tecs launch --pin`: a "plant" sends each tick (a
-// 520-byte datagram, the size of a tecs/PlantTick) to a "reel controller" and then to a
-// "crawler", and waits for one 64-byte answer from each, stamped with the tick, before the next
-// tick. Plain blocking UDP on 127.0.0.1 (loopback only). The plant and the crawler run on the
-// last CPU, the reel controller on the one before (--unpinned: wherever the OS puts them).
+// The floor under a lockstep tick (issue: DDS stack; the node contract): the tick's message
+// pattern with no DDS and no physics. Three processes, as in `tecs launch --pin`: a "plant"
+// sends each tick's frame (a 520-byte datagram, the size of a tecs/SensorFrame) to a "reel
+// controller" and then to a "crawler"; the crawler answers the reel controller with the
+// guidance of the next tick (64 bytes); the reel controller, once it has tick k's frame and
+// guidance (none for tick 0), answers the plant with tick k's command (64 bytes), which the
+// plant waits for before the next tick. Plain blocking UDP on 127.0.0.1 (loopback only). The
+// plant runs on the last CPU, the reel controller and the crawler on the one before, the
+// crawler under SCHED_BATCH (--unpinned: wherever the OS puts them, every one SCHED_OTHER).
 //
-// What the kernel and the machine charge for four datagrams and three wake-ups a tick is what
+// What the kernel and the machine charge for four datagrams and their wake-ups a tick is what
 // any implementation of the stack pays; the stack's per-tick cost minus this floor is what DDS
 // and our own code add (docs/dds.md, speed). Every wait is bounded (5 s), every process is
-// stopped by its pid, and a missing or wrong answer ends the run with a message.
+// stopped by its pid, and a missing or wrong datagram ends the run with a message.
 //
 //   build/bin/tick_floor_bench [TICKS] [RUNS] [--unpinned]
 //   prints the median, min and max microseconds per tick over RUNS runs of TICKS ticks.
@@ -30,11 +33,12 @@
 
 #include "tecs/exec/cpu_placement.hpp"
 #include "tecs/exec/clock.hpp"
+#include "tecs/exec/real_time_priority.hpp"
 
 namespace {
 
-constexpr std::size_t kTickBytes = 520;   // a tecs/PlantTick of the paper's 4 bodies, 3 segments
-constexpr std::size_t kAnswerBytes = 64;  // a command, about
+constexpr std::size_t kTickBytes = 520;   // a tecs/SensorFrame of the paper's 4 bodies, 3 segments
+constexpr std::size_t kAnswerBytes = 64;  // a command or a guidance sample, about
 constexpr std::int64_t kStop = -1;        // the tick number that ends a run
 
 using tecs::exec::monotonic_ns;
@@ -77,29 +81,60 @@ void pin_to(int cpu) {
   }
 }
 
-void send_tick(const Endpoint& from, const Endpoint& to, std::int64_t tick, std::size_t bytes) {
+// What a datagram is: the tick it is stamped with, and from whom.
+enum class Kind : std::int64_t { frame = 1, guidance = 2, command = 3 };
+struct Datagram {
+  std::int64_t tick = 0;
+  Kind kind = Kind::frame;
+};
+
+// This process under SCHED_BATCH, as the crawler's --sched-batch does it.
+void in_background() {
+  try {
+    tecs::exec::run_in_background(true, "SCHED_BATCH");
+  } catch (const std::exception& e) {
+    fail(e.what(), false);
+  }
+}
+
+void send_tick(const Endpoint& from, const Endpoint& to, Datagram d, std::size_t bytes) {
   char buffer[kTickBytes] = {};
-  std::memcpy(buffer, &tick, sizeof tick);
+  std::memcpy(buffer, &d, sizeof d);
   if (sendto(from.fd, buffer, bytes, 0, reinterpret_cast<const sockaddr*>(&to.address), sizeof to.address) != static_cast<ssize_t>(bytes))
     fail("sendto");
 }
 
-std::int64_t receive_tick(const Endpoint& at, const char* who) {
+Datagram receive_tick(const Endpoint& at, const char* who) {
   char buffer[kTickBytes];
   const ssize_t n = recv(at.fd, buffer, sizeof buffer, 0);
   if (n < 0) fail(std::string(who) + ": no datagram within 5 s");
-  if (n < static_cast<ssize_t>(sizeof(std::int64_t))) fail(std::string(who) + ": a datagram too short", false);
-  std::int64_t tick;
-  std::memcpy(&tick, buffer, sizeof tick);
-  return tick;
+  if (n < static_cast<ssize_t>(sizeof(Datagram))) fail(std::string(who) + ": a datagram too short", false);
+  Datagram d;
+  std::memcpy(&d, buffer, sizeof d);
+  return d;
 }
 
-// An answering node: each tick in, one answer out stamped with it, until the stop tick.
-[[noreturn]] void answer_ticks(const Endpoint& self, const Endpoint& plant, const char* who) {
+// The crawler: each frame in, the next tick's guidance out to the reel controller.
+[[noreturn]] void plan_ticks(const Endpoint& self, const Endpoint& reel) {
   for (;;) {
-    const std::int64_t tick = receive_tick(self, who);
-    if (tick == kStop) std::exit(0);
-    send_tick(self, plant, tick, kAnswerBytes);
+    const Datagram frame = receive_tick(self, "crawler");
+    if (frame.tick == kStop) std::exit(0);
+    send_tick(self, reel, {frame.tick + 1, Kind::guidance}, kAnswerBytes);
+  }
+}
+
+// The reel controller: tick k's command once tick k's frame and guidance are in (tick 0 needs
+// no guidance), as tecs-reel-controller's lockstep cycle.
+[[noreturn]] void control_ticks(const Endpoint& self, const Endpoint& plant) {
+  std::int64_t next = 0, framed = -1, guided = 0;
+  for (;;) {
+    const Datagram d = receive_tick(self, "reel controller");
+    if (d.tick == kStop) std::exit(0);
+    if (d.kind == Kind::guidance)
+      guided = std::max(guided, d.tick);
+    else
+      framed = d.tick;
+    if (framed == next && guided >= next) send_tick(self, plant, {next++, Kind::command}, kAnswerBytes);
   }
 }
 
@@ -114,31 +149,33 @@ double run(std::int64_t ticks, bool pinned) {
   if (reel_pid < 0) fail("fork");
   if (reel_pid == 0) {
     if (pinned) pin_to(other_cpu);
-    answer_ticks(reel, plant, "reel controller");
+    control_ticks(reel, plant);
   }
   const pid_t crawler_pid = fork();
   if (crawler_pid < 0) fail("fork");
   if (crawler_pid == 0) {
-    if (pinned) pin_to(last_cpu);
-    answer_ticks(crawler, plant, "crawler");
+    if (pinned) {
+      pin_to(other_cpu);
+      in_background();
+    }
+    plan_ticks(crawler, reel);
   }
   if (pinned) pin_to(last_cpu);
   const std::int64_t start = monotonic_ns();
   for (std::int64_t k = 0; k < ticks; ++k) {
-    send_tick(plant, reel, k, kTickBytes);
-    send_tick(plant, crawler, k, kTickBytes);
-    for (int answers = 0; answers < 2; ++answers) {
-      const std::int64_t answered = receive_tick(plant, "plant");
-      if (answered != k) {
-        kill(reel_pid, SIGKILL);
-        kill(crawler_pid, SIGKILL);
-        fail("plant: an answer for tick " + std::to_string(answered) + " while waiting for tick " + std::to_string(k), false);
-      }
+    send_tick(plant, reel, {k, Kind::frame}, kTickBytes);
+    send_tick(plant, crawler, {k, Kind::frame}, kTickBytes);
+    const Datagram answer = receive_tick(plant, "plant");
+    if (answer.tick != k || answer.kind != Kind::command) {
+      kill(reel_pid, SIGKILL);
+      kill(crawler_pid, SIGKILL);
+      fail("plant: a datagram for tick " + std::to_string(answer.tick) + " while waiting for tick " + std::to_string(k) + "'s command",
+           false);
     }
   }
   const std::int64_t end = monotonic_ns();
-  send_tick(plant, reel, kStop, kTickBytes);
-  send_tick(plant, crawler, kStop, kTickBytes);
+  send_tick(plant, reel, {kStop, Kind::frame}, kTickBytes);
+  send_tick(plant, crawler, {kStop, Kind::frame}, kTickBytes);
   for (const pid_t pid : {reel_pid, crawler_pid}) {
     int status = 0;
     if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) fail("an answering node failed", false);

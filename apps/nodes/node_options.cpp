@@ -47,9 +47,13 @@ void add_node_options(CLI::App& app, NodeOptions& o, const std::string& identity
   app.add_option("--rt-priority", o.rt_priority,
                  "Run this node (every thread, DDS's too) under SCHED_FIFO at this priority, 1-99 (needs CAP_SYS_NICE)")
       ->check(CLI::Range(exec::kMinRtPriority, exec::kMaxRtPriority));
+  app.add_flag("--sched-batch", o.sched_batch,
+               "Run this node (every thread, DDS's too) under SCHED_BATCH: a fair share, but it never preempts a waking task, "
+               "so a node on the same CPU answers first (tecs launch --pin: the crawler planner); --rt-priority overrides it");
   add_log_options(app, o.log);
   apply_when_parsed(app, [&o] {
     exec::run_on_cpus(o.cpus);
+    exec::run_in_background(o.sched_batch);
     exec::run_at_rt_priority(o.rt_priority);
   });
 }

@@ -40,6 +40,7 @@ struct NodeOptions {
   std::string health_report;      //!< write the rate group's health here as JSON at the end (empty: not written)
   std::vector<int> cpus;          //!< run on these CPUs only (empty: wherever the OS puts it)
   int rt_priority = 0;            //!< SCHED_FIFO priority of the whole process (0: the default policy)
+  bool sched_batch = false;       //!< the whole process under SCHED_BATCH (yields to the nodes it shares a CPU with)
   exec::log::Options log;         //!< --log-level, --log-file
 };
 

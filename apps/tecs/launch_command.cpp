@@ -441,6 +441,7 @@ LaunchPlan plan_launch(const LaunchOptions& opt) {
     if (node == "crawler") a.insert(a.end(), {"--state-file", (plan.out / "state" / "crawler.state").string()});
     const std::string placed = node == kStandbySource ? "reel-controller" : node;
     if (plan.cpus.count(placed)) a.insert(a.end(), {"--cpus", plan.cpus.at(placed)});
+    if (runs_in_background(opt.pin, node)) a.emplace_back("--sched-batch");
     a.insert(a.end(), {"--health-report", (plan.out / "rate_groups" / (node + ".json")).string()});
     if (opt.rt_priority != 0) a.insert(a.end(), {"--rt-priority", std::to_string(opt.rt_priority)});
     return a;
@@ -727,8 +728,9 @@ CommandRunner add_launch_command(CLI::App& app) {
                   "Of the per-tick topics (telemetry, commands, guidance) record every Nth tick only (long runs)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--pin", opt->pin,
-                "Pin the nodes to CPUs: plant and crawler on the last CPU, reel controller and the recording thread on the "
-                "one before (the fastest lockstep layout on two CPUs)");
+                "Pin the nodes to CPUs: the plant and the recording thread on the last CPU; the reel controller and the "
+                "crawler (under SCHED_BATCH, yielding to the controller) on the one before (the fastest lockstep layout on "
+                "two CPUs)");
   cmd->add_option("--cpu", opt->cpu, "NODE=CPUS: run a node on these CPUs (e.g. plant=1, recorder=0,1); repeatable, over --pin");
   cmd->add_option("--rt-priority", opt->rt_priority,
                   "Real time: run the plant, reel controller and crawler (every thread) under SCHED_FIFO at this priority, "

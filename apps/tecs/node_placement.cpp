@@ -15,7 +15,7 @@ std::map<std::string, std::string> node_placement(bool pin, const std::vector<st
   if (pin && !available.empty()) {
     const std::string last = std::to_string(available.back());
     const std::string before = std::to_string(available.size() >= 2 ? available[available.size() - 2] : available.back());
-    placement = {{"plant", last}, {"crawler", last}, {"reel-controller", before}, {"recorder", before}};
+    placement = {{"plant", last}, {"recorder", last}, {"crawler", before}, {"reel-controller", before}};
   }
   for (const auto& entry : cpu_options) {
     const auto eq = entry.find('=');
@@ -31,5 +31,7 @@ std::map<std::string, std::string> node_placement(bool pin, const std::vector<st
   }
   return placement;
 }
+
+bool runs_in_background(bool pin, const std::string& node) { return pin && node == "crawler"; }
 
 }  // namespace tecs::apps

@@ -85,7 +85,11 @@ void init(const std::string& node, const Options& options) {
   spdlog::set_default_logger(logger);
   spdlog::flush_every(std::chrono::seconds(1));
   g_running = true;
-  if (announced_rt_priority() > 0) spdlog::info("{}running under SCHED_FIFO at priority {}", sim_time_prefix(), announced_rt_priority());
+  if (announced_rt_priority() > 0) {
+    spdlog::info("{}running under SCHED_FIFO at priority {}", sim_time_prefix(), announced_rt_priority());
+  } else if (announced_background()) {
+    spdlog::info("{}running under SCHED_BATCH (yields to the nodes on its CPU)", sim_time_prefix());
+  }
 }
 
 std::string console_level_name() {

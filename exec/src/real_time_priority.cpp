@@ -12,6 +12,7 @@ namespace tecs::exec {
 
 namespace {
 int g_announced_priority = 0;
+bool g_announced_background = false;
 }  // namespace
 
 void run_at_rt_priority(int priority, const std::string& option) {
@@ -38,6 +39,17 @@ void run_at_rt_priority(int priority, const std::string& option) {
   // Said once the node's log is up (this runs while its command line is parsed).
   g_announced_priority = priority;
 }
+
+void run_in_background(bool on, const std::string& option) {
+  if (!on) return;
+  sched_param p{};
+  if (sched_setscheduler(0, SCHED_BATCH, &p) != 0) {
+    throw std::runtime_error(option + ": sched_setscheduler(SCHED_BATCH): " + std::generic_category().message(errno));
+  }
+  g_announced_background = true;  // said once the node's log is up, as the priority
+}
+
+bool announced_background() { return g_announced_background; }
 
 int announced_rt_priority() { return g_announced_priority; }
 

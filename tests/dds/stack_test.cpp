@@ -150,9 +150,9 @@ TEST(Stack, RealTimeModeReportsItsPeriodAndJitter) {
 }
 
 // A wrong scenario is refused before any process starts, naming the file and line.
-// --pin places the nodes on CPUs (the plant and the planner together, the controller on the
-// other CPU): the launch says where, every node is told, and lockstep is still a pure function
-// of the scenario.
+// --pin places the nodes on CPUs (the plant alone, the controller and the planner together on
+// the other CPU, the planner under SCHED_BATCH): the launch says where, every node is told, and
+// lockstep is still a pure function of the scenario.
 // The scheduling policy and CPUs of each thread of `pid` named `name` (from /proc).
 struct ThreadScheduling {
   int policy = -1;
@@ -259,11 +259,15 @@ TEST(Stack, PinnedLockstepGivesTheSameResult) {
   EXPECT_TRUE(read_text(dir / "in_process/timeseries.csv") == read_text(dir / "stack/timeseries.csv"));
   const auto launch = read_json(dir / "stack/launch.json");
   ASSERT_TRUE(launch.contains("cpus")) << launch.dump();
-  EXPECT_EQ(launch["cpus"]["plant"], launch["cpus"]["crawler"]);
+  EXPECT_EQ(launch["cpus"]["reel-controller"], launch["cpus"]["crawler"]);
   for (const char* node : {"plant", "reel-controller", "crawler"}) {
     const std::string command = launch["nodes"][node]["command"];
     EXPECT_NE(command.find(" --cpus " + launch["cpus"][node].get<std::string>()), std::string::npos) << command;
+    EXPECT_EQ(command.find("--sched-batch") != std::string::npos, std::string(node) == "crawler") << command;
   }
+  EXPECT_NE(read_text(dir / "stack/logs/crawler.log").find("running under SCHED_BATCH"), std::string::npos)
+      << read_text(dir / "stack/logs/crawler.log");
+  EXPECT_EQ(read_text(dir / "stack/logs/reel-controller.log").find("SCHED_BATCH"), std::string::npos);
 }
 
 // A node asked to run on a CPU that is not there says so, naming the CPUs it may use.

@@ -5,8 +5,10 @@
 #include <sched.h>
 
 #include <stdexcept>
+#include <thread>
 
 #include "tecs/exec/cpu_placement.hpp"
+#include "tecs/exec/real_time_priority.hpp"
 #include "node_placement.hpp"
 
 namespace tecs::testing {
@@ -16,16 +18,20 @@ using Placement = std::map<std::string, std::string>;
 
 TEST(NodePlacement, NothingAskedLeavesEveryNodeToTheOs) { EXPECT_TRUE(apps::node_placement(false, {}, {0, 1}).empty()); }
 
-// Two CPUs: the plant and the planner share the last one, the controller and recorder the other.
+// Two CPUs: the plant and the recorder on the last one, the controller and the planner on the
+// other, the planner yielding to the controller (SCHED_BATCH) there.
 TEST(NodePlacement, PinOnTwoCpus) {
   EXPECT_EQ(apps::node_placement(true, {}, {0, 1}),
-            (Placement{{"plant", "1"}, {"crawler", "1"}, {"reel-controller", "0"}, {"recorder", "0"}}));
+            (Placement{{"plant", "1"}, {"crawler", "0"}, {"reel-controller", "0"}, {"recorder", "1"}}));
+  EXPECT_TRUE(apps::runs_in_background(true, "crawler"));
+  for (const char* node : {"plant", "reel-controller", "recorder"}) EXPECT_FALSE(apps::runs_in_background(true, node)) << node;
+  EXPECT_FALSE(apps::runs_in_background(false, "crawler"));
 }
 
 // The CPUs the launcher may use, not 0..n-1: a launcher restricted to CPUs 2, 5 and 7.
 TEST(NodePlacement, PinUsesTheLastTwoCpusTheLauncherMayUse) {
   EXPECT_EQ(apps::node_placement(true, {}, {2, 5, 7}),
-            (Placement{{"plant", "7"}, {"crawler", "7"}, {"reel-controller", "5"}, {"recorder", "5"}}));
+            (Placement{{"plant", "7"}, {"crawler", "5"}, {"reel-controller", "5"}, {"recorder", "7"}}));
 }
 
 TEST(NodePlacement, PinOnOneCpuPutsEverythingThere) {
@@ -37,7 +43,7 @@ TEST(NodePlacement, CpuOptionsOverridePin) {
   const auto p = apps::node_placement(true, {"recorder=0,1", "plant=0"}, {0, 1});
   EXPECT_EQ(p.at("recorder"), "0,1");
   EXPECT_EQ(p.at("plant"), "0");
-  EXPECT_EQ(p.at("crawler"), "1");
+  EXPECT_EQ(p.at("crawler"), "0");
   EXPECT_EQ(apps::node_placement(false, {"crawler=1"}, {0, 1}), (Placement{{"crawler", "1"}}));
 }
 
@@ -73,6 +79,24 @@ TEST(RunOnCpus, RestrictsTheProcessAndNamesWhatIsAllowed) {
   EXPECT_EQ(exec::available_cpus(), before);
   exec::run_on_cpus({});  // none asked: nothing changes
   EXPECT_EQ(exec::available_cpus(), before);
+}
+
+// --sched-batch: the process under SCHED_BATCH, and a thread it starts after (as DDS's) too; off,
+// nothing changes. Any process may go from SCHED_OTHER to SCHED_BATCH and back.
+TEST(RunInBackground, PutsTheProcessAndItsLaterThreadsUnderSchedBatch) {
+  ASSERT_EQ(sched_getscheduler(0), SCHED_OTHER);
+  exec::run_in_background(false);
+  EXPECT_EQ(sched_getscheduler(0), SCHED_OTHER);
+  EXPECT_FALSE(exec::announced_background());
+  exec::run_in_background(true);
+  EXPECT_EQ(sched_getscheduler(0), SCHED_BATCH);
+  EXPECT_EQ(exec::scheduling_of_this_thread(), "SCHED_BATCH");
+  EXPECT_TRUE(exec::announced_background());
+  int started_thread_policy = -1;
+  std::thread([&] { started_thread_policy = sched_getscheduler(0); }).join();
+  EXPECT_EQ(started_thread_policy, SCHED_BATCH);
+  sched_param p{};
+  ASSERT_EQ(sched_setscheduler(0, SCHED_OTHER, &p), 0);
 }
 
 }  // namespace

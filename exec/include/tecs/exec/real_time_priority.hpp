@@ -18,6 +18,17 @@ inline constexpr int kMaxRtPriority = 99;
 //! Not real-time safe (call it before the DDS domain and the rate group exist).
 void run_at_rt_priority(int priority, const std::string& option = "--rt-priority");
 
+//! Runs this process under SCHED_BATCH (`on` false: leaves it as it is): the same fair share of
+//! the CPU as any ordinary process, but it never preempts a task that wakes. On a CPU it shares,
+//! the other node's answer then goes first and this one's work fills the time that node waits
+//! (`tecs launch --pin` gives it to the crawler planner, whose guidance is needed a tick later
+//! than the reel controller's command). Unlike SCHED_IDLE it cannot be starved by other work.
+//! Throws std::runtime_error naming `option` when refused. Not real-time safe (call it before the
+//! DDS domain exists).
+void run_in_background(bool on, const std::string& option = "--sched-batch");
+//! Whether run_in_background put this process under SCHED_BATCH, for the node to log.
+bool announced_background();
+
 //! True when the calling thread runs under a real-time policy (SCHED_FIFO or SCHED_RR). A
 //! system call: not for the cycle (the deadline wait asks it once per thread).
 bool running_real_time();
