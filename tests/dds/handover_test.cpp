@@ -8,6 +8,8 @@
 #include <csignal>
 #include <string>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "process_helpers.hpp"
@@ -66,40 +68,39 @@ TEST(Handover, ScheduledSwapsAreBitIdenticalToTheInProcessTwin) {
       << read_text(dir / "verify.log");
 }
 
-// tecs swap to a running stack: the same two handovers asked while the loop runs (well before
-// their ticks), again bit-identical to the twin; each tecs swap says from which tick the plant
-// applies its controller. The swaps must reach the plant before their ticks: at tick 150,000
-// of a lockstep run that is ~10 s after the launch on this machine, against the 1-3 s a swap
-// and its controller take to start and discover the stack even with the other test running
-// (at tick 60,000, 4 s in, a loaded machine once made it late). Each swap then waits for its
-// tick, up to 25-35 s into the run: they wait up to 120 s (their default, 30 s, is too short).
+// tecs swap to a running stack: the same two handovers asked while the loop runs, again
+// bit-identical to the twin; each tecs swap says from which tick the plant applies its
+// controller. The swaps (and the passive controller the first one starts) are started before
+// the stack, on the domain and partition the launch is then given: each waits for the plant,
+// so its request is in within moments of the plant's first tick, whatever the machine's load.
+// Started after the launch, a swap and its controller need 1-3 s to start and discover the
+// stack, and the ticks had to be 150,000 and more (10 s into a plain run, a minute under the
+// sanitizers). Each swap then waits for its tick: up to 120 s (their default, 30 s, is short
+// for a sanitized run).
 TEST(Handover, ALiveSwapAtNamedTicksIsBitIdenticalToItsTwin) {
   const fs::path dir = fresh_dir("handover_live");
-  const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 18000.0);
-  const std::string twin = in_process(dir, scenario, "twin", "--swap 150000:passive --swap 170000:reel-controller");
-  Background launcher(kTecs + " launch " + scenario.string() + " --no-record --out " + (dir / "stack").string(), dir / "launch.log");
-  ASSERT_TRUE(eventually([&] { return fs::exists(dir / "stack/launch.json"); }, 30.0)) << read_text(dir / "launch.log");
-  const auto launched = read_json(dir / "stack/launch.json");
-  const std::string run =
-      " --domain " + std::to_string(launched["domain"].get<int>()) + " --partition " + launched["partition"].get<std::string>();
-  Background to_passive(kTecs + " swap" + run + " --to passive --at-tick 150000 --timeout 120 --scenario " + scenario.string() + " --log " +
+  const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 5000.0);
+  const std::string twin = in_process(dir, scenario, "twin", "--swap 30000:passive --swap 40000:reel-controller");
+  const std::string run = " --domain " + std::to_string(150 + getpid() % 50) + " --partition handover-live-" + std::to_string(getpid());
+  Background to_passive(kTecs + " swap" + run + " --to passive --at-tick 30000 --timeout 120 --scenario " + scenario.string() + " --log " +
                             (dir / "passive.log").string(),
                         dir / "swap1.log");
-  Background back(kTecs + " swap" + run + " --to-source reel-controller --at-tick 170000 --timeout 120", dir / "swap2.log");
+  Background back(kTecs + " swap" + run + " --to-source reel-controller --at-tick 40000 --timeout 120", dir / "swap2.log");
+  Background launcher(kTecs + " launch " + scenario.string() + run + " --no-record --out " + (dir / "stack").string(), dir / "launch.log");
   ASSERT_TRUE(launcher.wait_for(120.0)) << read_text(dir / "launch.log");
   ASSERT_EQ(launcher.exit_code(), 0) << read_text(dir / "launch.log");
   ASSERT_TRUE(to_passive.wait_for(30.0));
   ASSERT_TRUE(back.wait_for(30.0));
   EXPECT_EQ(to_passive.exit_code(), 0) << read_text(dir / "swap1.log");
   EXPECT_EQ(back.exit_code(), 0) << read_text(dir / "swap2.log");
-  EXPECT_NE(read_text(dir / "swap1.log").find("the plant applies reel-controller-passive from tick 150000"), std::string::npos)
+  EXPECT_NE(read_text(dir / "swap1.log").find("the plant applies reel-controller-passive from tick 30000"), std::string::npos)
       << read_text(dir / "swap1.log");
-  EXPECT_NE(read_text(dir / "swap2.log").find("the plant applies reel-controller from tick 170000"), std::string::npos)
+  EXPECT_NE(read_text(dir / "swap2.log").find("the plant applies reel-controller from tick 40000"), std::string::npos)
       << read_text(dir / "swap2.log");
   EXPECT_TRUE(read_text(dir / "stack/timeseries.csv") == twin) << "the stack differs from its in-process twin";
   EXPECT_EQ(without_ids(read_json(dir / "stack/launch.json")["handovers"]),
-            (nlohmann::json{handover(150000, "reel-controller", "reel-controller-passive", "requested"),
-                            handover(170000, "reel-controller-passive", "reel-controller", "requested")}));
+            (nlohmann::json{handover(30000, "reel-controller", "reel-controller-passive", "requested"),
+                            handover(40000, "reel-controller-passive", "reel-controller", "requested")}));
 }
 
 // Waits until the launch in dir/stack has run past `rows` output rows; its launch.json then.

@@ -278,30 +278,31 @@ TEST_F(SecureStack, RecorderAndVerifyJoinWithTheirOwnIdentities) {
 
 // tecs swap under its own identity (operator) hands a secure run's actuators to the passive
 // controller it starts (with the keystore, as reel-controller) and back: the run equals the
-// in-process twin with the same swaps (tests/dds/handover_test.cpp does it without security;
-// the ticks are as far into the run for the same reason, a little farther for the slower loop).
+// in-process twin with the same swaps (tests/dds/handover_test.cpp does it without security).
+// As there, the swaps are started before the stack and wait for it (their handshakes then run
+// beside the nodes'), so the ticks can be early in the run.
 TEST_F(SecureStack, ALiveSwapUnderSecurityIsBitIdenticalToItsTwin) {
   const PrivateRun r = private_run(9);
-  const fs::path long_crawl = scenario_copy(dir, "crawl_1km_to_5km.yaml", 20000.0);
-  ASSERT_EQ(run_logged(kTecs + " run " + long_crawl.string() + " --quiet --swap 180000:passive --swap 195000:reel-controller --out " +
+  const fs::path long_crawl = scenario_copy(dir, "crawl_1km_to_5km.yaml", 5500.0);
+  ASSERT_EQ(run_logged(kTecs + " run " + long_crawl.string() + " --quiet --swap 30000:passive --swap 45000:reel-controller --out " +
                            (dir / "twin").string(),
                        dir / "twin.log", 300),
             0)
       << read_text(dir / "twin.log");
-  Background launcher(kTecs + " launch " + long_crawl.string() + " --no-record --out " + (dir / "stack").string() + " " + secure(r),
-                      dir / "launch.log");
   const std::string run = " --domain " + std::to_string(r.domain) + " --partition " + r.partition + " --secure " + keys.dir.string();
-  Background to_passive(kTecs + " swap" + run + " --to passive --at-tick 180000 --timeout 150 --scenario " + long_crawl.string() +
+  Background to_passive(kTecs + " swap" + run + " --to passive --at-tick 30000 --timeout 150 --scenario " + long_crawl.string() +
                             " --log " + (dir / "passive.log").string(),
                         dir / "swap1.log");
-  Background back(kTecs + " swap" + run + " --to-source reel-controller --at-tick 195000 --timeout 150", dir / "swap2.log");
+  Background back(kTecs + " swap" + run + " --to-source reel-controller --at-tick 45000 --timeout 150", dir / "swap2.log");
+  Background launcher(kTecs + " launch " + long_crawl.string() + " --no-record --out " + (dir / "stack").string() + " " + secure(r),
+                      dir / "launch.log");
   ASSERT_TRUE(launcher.wait_for(240.0)) << read_text(dir / "launch.log");
   ASSERT_EQ(launcher.exit_code(), 0) << read_text(dir / "launch.log");
   ASSERT_TRUE(to_passive.wait_for(30.0));
   ASSERT_TRUE(back.wait_for(30.0));
   EXPECT_EQ(to_passive.exit_code(), 0) << read_text(dir / "swap1.log") << read_text(dir / "passive.log");
   EXPECT_EQ(back.exit_code(), 0) << read_text(dir / "swap2.log");
-  EXPECT_NE(read_text(dir / "swap1.log").find("the plant applies reel-controller-passive from tick 180000"), std::string::npos)
+  EXPECT_NE(read_text(dir / "swap1.log").find("the plant applies reel-controller-passive from tick 30000"), std::string::npos)
       << read_text(dir / "swap1.log");
   EXPECT_TRUE(read_text(dir / "stack" / "timeseries.csv") == read_text(dir / "twin" / "timeseries.csv"))
       << "the secure stack differs from its in-process twin";
