@@ -149,10 +149,6 @@ TEST(Stack, RealTimeModeReportsItsPeriodAndJitter) {
   EXPECT_NE(read_text(dir / "launch.log").find(summary), std::string::npos) << summary << "\n" << read_text(dir / "launch.log");
 }
 
-// A wrong scenario is refused before any process starts, naming the file and line.
-// --pin places the nodes on CPUs (the plant alone, the controller and the planner together on
-// the other CPU, the planner under SCHED_BATCH): the launch says where, every node is told, and
-// lockstep is still a pure function of the scenario.
 // The scheduling policy and CPUs of each thread of `pid` named `name` (from /proc).
 struct ThreadScheduling {
   int policy = -1;
@@ -248,6 +244,9 @@ TEST(Stack, ANodeRefusedItsRealTimePriorityNamesTheOptionAndTheReason) {
       << log;
 }
 
+// --pin places the nodes on CPUs (the plant and the recorder on one, the controller and the
+// planner together on the other, the planner under SCHED_BATCH): the launch says where, every
+// node is told, and lockstep is still a pure function of the scenario.
 TEST(Stack, PinnedLockstepGivesTheSameResult) {
   const fs::path dir = fresh_dir("stack_pinned");
   const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 1050.0);
@@ -366,6 +365,7 @@ TEST(Stack, ARecorderThatCannotCatchUpFailsTheLaunch) {
   EXPECT_NE(read_text(dir / "stack/summary.json").find("\"completed\""), std::string::npos);
 }
 
+// A wrong scenario is refused before any process starts, naming the file and line.
 TEST(Stack, ABadScenarioStartsNothing) {
   const fs::path dir = fresh_dir("stack_bad");
   const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 100.0, "mass_kg: 306000", "mass_kg: -1");
