@@ -67,11 +67,15 @@ add_subdirectory(exec)
 add_subdirectory(recording)  # MCAP: the plant records every run
 add_subdirectory(plant)
 add_subdirectory(controllers)
+add_subdirectory(engine)    # the rules of a tick, written once
 add_subdirectory(loop)
 add_subdirectory(analysis)
 add_subdirectory(sweep)     # tecs sweep: parametric studies, locally and on Slurm
 add_subdirectory(idl)
 add_subdirectory(security)  # DDS Security: keystores and each node's credentials
+add_subdirectory(launch)    # launch plans, supervision, hosts
+add_subdirectory(nodes)     # the node runtime and each node's library
+add_subdirectory(bridge)    # the live view (Foxglove WebSocket)
 add_subdirectory(apps)
 add_subdirectory(tests)
 if(TECS_BENCHMARKS)

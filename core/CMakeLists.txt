@@ -12,6 +12,7 @@ add_library(tecs_core
   src/signals.cpp
   src/timing.cpp
   src/text_file.cpp
+  src/run_result.cpp
 )
 add_library(tecs::core ALIAS tecs_core)
 target_include_directories(tecs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -25,6 +25,7 @@ add_library(tecs_dds
   src/endpoints.cpp
   src/data_listener.cpp
   src/codec.cpp
+  src/authority_codec.cpp
   src/topic_registry.cpp
   src/raw_endpoints.cpp
   src/network_config.cpp

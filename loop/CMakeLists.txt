@@ -6,4 +6,4 @@ add_library(tecs_loop
 )
 add_library(tecs::loop ALIAS tecs_loop)
 target_include_directories(tecs_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tecs_loop PUBLIC tecs::plant tecs::controllers tecs::core)
+target_link_libraries(tecs_loop PUBLIC tecs::engine tecs::plant tecs::controllers tecs::core)

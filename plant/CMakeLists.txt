@@ -33,4 +33,4 @@ add_library(tecs_plant
 )
 add_library(tecs::plant ALIAS tecs_plant)
 target_include_directories(tecs_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tecs_plant PUBLIC tecs::core Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(tecs_plant PUBLIC tecs::core Eigen3::Eigen nlohmann_json::nlohmann_json)

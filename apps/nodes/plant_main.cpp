@@ -9,10 +9,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "node_options.hpp"
-#include "plant_node.hpp"
+#include "tecs/nodes/node_options.hpp"
+#include "tecs/nodes/plant_node.hpp"
 #include "tecs/exec/log.hpp"
-#include "guarded_main.hpp"
+#include "tecs/nodes/guarded_main.hpp"
 
 namespace {
 int run_main(int argc, char** argv) {
@@ -22,8 +22,7 @@ int run_main(int argc, char** argv) {
       "Example: tecs-plant scenarios/crawl_1km_to_5km.yaml --domain 7 --partition tecs-1 --out out/crawl"};
   tecs::nodes::add_node_options(app, opt.node, "plant");
   app.add_option("--out", opt.out_dir, "Output folder (timeseries.csv, summary.json)")->required();
-  app.add_option("--mode", opt.mode, "lockstep (deterministic, as fast as the loop goes) or realtime (paced)")
-      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  tecs::nodes::add_time_mode_option(app, opt.mode, "lockstep (deterministic, as fast as the loop goes) or realtime (paced)");
   app.add_flag("--no-reel-controller", opt.without_reel_controller, "Do not wait for tecs/ActuatorCommand: open loop, every drive stopped");
   app.add_option("--source", opt.source, "The reel controller (its source name) applied from tick 0 (default reel-controller)");
   app.add_option("--standby-source", opt.standby_sources,
@@ -58,10 +57,10 @@ int run_main(int argc, char** argv) {
       ->check(CLI::Range(0, 1023));
   CLI11_PARSE(app, argc, argv);
   opt.recording.choice.first_tick = 0;
-  opt.recording.choice.commands_every_tick = opt.mode == "lockstep";
+  opt.recording.choice.commands_every_tick = opt.mode == tecs::dds::TimeMode::lockstep;
   try {
     const tecs::exec::log::Session log("plant", opt.node.log);
-    return tecs::nodes::run_plant_node(opt);
+    return tecs::core::exit_code(tecs::nodes::run_plant_node(opt));
   } catch (const std::exception& e) {
     tecs::exec::log::error("{}", e.what());
     return 1;
@@ -70,5 +69,5 @@ int run_main(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return tecs::apps::guarded_main("tecs-plant", [&] { return run_main(argc, argv); });
+  return tecs::nodes::guarded_main("tecs-plant", [&] { return run_main(argc, argv); });
 }

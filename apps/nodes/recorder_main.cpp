@@ -4,10 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "node_options.hpp"
-#include "recorder.hpp"
+#include "tecs/nodes/node_options.hpp"
+#include "tecs/nodes/recorder.hpp"
 #include "tecs/exec/log.hpp"
-#include "guarded_main.hpp"
+#include "tecs/nodes/guarded_main.hpp"
 
 namespace {
 int run_main(int argc, char** argv) {
@@ -32,5 +32,5 @@ int run_main(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return tecs::apps::guarded_main("tecs-recorder", [&] { return run_main(argc, argv); });
+  return tecs::nodes::guarded_main("tecs-recorder", [&] { return run_main(argc, argv); });
 }

@@ -1,9 +1,9 @@
 // `tecs bridge`: a running stack's topics, live, in Foxglove Studio (apps/bridge/bridge_server.hpp).
 #include <memory>
 
-#include "bridge_server.hpp"
+#include "tecs/bridge/bridge_server.hpp"
 #include "commands.hpp"
-#include "node_options.hpp"
+#include "tecs/nodes/node_options.hpp"
 
 namespace tecs::apps {
 

@@ -6,9 +6,9 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
-#include "node_options.hpp"
+#include "tecs/nodes/node_options.hpp"
 #include "tecs/exec/log.hpp"
-#include "guarded_main.hpp"
+#include "tecs/nodes/guarded_main.hpp"
 
 namespace {
 
@@ -88,5 +88,5 @@ int run_main(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return tecs::apps::guarded_main("tecs", [&] { return run_main(argc, argv); });
+  return tecs::nodes::guarded_main("tecs", [&] { return run_main(argc, argv); });
 }

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "recorder.hpp"
+#include "tecs/nodes/recorder.hpp"
 
 namespace tecs::apps {
 

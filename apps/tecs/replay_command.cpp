@@ -29,7 +29,7 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "node_options.hpp"
+#include "tecs/nodes/node_options.hpp"
 #include "recording_decoders.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"

@@ -1,16 +1,17 @@
 // `tecs run`: the whole system in one process — plant, reel controller and crawler planner,
-// tick by tick (tecs::loop::ClosedLoop) — writing the same output folder as `tecs sim`.
-#include <algorithm>
+// tick by tick (tecs::loop::ClosedLoop, on the one tick engine) — writing the same output
+// folder as `tecs sim`, with its handovers in summary.json as `tecs launch` writes them.
 #include <memory>
-#include <stdexcept>
-#include <vector>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "run_driver.hpp"
 #include "tecs/controllers/reel_controller.hpp"
+#include "tecs/core/node_names.hpp"
 #include "tecs/core/scenario_loader.hpp"
+#include "tecs/launch/swap_spec.hpp"
 #include "tecs/loop/closed_loop.hpp"
 
 namespace tecs::apps {
@@ -24,34 +25,20 @@ struct RunOptions {
   bool quiet = false;
 };
 
-// --swap TICK:X, the in-process twin of `tecs swap`: X a source already in the loop hands back to
-// it; else X is an implementation, added as source reel-controller-X, activated on tick TICK's
-// frame and applied from then on (as tecs swap --to X --at-tick TICK starts it).
-void add_swap(loop::ClosedLoop& loop, const std::string& swap, std::vector<std::string>& sources) {
-  const auto colon = swap.find(':');
-  std::int64_t tick = -1;
-  try {
-    tick = colon == std::string::npos ? -1 : std::stoll(swap.substr(0, colon));
-  } catch (const std::exception&) {
-  }
-  if (tick < 0) throw std::invalid_argument("--swap " + swap + ": expected TICK:CONTROLLER, e.g. 30000:passive");
-  const std::string to = swap.substr(colon + 1);
-  if (std::find(sources.begin(), sources.end(), to) == sources.end()) {
-    const std::string source = "reel-controller-" + to;
-    loop.add_controller(source, to, tick);
-    sources.push_back(source);
-    loop.hand_over(tick, source);
-  } else {
-    loop.hand_over(tick, to);
+// --swap TICK:X, the in-process twin of `tecs swap` and `tecs launch --swap`.
+void add_swaps(loop::ClosedLoop& loop, const std::vector<std::string>& asked) {
+  for (const launch::Swap& s : launch::parse_swaps(asked, {std::string(core::names::kReelController)})) {
+    if (!s.implementation.empty()) loop.add_controller(s.source, s.implementation, s.tick);
+    loop.hand_over(s.tick, s.source);
   }
 }
 
 int run_closed_loop(const RunOptions& opt) {
   const core::Scenario scenario = core::load_scenario(opt.scenario);
-  loop::ClosedLoop loop(scenario, opt.controller.empty() ? std::nullopt : std::optional<std::string>(opt.controller));
-  std::vector<std::string> sources = {"reel-controller"};
-  for (const auto& s : opt.swaps) add_swap(loop, s, sources);
-  return drive_run({"run", opt.out, opt.quiet}, scenario, loop.plant(), [&] { loop.step(); });
+  engine::FolderSink sink(opt.out, scenario);
+  loop::ClosedLoop loop(scenario, opt.controller.empty() ? std::nullopt : std::optional<std::string>(opt.controller), &sink);
+  add_swaps(loop, opt.swaps);
+  return core::exit_code(drive_run({"run", opt.quiet}, loop.engine(), sink, [&] { loop.step(); }));
 }
 }  // namespace
 

@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "run_driver.hpp"
 #include "tecs/core/scenario_loader.hpp"
+#include "tecs/engine/tick_engine.hpp"
 #include "tecs/plant/plant.hpp"
 
 namespace tecs::apps {
@@ -30,18 +31,25 @@ bool steps_across_ticks(const core::Scenario& sc, const SimOptions& opt) {
 
 int run_sim(const SimOptions& opt) {
   core::Scenario scenario = core::load_scenario(opt.scenario);
-  if (!steps_across_ticks(scenario, opt)) {
-    plant::Plant plant(scenario);
-    return drive_run({"sim", opt.out, opt.quiet}, scenario, plant, [&] { plant.step(); });
+  const bool free_stepping = steps_across_ticks(scenario, opt);
+  if (free_stepping) {
+    scenario.environment.density_update = core::Environment::DensityUpdate::evaluation;
+    spdlog::info(
+        "tecs sim: t = 0 s: dopri45 steps across the control ticks (outputs by dense output, the density at "
+        "every stage; --every-tick to stop at each tick)");
   }
-  scenario.environment.density_update = core::Environment::DensityUpdate::evaluation;
-  spdlog::info(
-      "tecs sim: t = 0 s: dopri45 steps across the control ticks (outputs by dense output, the density at "
-      "every stage; --every-tick to stop at each tick)");
   plant::Plant plant(scenario);
+  engine::FolderSink sink(opt.out, scenario);
+  engine::TickEngine engine(plant, &sink);
   const std::int64_t per_output = plant.timing().ticks_per_output, ticks = plant.timing().ticks;
-  return drive_run({"sim", opt.out, opt.quiet}, scenario, plant,
-                   [&] { plant.run_free_to(std::min(ticks, (plant.tick() / per_output + 1) * per_output)); });
+  auto tick = [&] {
+    if (free_stepping) {
+      engine.coast_to(std::min(ticks, (plant.tick() / per_output + 1) * per_output));
+    } else {
+      engine.advance_uncommanded();
+    }
+  };
+  return core::exit_code(drive_run({"sim", opt.quiet}, engine, sink, tick));
 }
 }  // namespace
 

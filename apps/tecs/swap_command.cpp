@@ -25,7 +25,7 @@
 #include <system_error>
 
 #include "commands.hpp"
-#include "node_options.hpp"
+#include "tecs/nodes/node_options.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/exec/log.hpp"

@@ -24,7 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "node_options.hpp"
+#include "tecs/nodes/node_options.hpp"
 #include "recording_decoders.hpp"
 #include "verify_compare.hpp"
 #include "verify_recording.hpp"

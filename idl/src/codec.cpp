@@ -156,6 +156,23 @@ void write_actuator_command(const Writer<tecs_msg_ActuatorCommand>& w, const cor
            .crawler_rate_m_per_s = c.crawler_rate_m_per_s});
 }
 
+ActuatorCommandWriter::ActuatorCommandWriter(const Domain& domain, std::string source) : writer_(domain), source_(std::move(source)) {
+  tecs_msg_ActuatorCommand key{};  // its instance, for the writer's life
+  key.source = const_cast<char*>(source_.c_str());
+  writer_.register_instance(key);
+}
+
+ManeuverRequestSample ManeuverRequestReader::decode(const tecs_msg_ManeuverRequest& m) {
+  ManeuverRequestSample r;
+  r.request_id = m.request_id;
+  try {
+    r.maneuver = from_msg(m);
+  } catch (const std::exception& e) {
+    r.refusal = e.what();
+  }
+  return r;
+}
+
 void from_msg(const tecs_msg_ActuatorCommand& m, core::ActuatorCommand& c) {
   c.tick = m.stamp.tick;
   assign(c.reel_rate_m_per_s, m.reel_rate_m_per_s);

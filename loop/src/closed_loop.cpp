@@ -1,20 +1,20 @@
 #include "tecs/loop/closed_loop.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 
-#include "tecs/plant/sensor_actuator_mapping.hpp"
+#include "tecs/core/node_names.hpp"
 
 namespace tecs::loop {
 
-ClosedLoop::ClosedLoop(const core::Scenario& scenario, const std::optional<std::string>& controller_name)
-    : plant_(scenario), reference_body_(core::reference_body_index(scenario)), scenario_(scenario) {
-  plant::sense(plant_.measure(), reference_body_, sensors_);
-  add_controller(active_, controller_name.value_or(scenario.control.reel_controller), 0);
+ClosedLoop::ClosedLoop(const core::Scenario& scenario, const std::optional<std::string>& controller_name, engine::RunSink* sink)
+    : plant_(scenario), sink_(sink), engine_(plant_, sink), authority_(std::string(core::names::kReelController), {}), scenario_(scenario) {
+  engine_.sense();
+  if (sink_) sink_->add_to_summary("handovers", engine::handovers_json(authority_.handovers()));
+  add_controller(authority_.active(), controller_name.value_or(scenario.control.reel_controller), 0);
   if (scenario.crawler_index()) {
     planner_ = controllers::make_crawler_planner("mht");
     planner_->configure(scenario);
-    planner_->activate(sensors_);
+    planner_->activate(engine_.frame());
   }
 }
 
@@ -39,43 +39,50 @@ void ClosedLoop::add_controller(const std::string& source, const std::string& na
   controllers_.push_back(std::move(c));
 }
 
-void ClosedLoop::hand_over(std::int64_t tick, const std::string& source) {
-  handovers_.emplace_back(tick, source);
-  std::stable_sort(handovers_.begin(), handovers_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-}
-
 const core::ActuatorCommand& ClosedLoop::last_command() const {
   for (const auto& c : controllers_) {
-    if (c.source == active_) return c.command;
+    if (c.source == authority_.active()) return c.command;
   }
   return controllers_.front().command;
 }
 
-void ClosedLoop::step() {
-  const std::int64_t k = plant_.tick();
-  const std::int64_t period_ns = plant_.timing().control_period_ns;
-  plant::sense(plant_.measure(), reference_body_, sensors_);
-  while (!handovers_.empty() && handovers_.front().first <= k) {
-    if (!find(handovers_.front().second)) throw std::invalid_argument("hand over to " + handovers_.front().second + ": no such controller");
-    active_ = handovers_.front().second;
-    handovers_.erase(handovers_.begin());
-  }
+void ClosedLoop::update_controllers(std::int64_t k, std::int64_t period_ns) {
+  const core::SensorFrame& sensors = engine_.frame();
   applied_guidance_ = have_guidance_;
   const core::Guidance* g = applied_guidance_ ? &guidance_[current_] : nullptr;
   for (auto& c : controllers_) {
     if (k < c.from_tick) continue;
-    if (!c.law->active()) c.law->activate(sensors_);
-    c.law->update(sensors_.time_ns, period_ns, sensors_, g, c.command);
+    if (!c.law->active()) c.law->activate(sensors);
+    c.law->update(sensors.time_ns, period_ns, sensors, g, c.command);
   }
   if (planner_) {
-    planner_->update(sensors_.time_ns, period_ns, sensors_, guidance_[1 - current_]);
+    planner_->update(sensors.time_ns, period_ns, sensors, guidance_[1 - current_]);
     current_ = 1 - current_;
     have_guidance_ = true;
   }
-  const Controller* active = find(active_);
-  if (k < active->from_tick) throw std::invalid_argument(active_ + " is applied at tick " + std::to_string(k) + " before it starts");
-  plant_.apply(plant::actuator_commands(active->command));
-  plant_.step();
+}
+
+const ClosedLoop::Controller& ClosedLoop::applied_controller(std::int64_t k) {
+  const Controller* active = find(authority_.active());
+  if (!active) throw std::invalid_argument("hand over to " + authority_.active() + ": no such controller");
+  if (k < active->from_tick) {
+    throw std::invalid_argument(authority_.active() + " is applied at tick " + std::to_string(k) + " before it starts");
+  }
+  return *active;
+}
+
+void ClosedLoop::apply_due_handover(std::int64_t k) {
+  if (authority_.due_at(k) && sink_) sink_->add_to_summary("handovers", engine::handovers_json(authority_.handovers()));
+}
+
+void ClosedLoop::step() {
+  const std::int64_t k = plant_.tick();
+  engine_.sense();
+  apply_due_handover(k);
+  update_controllers(k, plant_.timing().control_period_ns);
+  const Controller& active = applied_controller(k);
+  authority_.answered();
+  engine_.advance(&active.command);
 }
 
 }  // namespace tecs::loop

@@ -95,7 +95,7 @@ void RunOutput::write(const Measurements& m) {
 }
 
 void RunOutput::finish(const Measurements& last, const IntegratorStats& stats, const RadialEquilibrium& eq, double wall_s,
-                       const std::string& status) {
+                       const std::string& status, const nlohmann::json* extra) {
   using nlohmann::json;
   const double sim_s = static_cast<double>(last.time_ns) / static_cast<double>(core::kNanosecondsPerSecond);
   json j;
@@ -126,6 +126,7 @@ void RunOutput::finish(const Measurements& last, const IntegratorStats& stats, c
   for (const TerminatorEvent& e : last.terminator_events) {
     j["terminator_events"].push_back({{"time_s", e.time_s}, {"crossing", std::string(to_string(e.crossing))}});
   }
+  if (extra) j.update(*extra);
   const auto path = dir_ / "summary.json";
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path.string() + ": " + std::generic_category().message(errno));

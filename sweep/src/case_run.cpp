@@ -9,17 +9,26 @@
 #include "tecs/analysis/ideal_elevator.hpp"
 #include "tecs/analysis/metrics.hpp"
 #include "tecs/core/signals.hpp"
+#include "tecs/engine/run_to_end.hpp"
 #include "tecs/loop/closed_loop.hpp"
 #include "tecs/plant/run_output.hpp"
 
 namespace tecs::sweep {
 
 namespace {
-//! Appends one row of the plant's measurements to the run's columns.
-void keep_sample(const plant::Plant& plant, analysis::RunData& run) {
-  const std::vector<double> row = plant::timeseries_row(plant.measure());
-  for (std::size_t c = 0; c < row.size(); ++c) run.columns[c].push_back(row[c]);
-}
+//! The case's rows, in memory: the plant's measurements appended to the run's columns.
+class MemorySink final : public engine::RunSink {
+ public:
+  explicit MemorySink(analysis::RunData& run) : run_(run) {}
+  void row(const plant::Plant& plant) override {
+    const std::vector<double> row = plant::timeseries_row(plant.measure());
+    for (std::size_t c = 0; c < row.size(); ++c) run_.columns[c].push_back(row[c]);
+  }
+  void finish(const plant::Plant&, double, const core::RunResult&) override {}
+
+ private:
+  analysis::RunData& run_;
+};
 
 void count_saturation(const plant::ActuatorSet& actuators, CaseResult& r) {
   for (std::size_t j = 0; j < actuators.segment_count(); ++j) {
@@ -72,18 +81,16 @@ CaseResult run_case(const core::Scenario& scenario, std::size_t index, const std
   run.scenario_name = scenario.name;
   run.scenario = scenario;
   r.status = "completed";
+  MemorySink sink(run);
   std::unique_ptr<loop::ClosedLoop> loop;
   try {
-    loop = std::make_unique<loop::ClosedLoop>(scenario);
+    loop = std::make_unique<loop::ClosedLoop>(scenario, std::nullopt, &sink);
     plant::Plant& plant = loop->plant();
     run.orbital_rate_rad_per_s = plant.initial_equilibrium().rate_rad_per_s;
     run.column_names = plant::timeseries_columns(scenario);
     run.columns.assign(run.column_names.size(), {});
-    keep_sample(plant, run);
-    while (!loop->finished()) {
-      loop->step();
-      if (plant.tick() % plant.timing().ticks_per_output == 0) keep_sample(plant, run);
-    }
+    loop->engine().start();
+    r.status = engine::run_to_end(loop->engine(), [&] { loop->step(); }).result.text();
   } catch (const std::exception& e) {
     r.status = std::string("failed: ") + e.what();
   }

@@ -3,10 +3,10 @@
 set(DDS_TEST_LIBS tecs::core)
 # Full-speed stacks: one at a time with the recorded ones (tests/tools/CMakeLists.txt).
 # Label threads: the stacks under ThreadSanitizer too (the plant's inbox, the recorder, idle pollers).
-tecs_add_test(stack_test stack_test.cpp LIBS ${DDS_TEST_LIBS} tecs_node_common LABELS threads RESOURCE_LOCK recorded_stack)
+tecs_add_test(stack_test stack_test.cpp LIBS ${DDS_TEST_LIBS} tecs::nodes LABELS threads RESOURCE_LOCK recorded_stack)
 tecs_add_test(writer_instance_test writer_instance_test.cpp LIBS tecs::dds LABELS threads)
 # The plant's command inbox under its threads (DDS's receive thread, the rate group's, swaps).
-tecs_add_test(command_inbox_test command_inbox_test.cpp LIBS tecs_command_inbox LABELS threads)
+tecs_add_test(command_inbox_test command_inbox_test.cpp LIBS tecs::plant_node LABELS threads)
 tecs_add_test(node_contract_test node_contract_test.cpp LIBS tecs::dds LABELS threads)
 # The per-tick path of a controller node allocates nothing (counted by a replaced operator new;
 # not under ThreadSanitizer, whose runtime defines operator new itself: its listener-to-mailbox

@@ -3,7 +3,7 @@
 // DDS's receive thread, while the test's thread expects ticks, swaps the active source and
 // drops a standby. Every tick is delivered once, in order, with the active source's command.
 // Label threads: ThreadSanitizer runs it (scripts/quality.sh tsan).
-#include "command_inbox.hpp"
+#include "tecs/nodes/command_inbox.hpp"
 
 #include <gtest/gtest.h>
 

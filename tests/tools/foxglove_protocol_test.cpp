@@ -1,7 +1,7 @@
 // The Foxglove WebSocket protocol's framing (apps/bridge/foxglove_protocol.hpp) against the
 // spec (github.com/foxglove/ws-protocol, docs/spec.md): the JSON a server sends, what it reads
 // from a client, and the binary frames byte by byte.
-#include "foxglove_protocol.hpp"
+#include "tecs/bridge/foxglove_protocol.hpp"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,9 @@
 // allocate nothing once sizes are set.
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -51,9 +53,61 @@ void write_actuator_command(const Writer<tecs_msg_ActuatorCommand>& w, const cor
 //! Into `out` (no allocation once sized).
 void from_msg(const tecs_msg_ActuatorCommand& m, core::ActuatorCommand& out);
 
+//! A reel controller's tecs/ActuatorCommand writer, its instance (its source) registered for
+//! the writer's life.
+class ActuatorCommandWriter {
+ public:
+  ActuatorCommandWriter(const Domain& domain, std::string source);
+  void write(const core::ActuatorCommand& c, std::int64_t time_ns, CommandOrigin origin) const {
+    write_actuator_command(writer_, c, time_ns, source_, origin);
+  }
+  const std::string& source() const { return source_; }
+  std::uint32_t matched_readers() const { return writer_.matched_readers(); }
+  std::uint64_t retransmitted_bytes() const { return writer_.retransmitted_bytes(); }
+
+ private:
+  Writer<tecs_msg_ActuatorCommand> writer_;
+  std::string source_;
+};
+
+//! The crawler planner's tecs/Guidance writer.
+class GuidanceWriter {
+ public:
+  explicit GuidanceWriter(const Domain& domain) : writer_(domain) {}
+  void write(const core::Guidance& g, std::int64_t time_ns) const { write_guidance(writer_, g, time_ns); }
+  std::uint32_t matched_readers() const { return writer_.matched_readers(); }
+  std::uint64_t retransmitted_bytes() const { return writer_.retransmitted_bytes(); }
+
+ private:
+  Writer<tecs_msg_Guidance> writer_;
+};
+
 tecs_msg_ManeuverRequest to_msg(const core::Maneuver& m, std::int64_t request_id);
 //! Throws std::invalid_argument naming the request and field when the target is not one of the two.
 core::Maneuver from_msg(const tecs_msg_ManeuverRequest& m);
+
+//! One tecs/ManeuverRequest as it came: the maneuver, or why it is not one.
+struct ManeuverRequestSample {
+  std::int64_t request_id = -1;
+  std::optional<core::Maneuver> maneuver;
+  std::string refusal;  //!< when there is no maneuver
+};
+
+//! The planner's reader of tecs/ManeuverRequest: every request kept until taken (two in one
+//! tick are both kept).
+class ManeuverRequestReader {
+ public:
+  explicit ManeuverRequestReader(const Domain& domain) : reader_(domain, /*keep_all=*/true) {}
+  //! each(const ManeuverRequestSample&) for every request come; returns how many.
+  template <typename Each>
+  int take(Each&& each) const {
+    return reader_.take([&](const tecs_msg_ManeuverRequest& m) { each(decode(m)); });
+  }
+
+ private:
+  static ManeuverRequestSample decode(const tecs_msg_ManeuverRequest& m);
+  Reader<tecs_msg_ManeuverRequest> reader_;
+};
 
 //! Node state in NodeStatus (tecs.idl NodeState).
 enum class NodeState : std::int32_t {
@@ -90,6 +144,8 @@ enum class RunState : std::int32_t {
   failed = tecs_msg_RUN_FAILED
 };
 enum class TimeMode : std::int32_t { lockstep = tecs_msg_TIME_LOCKSTEP, realtime = tecs_msg_TIME_REALTIME };
+//! "lockstep", "realtime": the command line's and the reports' words.
+constexpr std::string_view to_string(TimeMode mode) { return mode == TimeMode::realtime ? "realtime" : "lockstep"; }
 
 //! The time master's tecs/RunControl.
 class RunControlWriter {

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "tecs/core/scenario.hpp"
 #include "tecs/plant/measurements.hpp"
 #include "tecs/plant/ode.hpp"
@@ -30,9 +32,10 @@ class RunOutput {
   //! Creates DIR (and parents) and opens the CSV; throws naming the path on failure.
   RunOutput(const std::filesystem::path& dir, const core::Scenario& scenario);
   void write(const Measurements& m);
-  //! Writes summary.json. wall_s is the run's wall-clock time [s].
+  //! Writes summary.json. wall_s is the run's wall-clock time [s]; extra: more keys (an object:
+  //! `handovers`, by whoever drove the run), or null.
   void finish(const Measurements& last, const IntegratorStats& stats, const RadialEquilibrium& equilibrium, double wall_s,
-              const std::string& status);
+              const std::string& status, const nlohmann::json* extra = nullptr);
 
   const std::filesystem::path& dir() const { return dir_; }
   std::int64_t rows() const { return rows_; }

@@ -1,0 +1,78 @@
+#include "tecs/engine/control_authority.hpp"
+
+#include <algorithm>
+
+#include "tecs/exec/log.hpp"
+
+namespace tecs::engine {
+
+ControlAuthority::ControlAuthority(std::string active, std::vector<std::string> standbys, AuthorityAnnouncer* announcer)
+    : announcer_(announcer), active_(std::move(active)), standbys_(std::move(standbys)) {
+  announce(0, HandoverReason::start, -1);
+}
+
+std::string ControlAuthority::failover_candidate(const std::vector<std::string>& answered) const {
+  for (const auto& s : standbys_) {
+    if (s != active_ && std::find(answered.begin(), answered.end(), s) != answered.end()) return s;
+  }
+  if (!standbys_.empty()) return {};
+  for (const auto& s : answered) {
+    if (s != active_) return s;
+  }
+  return {};
+}
+
+std::optional<ControlAuthority::Takeover> ControlAuthority::on_lost(const std::vector<std::string>& answered) const {
+  std::string to = failover_candidate(answered);
+  if (to.empty()) return std::nullopt;
+  return Takeover{std::move(to), HandoverReason::failover};
+}
+
+std::optional<ControlAuthority::Takeover> ControlAuthority::on_overdue(const std::vector<std::string>& answered) const {
+  if (!awaiting_first_answer_ || std::find(answered.begin(), answered.end(), previous_) == answered.end()) return std::nullopt;
+  return Takeover{previous_, HandoverReason::reverted};
+}
+
+void ControlAuthority::request(std::string to, std::int64_t at_tick, std::int64_t request_id) {
+  pending_.push_back({std::move(to), at_tick, request_id});
+}
+
+std::optional<std::string> ControlAuthority::due_at(std::int64_t k) {
+  for (auto it = pending_.begin(); it != pending_.end(); ++it) {
+    if (it->at_tick > k) continue;
+    const Pending p = *it;
+    pending_.erase(it);
+    if (p.to.empty() || p.to == active_) return std::nullopt;
+    previous_ = active_;
+    active_ = p.to;
+    awaiting_first_answer_ = true;  // announced when its first command is applied (answered())
+    handovers_.push_back({k, previous_, active_, HandoverReason::requested, p.request_id});
+    return active_;
+  }
+  return std::nullopt;
+}
+
+void ControlAuthority::change(std::int64_t k, const std::string& to, HandoverReason reason) {
+  if (to == active_) return;
+  const bool reverted = reason == HandoverReason::reverted;
+  const std::int64_t request_id = reverted && awaiting_first_answer_ ? handovers_.back().request_id : -1;
+  previous_ = active_;
+  active_ = to;
+  awaiting_first_answer_ = false;
+  handovers_.push_back({k, previous_, active_, reason, request_id});
+  announce(k, reason, request_id);
+  exec::log::warn("tick {}: {}: {} -> {}", k, to_string(reason), previous_, active_);
+}
+
+void ControlAuthority::answered() {
+  if (!awaiting_first_answer_) return;
+  awaiting_first_answer_ = false;
+  const Handover& h = handovers_.back();
+  announce(h.tick, h.reason, h.request_id);
+}
+
+void ControlAuthority::announce(std::int64_t k, HandoverReason reason, std::int64_t request_id) {
+  if (announcer_) announcer_->announce(k, active_, previous_, reason, request_id);
+}
+
+}  // namespace tecs::engine

@@ -1,0 +1,45 @@
+#include "tecs/nodes/node_scenario.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "tecs/core/scenario_loader.hpp"
+#include "tecs/dds/endpoints.hpp"
+#include "tecs/core/text_file.hpp"
+#include "tecs/exec/clock.hpp"
+
+namespace tecs::nodes {
+
+NodeScenario node_scenario(const NodeOptions& opt, const dds::Domain& domain) {
+  NodeScenario n;
+  if (!opt.scenario_path.empty()) {
+    n.source = opt.scenario_path;
+    n.yaml = core::read_text_file(opt.scenario_path);
+    n.scenario = core::parse_scenario(n.yaml, opt.scenario_path);
+    return n;
+  }
+  n.source = "tecs/Scenario (domain " + std::to_string(domain.id()) + ", partition " + domain.partition() + ")";
+  dds::Reader<tecs_msg_ScenarioText> reader(domain);
+  const std::int64_t deadline = exec::monotonic_ns() + static_cast<std::int64_t>(opt.match_timeout_s * 1e9);
+  bool got = false;
+  while (!got) {
+    reader.take([&](const tecs_msg_ScenarioText& t) {
+      if (got || !t.yaml) return;
+      n.yaml = t.yaml;
+      got = true;
+    });
+    if (got) break;
+    if (exec::monotonic_ns() > deadline) {
+      throw std::runtime_error("no scenario file given and no " + n.source + " sample within " + std::to_string(opt.match_timeout_s) +
+                               " s (is the plant running?)");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  n.scenario = core::parse_scenario(n.yaml, n.source);
+  return n;
+}
+
+}  // namespace tecs::nodes

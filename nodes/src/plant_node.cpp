@@ -1,0 +1,249 @@
+#include "tecs/nodes/plant_node.hpp"
+
+#include <chrono>
+#include <csignal>
+#include <optional>
+#include <set>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "tecs/nodes/health_report.hpp"
+#include "tecs/nodes/plant_authority.hpp"
+#include "tecs/nodes/plant_cycle.hpp"
+#include "tecs/nodes/plant_drivers.hpp"
+#include "tecs/core/scenario_loader.hpp"
+#include "tecs/core/text_file.hpp"
+#include "tecs/dds/codec.hpp"
+#include "tecs/dds/endpoints.hpp"
+#include "tecs/engine/run_sink.hpp"
+#include "tecs/engine/tick_engine.hpp"
+#include "tecs/exec/clock.hpp"
+#include "tecs/exec/log.hpp"
+#include "tecs/exec/stop_signal.hpp"
+#include "tecs/plant/plant.hpp"
+
+namespace tecs::nodes {
+
+namespace {
+
+// The peers a run needs before its first tick, and who is missing.
+struct Peers {
+  const dds::TelemetryWriters& telemetry;
+  const dds::Reader<tecs_msg_ActuatorCommand>& commands;
+  std::uint32_t frame_readers = 0;
+  std::uint32_t instance_readers = 0;
+  bool want_commands = true;
+  std::uint32_t command_writers = 1;  // the active source and its standbys
+
+  std::string missing() const {
+    std::string m;
+    if (want_commands && commands.matched_writers() < command_writers) {
+      m += " " + std::to_string(command_writers - commands.matched_writers()) + " reel controller(s) (tecs/ActuatorCommand)";
+    }
+    if (telemetry.frame.matched_readers() < frame_readers) {
+      m += " (" + std::to_string(frame_readers - telemetry.frame.matched_readers()) + " more tecs/SensorFrame readers)";
+    }
+    if (telemetry.segments.matched_readers() < instance_readers || telemetry.accel.matched_readers() < instance_readers ||
+        telemetry.nav.matched_readers() < instance_readers)
+      m += " (per-instance telemetry readers)";
+    return m;
+  }
+};
+
+// The rate group's report: beside summary.json, so a run's health is in its folder.
+nlohmann::json rate_group_json(const PlantNodeOptions& opt, const plant::Plant& plant, const PlantCycle& cycle, double wall_s,
+                               const exec::PeriodErrorHistogram& period_errors) {
+  const exec::RateGroupHealth& health = cycle.health();
+  nlohmann::json rg = health_json(std::string(core::names::kPlant), std::string(dds::to_string(opt.mode)), plant.timing().control_period_ns,
+                                  health, period_errors.count() > 0 ? &period_errors : nullptr);
+  rg["ticks"] = plant.tick();
+  rg["control_period_ns"] = plant.timing().control_period_ns;
+  rg["late_commands"] = health.late_inputs;  // the plant's late inputs are late actuator commands
+  rg["overruns"] = health.slips;
+  rg["wall_time_s"] = wall_s;
+  rg["ticks_per_wall_second"] = wall_s > 0.0 ? static_cast<double>(plant.tick()) / wall_s : 0.0;
+  // The same second by second (whole seconds only): the median is the stack's own pace, the
+  // minimum the host's worst stall.
+  const exec::WallSecondTicks::Summary each = cycle.ticks_each_second();
+  rg["ticks_in_each_wall_second"] = {{"seconds", each.seconds}, {"min", each.min}, {"median", each.median}, {"max", each.max}};
+  return rg;
+}
+
+// --handover TICK:SOURCE, each as a request to the authority.
+void schedule_handovers(const std::vector<std::string>& asked, engine::ControlAuthority& authority) {
+  for (const auto& h : asked) {
+    const auto colon = h.find(':');
+    std::int64_t tick = -1;
+    try {
+      if (colon != std::string::npos) tick = std::stoll(h.substr(0, colon));
+    } catch (const std::exception&) {
+    }
+    if (tick < 0 || colon + 1 >= h.size()) throw std::invalid_argument("--handover " + h + ": expected TICK:SOURCE");
+    authority.request(h.substr(colon + 1), tick);
+  }
+}
+
+// The controllers a run needs matched before tick 0: the active one, its standbys, and every
+// one a handover names.
+std::uint32_t command_writers(const PlantNodeOptions& opt) {
+  std::set<std::string> sources = {opt.source};
+  sources.insert(opt.standby_sources.begin(), opt.standby_sources.end());
+  for (const auto& h : opt.handovers) sources.insert(h.substr(h.find(':') + 1));
+  return static_cast<std::uint32_t>(sources.size());
+}
+
+// The domain, its writes batched from now on (publish_telemetry flushes each tick); Cyclone
+// sets it for the domains there are, so after the participant is made.
+const dds::Domain& batching(const dds::Domain& domain) {
+  dds::enable_write_batching();
+  return domain;
+}
+
+// The plant node's DDS endpoints and its run, from the start to the report.
+class PlantNode {
+ public:
+  PlantNode(const PlantNodeOptions& opt, const std::string& yaml);
+  core::ExitStatus run();
+
+ private:
+  // Until every peer is matched, so the first tick is not lost; false: not (run_control says why).
+  bool wait_for_peers();
+  std::string missing() const;
+  core::RunResult run_ticks(PlantCycle& cycle, PlantAuthority& authority, exec::PeriodErrorHistogram& period_errors_ns);
+  void report(const PlantCycle& cycle, const PlantAuthority& authority, const exec::PeriodErrorHistogram& period_errors_ns,
+              double wall_s) const;
+
+  const PlantNodeOptions& opt_;
+  const core::Scenario scenario_;
+  plant::Plant plant_;
+  engine::FolderSink sink_;
+  engine::TickEngine engine_;
+  const bool want_commands_;
+  dds::Domain domain_;
+  std::optional<PlantRecording> recording_;
+  dds::TelemetryWriters telemetry_;
+  dds::Reader<tecs_msg_ActuatorCommand> commands_;
+  dds::StatusWriter status_;
+  dds::HealthWriter health_;
+  dds::RunControlWriter run_control_;
+  dds::Writer<tecs_msg_ScenarioText> scenario_topic_;
+};
+
+PlantNode::PlantNode(const PlantNodeOptions& opt, const std::string& yaml)
+    : opt_(opt),
+      scenario_(core::parse_scenario(yaml, opt.node.scenario_path)),
+      plant_(scenario_),
+      sink_(opt.out_dir, scenario_),
+      engine_(plant_, &sink_),
+      want_commands_(!opt.without_reel_controller),
+      domain_(join_run(opt.node.dds)),
+      // Its readers before the plant's own: a controller that has matched the plant's command
+      // reader has seen them too (one participant announces them in order).
+      recording_(opt.recording.file.empty() ? std::nullopt : std::make_optional<PlantRecording>(domain_, opt.recording)),
+      telemetry_(batching(domain_), scenario_.segments.size(), scenario_.bodies.size()),
+      commands_(domain_),
+      status_(domain_, std::string(core::names::kPlant)),
+      health_(domain_, std::string(core::names::kPlant), opt.mode, plant_.timing().control_period_ns),
+      run_control_(domain_, plant_.timing().ticks, plant_.timing().control_period_ns, opt.mode),
+      scenario_topic_(domain_) {
+  // The scenario and the run's mode, for nodes that configure from the topics (transient-local).
+  dds::write_scenario(scenario_topic_, scenario_, yaml);
+  run_control_.write(0, 0, dds::RunState::starting);
+}
+
+std::string PlantNode::missing() const {
+  const bool has_planner = scenario_.crawler_index().has_value();
+  const std::uint32_t writers = command_writers(opt_);
+  const std::uint32_t frame_readers = opt_.expected_frame_readers >= 0 ? static_cast<std::uint32_t>(opt_.expected_frame_readers)
+                                                                       : (want_commands_ ? writers + (has_planner ? 1 : 0) : 0);
+  const Peers peers{telemetry_,     commands_, frame_readers, static_cast<std::uint32_t>(opt_.expected_instance_readers),
+                    want_commands_, writers};
+  std::vector<std::pair<std::string, std::uint32_t>> recorded_writers;
+  if (recording_ && want_commands_) recorded_writers.emplace_back("tecs/ActuatorCommand", writers);
+  if (recording_ && want_commands_ && has_planner) recorded_writers.emplace_back("tecs/Guidance", 1);
+  const std::string r = recording_ ? recording_->unmatched(recorded_writers) : std::string();
+  return peers.missing() + (r.empty() ? "" : " (the recording's readers of" + r + ")");
+}
+
+bool PlantNode::wait_for_peers() {
+  status_.write(-1, dds::NodeState::starting, "waiting for peers");
+  const std::int64_t match_deadline = exec::monotonic_ns() + static_cast<std::int64_t>(opt_.node.match_timeout_s * 1e9);
+  while (!missing().empty()) {
+    if (exec::stop_requested()) return false;
+    if (exec::monotonic_ns() > match_deadline) {
+      exec::log::error("peers not matched within {} s:{} (domain {}, partition {})", opt_.node.match_timeout_s, missing(), domain_.id(),
+                       domain_.partition());
+      run_control_.write(0, 0, dds::RunState::failed, "peers not matched:" + missing());
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+core::RunResult PlantNode::run_ticks(PlantCycle& cycle, PlantAuthority& authority, exec::PeriodErrorHistogram& period_errors_ns) {
+  const DriverContext context{cycle,
+                              commands_,
+                              status_,
+                              authority,
+                              scenario_.segments.size(),
+                              want_commands_,
+                              opt_.node.peer_timeout_s,
+                              opt_.handover_timeout_s,
+                              opt_.failover_ticks,
+                              plant_.timing().control_period_ns,
+                              cycle.start_ns(),
+                              exec::stop_flag()};
+  return opt_.mode == dds::TimeMode::realtime ? run_realtime(context, period_errors_ns) : run_lockstep(context);
+}
+
+void PlantNode::report(const PlantCycle& cycle, const PlantAuthority& authority, const exec::PeriodErrorHistogram& period_errors_ns,
+                       double wall_s) const {
+  nlohmann::json rg = rate_group_json(opt_, plant_, cycle, wall_s, period_errors_ns);
+  rg["handovers"] = engine::handovers_json(authority.policy().handovers());
+  rg["retransmitted_bytes"] = telemetry_.frame.retransmitted_bytes();  // tecs/SensorFrame sent again: lost datagrams
+  write_health_report((std::filesystem::path(opt_.out_dir) / "rate_group.json").string(), rg);
+  write_health_report(opt_.node.health_report, rg);
+}
+
+core::ExitStatus PlantNode::run() {
+  if (!wait_for_peers()) return exec::stop_requested() ? core::ExitStatus::stopped : core::ExitStatus::failed;
+  if (recording_) recording_->start();
+  engine_.start();
+  const std::int64_t start_ns = exec::monotonic_ns() + 20'000'000;
+  run_control_.write(0, 0, dds::RunState::running);
+  PlantCycle cycle(engine_, PlantWriters{telemetry_, status_, health_, run_control_}, start_ns);
+  PlantAuthority authority(domain_, plant_.timing().control_period_ns, opt_.source, opt_.standby_sources);
+  schedule_handovers(opt_.handovers, authority.policy());
+  exec::PeriodErrorHistogram period_errors_ns;
+  const core::RunResult result = run_ticks(cycle, authority, period_errors_ns);
+  cycle.finish_progress();
+  // The final state, tick N, as a frame too (the output folder's last row): in every recording
+  // and live view; no node answers it.
+  if (result.ok()) cycle.publish();
+  // The end of the run: the nodes stop on it.
+  run_control_.write(plant_.tick(), plant_.time_ns(),
+                     result.ok() ? dds::RunState::finished : (exec::stop_requested() ? dds::RunState::stopped : dds::RunState::failed),
+                     result.ok() ? "" : result.text());
+  cycle.publish_health();
+  const double wall_s = static_cast<double>(exec::monotonic_ns() - start_ns) * 1e-9;
+  sink_.add_to_summary("handovers", engine::handovers_json(authority.policy().handovers()));
+  engine_.finish(wall_s, result);
+  report(cycle, authority, period_errors_ns, wall_s);
+  status_.write(plant_.tick(), result.ok() ? dds::NodeState::finished : dds::NodeState::failed, result.text());
+  exec::log::info("{}: {} at tick {}, {:.3f} s wall", scenario_.name, result.text(), plant_.tick(), wall_s);
+  const bool recording_lost = recording_ && recording_->finish(opt_.record_linger_s, wall_s).lost > 0;
+  if (result.ok()) return recording_lost ? core::ExitStatus::lost_data : core::ExitStatus::success;
+  return exec::stop_requested() ? core::ExitStatus::stopped : core::ExitStatus::failed;
+}
+
+}  // namespace
+
+core::ExitStatus run_plant_node(const PlantNodeOptions& opt) {
+  const exec::StopOnSignal stop_on_signal;
+  PlantNode node(opt, core::read_text_file(opt.node.scenario_path));
+  return node.run();
+}
+
+}  // namespace tecs::nodes
