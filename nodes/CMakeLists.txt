@@ -12,6 +12,7 @@ add_library(tecs_nodes
   src/node_scenario.cpp
   src/health_report.cpp
   src/peer_wait.cpp
+  src/stand_in_plant.cpp
   src/tick_cycle.cpp
   src/supervision.cpp
   src/tick_node.cpp

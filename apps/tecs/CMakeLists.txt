@@ -5,15 +5,12 @@ add_executable(tecs
   run_command.cpp
   launch_command.cpp
   swap_command.cpp
-  node_placement.cpp
-  idle_pollers.cpp
   analyze_command.cpp
   security_command.cpp
-  network_hosts.cpp
   config_command.cpp
   sweep_command.cpp
 )
-target_link_libraries(tecs PRIVATE tecs::nodes tecs::exec tecs::core tecs::plant tecs::loop tecs::engine tecs::launch tecs::controllers tecs::analysis tecs::sweep tecs::dds tecs::keystore nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(tecs PRIVATE tecs::nodes tecs::launch tecs::exec tecs::core tecs::plant tecs::loop tecs::engine tecs::launch tecs::controllers tecs::analysis tecs::sweep tecs::dds tecs::keystore nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)
 
 # The recording tools: record, export, verify, replay.
 target_sources(tecs PRIVATE record_command.cpp recording_decoders.cpp export_command.cpp verify_command.cpp verify_compare.cpp verify_recording.cpp replay_command.cpp mcap_run_reader.cpp bridge_command.cpp)

@@ -36,6 +36,7 @@
 #include "tecs/dds/raw_endpoints.hpp"
 #include "tecs/dds/topic_registry.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/nodes/stand_in_plant.hpp"
 
 namespace tecs::apps {
 
@@ -88,13 +89,6 @@ RecordedRun recorded_run(recording::McapReader& reader, RecordingDecoders& decod
   return run;
 }
 
-const dds::TopicInfo* find_topic(const std::string& name) {
-  for (const auto& t : dds::all_topics()) {
-    if (t.name == name) return &t;
-  }
-  return nullptr;
-}
-
 std::string first_difference(RecordingDecoders& decoders, const recording::MessageView& like, const recording::Bytes& recorded,
                              const recording::Bytes& answered) {
   // Decode both by the recording's schema of the answer topic, to name the field.
@@ -128,7 +122,7 @@ std::vector<std::string> replayed_topics(const ReplayOptions& opt, const recordi
     }
   }
   for (const auto& t : topics) {
-    if (!find_topic(t)) throw std::invalid_argument("--topics " + t + ": not a TECS topic");
+    if (!dds::find_topic(t)) throw std::invalid_argument("--topics " + t + ": not a TECS topic");
     if (!recorded.count(t)) throw std::invalid_argument("--topics " + t + ": not in " + opt.file);
     if (lockstep && t == opt.answer) {
       throw std::invalid_argument("--topics " + t + ": that is the answer lockstep waits for (the unit under test writes it)");
@@ -148,22 +142,19 @@ class Replay {
         domain_(nodes::join_run(opt.dds)),
         answer_offset_(opt.answer == "tecs/Guidance" ? 1 : 0) {  // the answer of tick k is stamped k (guidance: k + 1)
     dds::enable_write_batching();
-    for (const auto& t : replayed_topics(opt, reader)) writers_[t] = std::make_unique<dds::RawWriter>(domain_, *find_topic(t));
+    for (const auto& t : replayed_topics(opt, reader)) writers_[t] = std::make_unique<dds::RawWriter>(domain_, *dds::find_topic(t));
     if (lockstep_) stand_in_for_the_plant();
   }
 
   //! Until the unit under test (lockstep) or the readers asked for are matched; false on timeout.
   bool wait_for_peers() {
-    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt_.match_timeout_s));
-    for (std::string missing = unmatched(); !missing.empty(); missing = unmatched()) {
-      if (Clock::now() > deadline) {
-        exec::log::error("not matched within {} s:{} (domain {}, partition {})", opt_.match_timeout_s, missing, opt_.dds.domain,
-                         opt_.dds.partition);
-        return false;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (nodes::wait_for_peers([&] { return unmatched(); }, opt_.match_timeout_s, std::chrono::milliseconds(5)) ==
+        nodes::PeerWait::matched) {
+      return true;
     }
-    return true;
+    exec::log::error("not matched within {} s:{} (domain {}, partition {})", opt_.match_timeout_s, unmatched(), opt_.dds.domain,
+                     opt_.dds.partition);
+    return false;
   }
 
   //! Publishes the recording --loop times (lockstep: once, tick by tick, each answer compared).
@@ -177,7 +168,7 @@ class Replay {
     }
     if (lockstep_ && pending_ && !failed_) finish_tick(*pending_);
     flush_all();
-    if (run_control_) run_control_->write(last_tick_.value_or(0) + 1, 0, failed_ ? dds::RunState::failed : dds::RunState::finished);
+    if (plant_) plant_->finish(last_tick_.value_or(0) + 1, failed_);
     // Everything written reaches every reader that has matched before this process goes.
     for (const auto& [t, w] : writers_) {
       if (!w->wait_for_acks(opt_.match_timeout_s))
@@ -205,19 +196,13 @@ class Replay {
   // node configuring from them can start; and a reader of the answers.
   void stand_in_for_the_plant() {
     const RecordedRun run = recorded_run(reader_, decoders_);
-    if (run.scenario && !writers_.count("tecs/Scenario")) {
-      scenario_writer_ = std::make_unique<dds::RawWriter>(domain_, *find_topic("tecs/Scenario"));
-      scenario_writer_->write(*run.scenario);
-      scenario_writer_->flush();
-    }
+    plant_.emplace(domain_, run.ticks, run.control_period_ns);
+    if (run.scenario && !writers_.count("tecs/Scenario")) plant_->publish_scenario(*run.scenario);
     run_ticks_ = run.ticks;
-    run_control_.emplace(domain_, run.ticks, run.control_period_ns, dds::TimeMode::lockstep);
-    run_control_->write(0, 0, dds::RunState::running);
-    const dds::TopicInfo* a = find_topic(opt_.answer);
+    plant_->start();
+    const dds::TopicInfo* a = dds::find_topic(opt_.answer);
     if (!a) throw std::invalid_argument("--answer " + opt_.answer + ": not a TECS topic");
     answers_ = std::make_unique<dds::RawReader>(domain_, *a, dds::RawHistory::keep_all);
-    waitset_.emplace(domain_);
-    waitset_->attach(answers_->handle());
   }
 
   std::string unmatched() {
@@ -273,19 +258,19 @@ class Replay {
     flush_all();
     if (pending_final_ || !pending_frame_) return;  // nobody answers a tick without sensors
     if (run_ticks_ > 0 && k >= run_ticks_) return;  // nor the final state's frame (tick N)
-    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt_.answer_timeout_s));
     std::optional<recording::Bytes> got;
-    while (!got) {
-      answers_->take([&](std::span<const std::byte> b, const dds_sample_info_t&) {
-        if (!got && cdr::read_stamp(b).tick == k + answer_offset_) got = recording::Bytes(b.begin(), b.end());
-      });
-      if (got) break;
-      if (Clock::now() > deadline) {
-        exec::log::error("no {} for tick {} within {} s", opt_.answer, k, opt_.answer_timeout_s);
-        failed_ = true;
-        return;
-      }
-      waitset_->wait(DDS_MSECS(50));
+    const bool in = plant_->await_answer(
+        [&] {
+          answers_->take([&](std::span<const std::byte> b, const dds_sample_info_t&) {
+            if (!got && cdr::read_stamp(b).tick == k + answer_offset_) got = recording::Bytes(b.begin(), b.end());
+          });
+          return got.has_value();
+        },
+        opt_.answer_timeout_s);
+    if (!in) {
+      exec::log::error("no {} for tick {} within {} s", opt_.answer, k, opt_.answer_timeout_s);
+      failed_ = true;
+      return;
     }
     ++answered_;
     const std::string answered_by = answer_like_ ? source_of(answer_view(), *got) : std::string();
@@ -315,7 +300,7 @@ class Replay {
     const auto w = writers_.find(m.channel.topic);
     if (w == writers_.end()) return;
     if ((opt_.start && tick < *opt_.start) || (opt_.stop && tick > *opt_.stop)) return;
-    const dds::QosProfile profile = find_topic(m.channel.topic)->profile;
+    const dds::QosProfile profile = dds::find_topic(m.channel.topic)->profile;
     const bool ticked = lockstep_ ? ticked_in_lockstep(profile) : profile == dds::QosProfile::telemetry;
     if (lockstep_ && ticked) {
       if (pending_ && tick != *pending_) {
@@ -354,9 +339,7 @@ class Replay {
   std::int64_t run_ticks_ = 0;  // the recorded run's ticks (0: unknown)
   std::map<std::string, std::unique_ptr<dds::RawWriter>> writers_;
   std::unique_ptr<dds::RawReader> answers_;
-  std::optional<dds::WaitSet> waitset_;
-  std::optional<dds::RunControlWriter> run_control_;
-  std::unique_ptr<dds::RawWriter> scenario_writer_;
+  std::optional<nodes::StandInPlant> plant_;  // lockstep: in the plant's place
   std::map<std::pair<std::int64_t, std::string>, recording::Bytes> recorded_answers_;
   std::optional<recording::Message> answer_like_;  // any recorded answer, for its channel and schema
   std::uint64_t published_ = 0, answered_ = 0, identical_ = 0;

@@ -19,18 +19,17 @@
 #include <thread>
 #include <vector>
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <unistd.h>
-#include <system_error>
 
 #include "commands.hpp"
 #include "tecs/nodes/node_options.hpp"
+#include "tecs/core/node_names.hpp"
+#include "tecs/dds/authority_codec.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/exec/log.hpp"
-
-extern char** environ;
+#include "tecs/launch/spawn.hpp"
+#include "tecs/nodes/peer_wait.hpp"
 
 namespace tecs::apps {
 
@@ -55,82 +54,64 @@ pid_t start_controller(const SwapOptions& opt, const std::string& source) {
   const fs::path bin = fs::read_symlink("/proc/self/exe").parent_path() / "tecs-reel-controller";
   std::vector<std::string> argv = {bin.string()};
   if (!opt.scenario.empty()) argv.push_back(opt.scenario);
-  for (const std::string& a : {std::string("--domain"), std::to_string(opt.dds.domain), std::string("--partition"), opt.dds.partition,
-                               std::string("--controller"), opt.to, std::string("--source"), source}) {
-    argv.push_back(a);
-  }
+  argv.insert(argv.end(),
+              {"--domain", std::to_string(opt.dds.domain), "--partition", opt.dds.partition, "--controller", opt.to, "--source", source});
   if (opt.at_tick >= 0) argv.insert(argv.end(), {"--from-tick", std::to_string(opt.at_tick)});
   if (opt.dds.config) argv.insert(argv.end(), {"--dds-config", *opt.dds.config});
   if (opt.dds.keystore) argv.insert(argv.end(), {"--secure", fs::absolute(*opt.dds.keystore).string()});  // its identity: reel-controller
-  std::vector<char*> args;
-  args.reserve(argv.size());
-  for (auto& a : argv) args.push_back(a.data());
-  args.push_back(nullptr);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSID);
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  if (!opt.log.empty()) {
-    posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, opt.log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
-  }
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, args[0], &files, &attr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&files);
-  posix_spawnattr_destroy(&attr);
-  if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::generic_category().message(rc));
-  std::string line;
-  for (const auto& a : argv) line += (line.empty() ? "" : " ") + a;
-  exec::log::info("started {} (pid {}): {}", source, pid, line);
+  const pid_t pid = launch::spawn(argv, {.new_session = true, .output_file = opt.log});
+  exec::log::info("started {} (pid {}): {}", source, pid, launch::command_line(argv));
   return pid;
+}
+
+// The plant's word: its tecs/ControlAuthority naming the source from the request on (or going
+// back from it); none by the deadline.
+struct PlantAnswer {
+  std::optional<std::int64_t> applied_from;
+  std::optional<std::string> went_back_to;
+};
+PlantAnswer await_answer(const dds::ControlAuthorityReader& authority, const std::string& source, std::int64_t request_id,
+                         double timeout_s) {
+  PlantAnswer a;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!a.applied_from && !a.went_back_to && std::chrono::steady_clock::now() < deadline) {
+    authority.take([&](const dds::AuthorityChange& c) {
+      if (c.request_id == request_id && c.active == source)
+        a.applied_from = c.tick;
+      else if (!a.applied_from && c.previous == source && c.reason == core::HandoverReason::reverted)
+        a.went_back_to = c.active;
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return a;
 }
 
 int run_swap(const SwapOptions& opt) {
   if (opt.to.empty() == opt.to_source.empty()) throw std::invalid_argument("give one of --to NAME and --to-source NAME");
-  const std::string source = !opt.to_source.empty() ? opt.to_source : (!opt.source.empty() ? opt.source : "reel-controller-" + opt.to);
+  const std::string source =
+      !opt.to_source.empty() ? opt.to_source : (!opt.source.empty() ? opt.source : core::names::swapped_in_source(opt.to));
   dds::Domain domain = nodes::join_run(opt.dds);
-  dds::Reader<tecs_msg_ControlAuthority> authority(domain);
-  dds::Writer<tecs_msg_HandoverRequest> requests(domain);
+  dds::ControlAuthorityReader authority(domain);
+  dds::HandoverRequestWriter requests(domain);
   if (!opt.to.empty()) start_controller(opt, source);
-
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(opt.timeout_s);
-  while (requests.matched_readers() == 0) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      exec::log::error("no plant on domain {}, partition {} within {} s", opt.dds.domain, opt.dds.partition, opt.timeout_s);
-      return 1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const auto started = std::chrono::steady_clock::now();
+  const auto plant_missing = [&] { return requests.matched_readers() == 0 ? std::string(" the plant") : std::string(); };
+  if (nodes::wait_for_peers(plant_missing, opt.timeout_s) != nodes::PeerWait::matched) {
+    exec::log::error("no plant on domain {}, partition {} within {} s", opt.dds.domain, opt.dds.partition, opt.timeout_s);
+    return 1;
   }
   const std::int64_t request_id = static_cast<std::int64_t>(getpid()) * 1000 + 1;
-  requests.write({.stamp = {.tick = opt.at_tick, .time_ns = 0},
-                  .request_id = request_id,
-                  .to_source = const_cast<char*>(source.c_str()),
-                  .at_tick = opt.at_tick});
-  requests.flush();
-  requests.wait_for_acks(5.0);
+  requests.write({request_id, source, opt.at_tick});
   exec::log::info("asked the plant to apply {}{}", source,
                   opt.at_tick >= 0 ? " from tick " + std::to_string(opt.at_tick) : std::string(" at once"));
-  // The plant's word: its tecs/ControlAuthority naming the source (or going back from it).
-  std::optional<std::int64_t> applied_from;
-  std::optional<std::string> went_back;
-  while (!applied_from && !went_back && std::chrono::steady_clock::now() < deadline) {
-    authority.take([&](const tecs_msg_ControlAuthority& a) {
-      const std::string active = a.active_source ? a.active_source : "";
-      const std::string previous = a.previous_source ? a.previous_source : "";
-      if (a.request_id == request_id && active == source)
-        applied_from = a.stamp.tick;
-      else if (!applied_from && previous == source && a.reason == tecs_msg_HANDOVER_REVERTED)
-        went_back = active;
-    });
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  if (applied_from) {
-    exec::log::info("the plant applies {} from tick {}", source, *applied_from);
+  const double left_s = opt.timeout_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const PlantAnswer answer = await_answer(authority, source, request_id, left_s);
+  if (answer.applied_from) {
+    exec::log::info("the plant applies {} from tick {}", source, *answer.applied_from);
     return 0;
   }
-  exec::log::error("{}", went_back ? "the plant went back to " + *went_back + ": " + source + " did not answer"
-                                   : "the plant did not apply " + source + " within " + std::to_string(opt.timeout_s) + " s");
+  exec::log::error("{}", answer.went_back_to ? "the plant went back to " + *answer.went_back_to + ": " + source + " did not answer"
+                                             : "the plant did not apply " + source + " within " + std::to_string(opt.timeout_s) + " s");
   return 1;
 }
 

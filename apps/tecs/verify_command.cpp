@@ -36,7 +36,9 @@
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/dds/raw_endpoints.hpp"
 #include "tecs/dds/topic_registry.hpp"
+#include "tecs/core/node_names.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/nodes/stand_in_plant.hpp"
 
 namespace tecs::apps {
 
@@ -226,94 +228,119 @@ RecordedInputs recorded_inputs(const std::string& file) {
   return in;
 }
 
-const dds::TopicInfo& topic_info(const std::string& name) {
-  for (const auto& t : dds::all_topics()) {
-    if (t.name == name) return t;
+// The node under test, in lockstep: the recorded inputs published tick by tick in the plant's
+// place (nodes::StandInPlant), its answer to each taken and compared with the recorded one.
+class ExternalNode {
+ public:
+  ExternalNode(const VerifyOptions& opt, const RecordedRun& run, const RecordedInputs& in)
+      : opt_(opt),
+        run_(run),
+        in_(in),
+        controller_(opt.node == core::names::kReelController),
+        timing_(core::control_timing(run.scenario.simulation)),
+        domain_(nodes::join_run(opt.dds)),
+        frames_(domain_, dds::topic_info("tecs/SensorFrame")),
+        plant_(domain_, timing_.ticks, timing_.control_period_ns),
+        commands_(domain_),
+        answers_(domain_) {
+    if (controller_ && !in.guidance.empty()) guidance_.emplace(domain_, dds::topic_info("tecs/Guidance"));
+    if (in.scenario) plant_.publish_scenario(*in.scenario);
+    plant_.start();
   }
-  throw std::logic_error("no topic " + name);
+  //! Its frame reader and its writer, within 30 s.
+  void wait() const;
+  Outcome run(Comparison& cmp);
+
+ private:
+  // Tick k's answer (the node answers every frame); false when none came in time.
+  bool exchange(std::int64_t tick);
+  void compare(std::int64_t tick, Outcome& out, Comparison& cmp) const;
+
+  const VerifyOptions& opt_;
+  const RecordedRun& run_;
+  const RecordedInputs& in_;
+  const bool controller_;
+  const core::Timing timing_;
+  dds::Domain domain_;
+  dds::RawWriter frames_;
+  std::optional<dds::RawWriter> guidance_;
+  nodes::StandInPlant plant_;
+  dds::ActuatorCommandReader commands_;
+  dds::GuidanceReader answers_;
+  core::ActuatorCommand command_;
+  core::Guidance answer_;
+};
+
+void ExternalNode::wait() const {
+  auto missing = [&] {
+    const bool writer = controller_ ? commands_.matched_writers() > 0 : answers_.matched_writers() > 0;
+    return frames_.matched_readers() > 0 && writer ? std::string() : " the node";
+  };
+  if (plant_.wait_for_node(missing, 30.0) != nodes::PeerWait::matched) {
+    throw UnusableRecording("no " + opt_.node + " on domain " + std::to_string(opt_.dds.domain) + ", partition " + opt_.dds.partition +
+                            " within 30 s");
+  }
+}
+
+bool ExternalNode::exchange(std::int64_t tick) {
+  if (guidance_ && in_.guidance.count(tick)) guidance_->write(in_.guidance.at(tick));
+  if (guidance_) guidance_->flush();
+  frames_.write(in_.frames.at(tick));
+  frames_.flush();
+  const std::int64_t answer_tick = controller_ ? tick : tick + 1;
+  bool got = false;
+  return plant_.await_answer(
+      [&] {
+        if (controller_) {
+          commands_.take([&](const core::ActuatorCommand& c, std::string_view source) {
+            if (got || c.tick != answer_tick || source != opt_.source) return;
+            command_ = c;
+            got = true;
+          });
+        } else {
+          answers_.take([&](const core::Guidance& g) {
+            if (got || g.tick != answer_tick) return;
+            answer_ = g;
+            got = true;
+          });
+        }
+        return got;
+      },
+      opt_.answer_timeout_s);
+}
+
+void ExternalNode::compare(std::int64_t tick, Outcome& out, Comparison& cmp) const {
+  const std::int64_t answer_tick = controller_ ? tick : tick + 1;
+  const bool recorded = controller_ ? run_.commands.count(tick) && !run_.commands.at(tick).held : run_.guidance.count(tick + 1) > 0;
+  if (!recorded) {
+    ++(controller_ && run_.commands.count(tick) ? out.held : out.missing);
+  } else if (controller_) {
+    compare_commands(cmp, tick, run_.frames.at(tick).time_ns, run_.commands.at(tick).command, command_);
+  } else {
+    compare_guidance(cmp, answer_tick * timing_.control_period_ns, run_.guidance.at(answer_tick), answer_);
+  }
+}
+
+Outcome ExternalNode::run(Comparison& cmp) {
+  Outcome out;
+  for (const auto& [tick, frame] : run_.frames) {
+    if (!exchange(tick)) {
+      out.refusal =
+          "tick " + std::to_string(tick) + ": no answer from " + opt_.node + " within " + std::to_string(opt_.answer_timeout_s) + " s";
+      break;
+    }
+    compare(tick, out, cmp);
+  }
+  plant_.finish(run_.frames.empty() ? 0 : run_.frames.rbegin()->first + 1, false);
+  frames_.wait_for_acks(5.0);
+  return out;
 }
 
 Outcome verify_external(const VerifyOptions& opt, const RecordedRun& run, Comparison& cmp) {
-  using Clock = std::chrono::steady_clock;
-  Outcome out;
-  const bool controller = opt.node == "reel-controller";
   const RecordedInputs in = recorded_inputs(opt.file);
-  const core::Timing timing = core::control_timing(run.scenario.simulation);
-  dds::Domain domain = nodes::join_run(opt.dds);
-  dds::RawWriter frames(domain, topic_info("tecs/SensorFrame"));
-  std::unique_ptr<dds::RawWriter> guidance;
-  if (controller && !in.guidance.empty()) guidance = std::make_unique<dds::RawWriter>(domain, topic_info("tecs/Guidance"));
-  if (in.scenario) {
-    dds::RawWriter scenario(domain, topic_info("tecs/Scenario"));
-    scenario.write(*in.scenario);
-    scenario.flush();
-  }
-  dds::RunControlWriter control(domain, timing.ticks, timing.control_period_ns, dds::TimeMode::lockstep);
-  control.write(0, 0, dds::RunState::running);
-  dds::Reader<tecs_msg_ActuatorCommand> commands(domain);
-  dds::Reader<tecs_msg_Guidance> answers(domain);
-  // The node under test: its frame reader, and its writer.
-  const auto match_by = Clock::now() + std::chrono::seconds(30);
-  auto node_there = [&] {
-    return frames.matched_readers() > 0 && (controller ? commands.matched_writers() : answers.matched_writers()) > 0;
-  };
-  while (!node_there()) {
-    if (Clock::now() > match_by) {
-      throw UnusableRecording("no " + opt.node + " on domain " + std::to_string(opt.dds.domain) + ", partition " + opt.dds.partition +
-                              " within 30 s");
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  core::ActuatorCommand command;
-  core::Guidance answer;
-  for (const auto& [tick, frame] : run.frames) {
-    const std::int64_t answer_tick = controller ? tick : tick + 1;
-    const bool recorded_answer = controller ? run.commands.count(tick) && !run.commands.at(tick).held : run.guidance.count(tick + 1) > 0;
-    if (guidance && in.guidance.count(tick)) guidance->write(in.guidance.at(tick));
-    if (guidance) guidance->flush();
-    frames.write(in.frames.at(tick));
-    frames.flush();
-    // The answer to this tick (the node answers every frame; one without a recorded answer is
-    // not compared).
-    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt.answer_timeout_s));
-    bool got = false;
-    while (!got) {
-      if (controller) {
-        commands.take([&](const tecs_msg_ActuatorCommand& c) {
-          if (c.stamp.tick == answer_tick && c.source && opt.source == c.source) {
-            dds::from_msg(c, command);
-            got = true;
-          }
-        });
-      } else {
-        answers.take([&](const tecs_msg_Guidance& g) {
-          if (g.stamp.tick == answer_tick) {
-            dds::from_msg(g, answer);
-            got = true;
-          }
-        });
-      }
-      if (got) break;
-      if (Clock::now() > deadline) {
-        out.refusal =
-            "tick " + std::to_string(tick) + ": no answer from " + opt.node + " within " + std::to_string(opt.answer_timeout_s) + " s";
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::microseconds(100));
-    }
-    if (out.refusal) break;
-    if (!recorded_answer) {
-      ++(controller && run.commands.count(tick) ? out.held : out.missing);
-      continue;
-    }
-    if (controller)
-      compare_commands(cmp, tick, frame.time_ns, run.commands.at(tick).command, command);
-    else
-      compare_guidance(cmp, answer_tick * timing.control_period_ns, run.guidance.at(answer_tick), answer);
-  }
-  control.write(run.frames.empty() ? 0 : run.frames.rbegin()->first + 1, 0, dds::RunState::finished);
-  frames.wait_for_acks(5.0);
-  return out;
+  ExternalNode node(opt, run, in);
+  node.wait();
+  return node.run(cmp);
 }
 
 }  // namespace

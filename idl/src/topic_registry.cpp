@@ -1,5 +1,7 @@
 #include "tecs/dds/topic_registry.hpp"
 
+#include <stdexcept>
+
 #include "idl_text.hpp"
 #include "tecs/dds/topics.hpp"
 
@@ -19,6 +21,18 @@ const std::vector<TopicInfo>& all_topics() {
   static const std::vector<TopicInfo> topics = {TECS_TOPICS(TECS_TOPIC_INFO)};
 #undef TECS_TOPIC_INFO
   return topics;
+}
+
+const TopicInfo* find_topic(std::string_view name) {
+  for (const auto& t : all_topics()) {
+    if (t.name == name) return &t;
+  }
+  return nullptr;
+}
+
+const TopicInfo& topic_info(std::string_view name) {
+  if (const TopicInfo* t = find_topic(name)) return *t;
+  throw std::invalid_argument(std::string(name) + ": not a TECS topic");
 }
 
 const std::string& idl_text() {

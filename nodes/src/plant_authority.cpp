@@ -5,11 +5,10 @@
 namespace tecs::nodes {
 
 PlantAuthority::PlantAuthority(const dds::Domain& domain, std::int64_t period_ns, std::string active, std::vector<std::string> standbys)
-    : writer_(domain, period_ns), requests_(domain, /*keep_all=*/true), policy_(std::move(active), std::move(standbys), this) {}
+    : writer_(domain, period_ns), requests_(domain), policy_(std::move(active), std::move(standbys), this) {}
 
 std::optional<std::string> PlantAuthority::due_at(std::int64_t k) {
-  requests_.take([&](const tecs_msg_HandoverRequest& m) {
-    const dds::HandoverRequestSample r = dds::from_msg(m);
+  requests_.take([&](const dds::HandoverRequestSample& r) {
     policy_.request(r.to_source, r.at_tick, r.request_id);
     exec::log::info("handover request {}: to {}{} (now at tick {})", r.request_id, r.to_source,
                     r.at_tick >= 0 ? " at tick " + std::to_string(r.at_tick) : std::string(" at once"), k);

@@ -9,48 +9,48 @@
 
 #include "tecs/exec/cpu_placement.hpp"
 #include "tecs/exec/real_time_priority.hpp"
-#include "node_placement.hpp"
+#include "tecs/launch/node_placement.hpp"
 
 namespace tecs::testing {
 namespace {
 
 using Placement = std::map<std::string, std::string>;
 
-TEST(NodePlacement, NothingAskedLeavesEveryNodeToTheOs) { EXPECT_TRUE(apps::node_placement(false, {}, {0, 1}).empty()); }
+TEST(NodePlacement, NothingAskedLeavesEveryNodeToTheOs) { EXPECT_TRUE(launch::node_placement(false, {}, {0, 1}).empty()); }
 
 // Two CPUs: the plant and the recorder on the last one, the controller and the planner on the
 // other, the planner yielding to the controller (SCHED_BATCH) there.
 TEST(NodePlacement, PinOnTwoCpus) {
-  EXPECT_EQ(apps::node_placement(true, {}, {0, 1}),
+  EXPECT_EQ(launch::node_placement(true, {}, {0, 1}),
             (Placement{{"plant", "1"}, {"crawler", "0"}, {"reel-controller", "0"}, {"recorder", "1"}}));
-  EXPECT_TRUE(apps::runs_in_background(true, "crawler"));
-  for (const char* node : {"plant", "reel-controller", "recorder"}) EXPECT_FALSE(apps::runs_in_background(true, node)) << node;
-  EXPECT_FALSE(apps::runs_in_background(false, "crawler"));
+  EXPECT_TRUE(launch::runs_in_background(true, "crawler"));
+  for (const char* node : {"plant", "reel-controller", "recorder"}) EXPECT_FALSE(launch::runs_in_background(true, node)) << node;
+  EXPECT_FALSE(launch::runs_in_background(false, "crawler"));
 }
 
 // The CPUs the launcher may use, not 0..n-1: a launcher restricted to CPUs 2, 5 and 7.
 TEST(NodePlacement, PinUsesTheLastTwoCpusTheLauncherMayUse) {
-  EXPECT_EQ(apps::node_placement(true, {}, {2, 5, 7}),
+  EXPECT_EQ(launch::node_placement(true, {}, {2, 5, 7}),
             (Placement{{"plant", "7"}, {"crawler", "5"}, {"reel-controller", "5"}, {"recorder", "7"}}));
 }
 
 TEST(NodePlacement, PinOnOneCpuPutsEverythingThere) {
-  EXPECT_EQ(apps::node_placement(true, {}, {3}),
+  EXPECT_EQ(launch::node_placement(true, {}, {3}),
             (Placement{{"plant", "3"}, {"crawler", "3"}, {"reel-controller", "3"}, {"recorder", "3"}}));
 }
 
 TEST(NodePlacement, CpuOptionsOverridePin) {
-  const auto p = apps::node_placement(true, {"recorder=0,1", "plant=0"}, {0, 1});
+  const auto p = launch::node_placement(true, {"recorder=0,1", "plant=0"}, {0, 1});
   EXPECT_EQ(p.at("recorder"), "0,1");
   EXPECT_EQ(p.at("plant"), "0");
   EXPECT_EQ(p.at("crawler"), "0");
-  EXPECT_EQ(apps::node_placement(false, {"crawler=1"}, {0, 1}), (Placement{{"crawler", "1"}}));
+  EXPECT_EQ(launch::node_placement(false, {"crawler=1"}, {0, 1}), (Placement{{"crawler", "1"}}));
 }
 
 TEST(NodePlacement, BadEntriesAreNamed) {
   for (const char* bad : {"planner=1", "plant", "plant=", "plant=a", "plant=0,,1", "plant=1,", "plant=-1"}) {
     try {
-      apps::node_placement(false, {bad}, {0, 1});
+      launch::node_placement(false, {bad}, {0, 1});
       ADD_FAILURE() << bad << " was accepted";
     } catch (const std::runtime_error& e) {
       EXPECT_NE(std::string(e.what()).find(std::string("--cpu ") + bad), std::string::npos) << e.what();

@@ -20,6 +20,20 @@ struct AuthorityChange {
 };
 AuthorityChange from_msg(const tecs_msg_ControlAuthority& m);
 
+//! A reader of tecs/ControlAuthority (an operator's: who is applied now).
+class ControlAuthorityReader {
+ public:
+  explicit ControlAuthorityReader(const Domain& domain) : reader_(domain) {}
+  //! each(const AuthorityChange&) for every sample come; returns how many.
+  template <typename Each>
+  int take(Each&& each) const {
+    return reader_.take([&](const tecs_msg_ControlAuthority& m) { each(from_msg(m)); });
+  }
+
+ private:
+  Reader<tecs_msg_ControlAuthority> reader_;
+};
+
 //! The plant's tecs/ControlAuthority writer: each change written and sent at once.
 class ControlAuthorityWriter {
  public:
@@ -39,6 +53,20 @@ struct HandoverRequestSample {
   std::int64_t at_tick = -1;  //!< the first tick to apply it on; -1: the next tick the plant runs
 };
 HandoverRequestSample from_msg(const tecs_msg_HandoverRequest& m);
+
+//! The plant's reader of tecs/HandoverRequest: every request kept until taken.
+class HandoverRequestReader {
+ public:
+  explicit HandoverRequestReader(const Domain& domain) : reader_(domain, /*keep_all=*/true) {}
+  //! each(const HandoverRequestSample&) for every request come; returns how many.
+  template <typename Each>
+  int take(Each&& each) const {
+    return reader_.take([&](const tecs_msg_HandoverRequest& m) { each(from_msg(m)); });
+  }
+
+ private:
+  Reader<tecs_msg_HandoverRequest> reader_;
+};
 
 //! An operator's tecs/HandoverRequest writer.
 class HandoverRequestWriter {

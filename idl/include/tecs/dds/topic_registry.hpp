@@ -4,6 +4,7 @@
 // (the schema a recording stores). A topic added to tecs.idl and topics.hpp appears here.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <dds/dds.h>
@@ -20,6 +21,10 @@ struct TopicInfo {
 };
 
 const std::vector<TopicInfo>& all_topics();
+//! The topic of that name, or null when it is not a TECS topic.
+const TopicInfo* find_topic(std::string_view name);
+//! The topic of that name; throws std::invalid_argument when it is not a TECS topic.
+const TopicInfo& topic_info(std::string_view name);
 
 //! The text of idl/tecs.idl, built in.
 const std::string& idl_text();

@@ -33,7 +33,7 @@ class PlantAuthority final : public engine::AuthorityAnnouncer {
 
  private:
   dds::ControlAuthorityWriter writer_;
-  dds::Reader<tecs_msg_HandoverRequest> requests_;
+  dds::HandoverRequestReader requests_;
   engine::ControlAuthority policy_;  // last: it announces the start through writer_
 };
 

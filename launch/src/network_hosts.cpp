@@ -1,4 +1,4 @@
-#include "network_hosts.hpp"
+#include "tecs/launch/network_hosts.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,22 +7,22 @@
 #include <set>
 #include <stdexcept>
 
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <yaml-cpp/yaml.h>
 
+#include "tecs/core/node_names.hpp"
 #include "tecs/core/text_file.hpp"
 #include "tecs/core/yaml_precheck.hpp"
 #include "tecs/core/yaml_reader.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/launch/spawn.hpp"
 
-extern char** environ;
-
-namespace tecs::apps {
+namespace tecs::launch {
 
 namespace fs = std::filesystem;
+namespace names = core::names;
 
 namespace {
 
@@ -53,18 +53,9 @@ bool host_name(const std::string& s) {
 void ip(const std::vector<std::string>& args) {
   std::vector<std::string> argv = {ip_tool()};
   argv.insert(argv.end(), args.begin(), args.end());
-  std::vector<char*> a;
-  a.reserve(argv.size());
-  for (auto& s : argv) a.push_back(s.data());
-  a.push_back(nullptr);
-  pid_t pid = 0;
-  std::string line;
-  for (const auto& s : argv) line += (line.empty() ? "" : " ") + s;
-  if (posix_spawn(&pid, a[0], nullptr, nullptr, a.data(), environ) != 0) throw std::runtime_error("cannot run " + line);
-  int status = 0;
-  waitpid(pid, &status, 0);
+  const int status = run_to_end(argv);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw std::runtime_error("'" + line + "' failed" + (geteuid() != 0 ? " (network namespaces need root)" : ""));
+    throw std::runtime_error("'" + command_line(argv) + "' failed" + (geteuid() != 0 ? " (network namespaces need root)" : ""));
   }
 }
 
@@ -164,7 +155,7 @@ HostsFile load_hosts(const fs::path& file) {
         throw std::runtime_error(where(file, cut, at + ".cut") + ": after_s >= 0, for_s > 0");
     }
     for (const auto& node : host.nodes) {
-      if (node != "plant" && node != "reel-controller" && node != "crawler") {
+      if (node != names::kPlant && node != names::kReelController && node != names::kCrawler) {
         throw std::runtime_error(where(file, n["nodes"], at + ".nodes") + ": no node " + node + " (plant, reel-controller, crawler)");
       }
       if (!nodes.insert(node).second) throw std::runtime_error(where(file, n["nodes"], at + ".nodes") + ": " + node + " is on two hosts");
@@ -177,7 +168,8 @@ HostsFile load_hosts(const fs::path& file) {
 }
 
 const Host& host_of(const HostsFile& hosts, const std::string& node) {
-  const std::string placed = node.rfind("reel-controller", 0) == 0 ? "reel-controller" : (node == "crawler" ? "crawler" : "plant");
+  const std::string placed(names::is_reel_controller(node) ? names::kReelController
+                                                           : (node == names::kCrawler ? names::kCrawler : names::kPlant));
   for (const auto& h : hosts.hosts) {
     if (std::find(h.nodes.begin(), h.nodes.end(), placed) != h.nodes.end()) return h;
   }
@@ -301,4 +293,4 @@ NetworkHosts::~NetworkHosts() {
   }
 }
 
-}  // namespace tecs::apps
+}  // namespace tecs::launch

@@ -1,4 +1,4 @@
-#include "idle_pollers.hpp"
+#include "tecs/launch/idle_pollers.hpp"
 
 #include <pthread.h>
 #include <sched.h>
@@ -11,7 +11,7 @@
 
 #include "tecs/exec/cpu_placement.hpp"
 
-namespace tecs::apps {
+namespace tecs::launch {
 
 namespace {
 
@@ -66,4 +66,4 @@ void IdlePollers::stop() {
   threads_.clear();
 }
 
-}  // namespace tecs::apps
+}  // namespace tecs::launch

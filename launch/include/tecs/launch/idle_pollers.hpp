@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-namespace tecs::apps {
+namespace tecs::launch {
 
 class IdlePollers {
  public:
@@ -30,4 +30,4 @@ class IdlePollers {
   std::vector<std::thread> threads_;
 };
 
-}  // namespace tecs::apps
+}  // namespace tecs::launch

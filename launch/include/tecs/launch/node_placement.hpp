@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace tecs::apps {
+namespace tecs::launch {
 
 //! node -> CPU list ("1", "0,1"); nodes not named are absent. available: the CPUs the launcher
 //! may use, lowest first. Throws std::runtime_error naming the bad --cpu entry.
@@ -25,4 +25,4 @@ std::map<std::string, std::string> node_placement(bool pin, const std::vector<st
 //! Whether `node` runs under SCHED_BATCH (its --sched-batch): the crawler planner with --pin.
 bool runs_in_background(bool pin, const std::string& node);
 
-}  // namespace tecs::apps
+}  // namespace tecs::launch

@@ -1,13 +1,17 @@
-#include "node_placement.hpp"
+#include "tecs/launch/node_placement.hpp"
 
 #include <algorithm>
 #include <stdexcept>
+#include <string_view>
 
-namespace tecs::apps {
+#include "tecs/core/node_names.hpp"
+
+namespace tecs::launch {
 
 namespace {
-const std::vector<std::string> kPlacedNodes = {"plant", "reel-controller", "crawler", "recorder"};
-}
+namespace names = core::names;
+const std::vector<std::string_view> kPlacedNodes = {names::kPlant, names::kReelController, names::kCrawler, names::kRecorder};
+}  // namespace
 
 std::map<std::string, std::string> node_placement(bool pin, const std::vector<std::string>& cpu_options,
                                                   const std::vector<int>& available) {
@@ -15,7 +19,10 @@ std::map<std::string, std::string> node_placement(bool pin, const std::vector<st
   if (pin && !available.empty()) {
     const std::string last = std::to_string(available.back());
     const std::string before = std::to_string(available.size() >= 2 ? available[available.size() - 2] : available.back());
-    placement = {{"plant", last}, {"recorder", last}, {"crawler", before}, {"reel-controller", before}};
+    placement = {{std::string(names::kPlant), last},
+                 {std::string(names::kRecorder), last},
+                 {std::string(names::kCrawler), before},
+                 {std::string(names::kReelController), before}};
   }
   for (const auto& entry : cpu_options) {
     const auto eq = entry.find('=');
@@ -32,6 +39,6 @@ std::map<std::string, std::string> node_placement(bool pin, const std::vector<st
   return placement;
 }
 
-bool runs_in_background(bool pin, const std::string& node) { return pin && node == "crawler"; }
+bool runs_in_background(bool pin, const std::string& node) { return pin && node == names::kCrawler; }
 
-}  // namespace tecs::apps
+}  // namespace tecs::launch

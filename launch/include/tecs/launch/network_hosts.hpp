@@ -15,7 +15,7 @@
 #include <thread>
 #include <vector>
 
-namespace tecs::apps {
+namespace tecs::launch {
 
 struct Host {
   std::string name;                //!< also the namespace's suffix
@@ -76,4 +76,4 @@ class NetworkHosts {
   std::thread cuts_;
 };
 
-}  // namespace tecs::apps
+}  // namespace tecs::launch

@@ -1,0 +1,124 @@
+#include "tecs/launch/launch_run.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tecs/core/node_names.hpp"
+#include "tecs/core/text_file.hpp"
+#include "tecs/dds/network_config.hpp"
+#include "tecs/exec/cpu_placement.hpp"
+#include "tecs/exec/log.hpp"
+#include "tecs/exec/stop_signal.hpp"
+#include "tecs/launch/idle_pollers.hpp"
+#include "tecs/launch/launch_plan.hpp"
+#include "tecs/launch/launch_record.hpp"
+#include "tecs/launch/run_reports.hpp"
+#include "tecs/launch/supervisor.hpp"
+
+namespace tecs::launch {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A former run's files in the output folder are never taken for this one's.
+void prepare_output(const fs::path& out) {
+  fs::create_directories(out);
+  std::error_code no_matter;
+  fs::remove(out / "rate_group.json", no_matter);
+  fs::remove(out / "recording.mcap", no_matter);
+  fs::remove(out / "recording.json", no_matter);
+  fs::remove(out / "timeseries.csv", no_matter);              // a cut counts from this run's first row, not an old one
+  for (const char* dir : {"rate_groups", "state", "logs"}) {  // the planner's state: never resumed by a new run
+    fs::remove_all(out / dir, no_matter);
+    fs::create_directories(out / dir);
+  }
+}
+
+//! Whether a CSV file holds a row after its header (a run's first tick is written).
+bool csv_has_a_row(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  return std::getline(in, line) && std::getline(in, line) && !line.empty();
+}
+
+void write_host_configs(const LaunchPlan& plan) {
+  dds::HostNetwork network{kHostInterface, {}};
+  for (const auto& h : plan.hosts->hosts) network.peers.push_back(h.address);
+  fs::create_directories(plan.out / "dds");
+  for (const auto& h : plan.hosts->hosts) std::ofstream(plan.out / "dds" / (h.name + ".xml")) << dds::host_config_xml(network);
+}
+
+// --hosts: the namespaces, made for the run; the cuts count from the run's first tick (the
+// plant's first row of timeseries.csv, each row flushed as written), when the plant is ours.
+void make_hosts(const LaunchPlan& plan, LaunchRecord& record, std::optional<NetworkHosts>& hosts) {
+  if (!plan.hosts) return;
+  write_host_configs(plan);
+  const fs::path first_rows = plan.out / "timeseries.csv";
+  std::function<bool()> started;
+  if (!plan.left_out(std::string(core::names::kPlant))) started = [first_rows] { return csv_has_a_row(first_rows); };
+  hosts.emplace(*plan.hosts, plan.host_tag, started);
+  for (const auto& h : plan.hosts->hosts) {
+    record.json()["hosts"][h.name] = {{"address", h.address}, {"nodes", h.nodes}, {"netns", NetworkHosts::netns(plan.host_tag, h.name)}};
+  }
+}
+
+void count_dropped(const LaunchPlan& plan, const NetworkHosts& hosts, LaunchRecord& record) {
+  for (const auto& h : plan.hosts->hosts) {
+    const std::uint64_t dropped = hosts.dropped(h.name);
+    record.json()["hosts"][h.name]["dropped_datagrams"] = dropped;
+    if (dropped > 0) exec::log::info("host {}: {} datagrams dropped on its link", h.name, dropped);
+  }
+}
+
+void say_result(const LaunchPlan& plan, int exit_status) {
+  const std::string what = fmt::format("{}; output: {} (timeseries.csv, summary.json, rate_group.json, launch.json, logs/{})",
+                                       exit_status == 0 ? "completed" : "ended with errors", plan.out.string(),
+                                       plan.records() ? ", recording.mcap, recording.json" : "");
+  if (exit_status == 0) {
+    exec::log::info("{}", what);
+  } else {
+    exec::log::error("{}", what);
+  }
+}
+
+}  // namespace
+
+int run_launch(const LaunchOptions& opt) {
+  const LaunchPlan plan = plan_launch(opt, LaunchContext::of_this_process());
+  prepare_output(plan.out);
+  const exec::StopOnSignal stop_on_signal;
+  LaunchRecord record(plan, opt);
+  std::optional<NetworkHosts> hosts;  // deleted after the run, whatever its end
+  make_hosts(plan, record, hosts);
+  std::optional<IdlePollers> pollers;
+  if (opt.idle_poll) {
+    const std::vector<int> poll_cpus = exec::available_cpus();
+    pollers.emplace(poll_cpus);
+    record.json()["idle_poll_cpus"] = poll_cpus;
+  }
+  exec::log::info("{} on DDS domain {}, partition {} ({}{}); node logs in {}", plan.scenario.name, plan.domain, plan.partition,
+                  dds::to_string(opt.mode), opt.keystore.empty() ? "" : ", DDS Security with keystore " + opt.keystore,
+                  (plan.out / "logs").string());
+  PosixProcesses processes;
+  Supervisor supervisor(plan, processes, record);
+  int exit_status = supervisor.run([] { return exec::stop_requested() ? exec::stop_signal() : 0; });
+  if (hosts) count_dropped(plan, *hosts, record);
+  if (plan.records() && exit_status == 0 && recording_lost(plan.out)) exit_status = 1;
+  gather_rate_groups(plan.out);
+  record.json()["handovers"] = handovers_of(plan.out / "rate_group.json");
+  record.save();
+  if (opt.mode == dds::TimeMode::realtime && !plan.left_out(std::string(core::names::kPlant))) {
+    report_real_time(plan.out / "rate_group.json", opt.idle_poll);
+  }
+  say_result(plan, exit_status);
+  return exit_status;
+}
+
+}  // namespace tecs::launch

@@ -1,0 +1,169 @@
+#include "tecs/launch/supervisor.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <thread>
+
+#include <sys/wait.h>
+
+#include "tecs/core/node_names.hpp"
+#include "tecs/core/run_result.hpp"
+#include "tecs/exec/log.hpp"
+#include "tecs/launch/spawn.hpp"
+
+namespace tecs::launch {
+
+namespace {
+
+namespace names = core::names;
+
+// The exit status a node's wait status stands for; a node killed by a signal failed.
+core::ExitStatus exit_of(int status) { return WIFEXITED(status) ? core::node_exit_status(WEXITSTATUS(status)) : core::ExitStatus::failed; }
+
+}  // namespace
+
+pid_t PosixProcesses::start(const std::vector<std::string>& argv) { return spawn(argv); }
+
+std::optional<std::pair<pid_t, int>> PosixProcesses::reap() {
+  int status = 0;
+  const pid_t pid = waitpid(-1, &status, WNOHANG);
+  if (pid <= 0) return std::nullopt;
+  return std::make_pair(pid, status);
+}
+
+void PosixProcesses::signal(pid_t pid, int signal) { kill(pid, signal); }
+void PosixProcesses::pause() { std::this_thread::sleep_for(std::chrono::milliseconds(20)); }
+double PosixProcesses::now_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+Supervisor::Supervisor(const LaunchPlan& plan, Processes& processes, LaunchRecord& record)
+    : plan_(plan), processes_(processes), record_(record) {}
+
+void Supervisor::start_all() {
+  for (const PlannedNode& node : plan_.nodes) {
+    if (node.left_out) {
+      exec::log::info("without {}: start your own on the same topics, e.g.\n  {}", node.name, command_line(node.argv));
+      record_.json()["without"].push_back(node.name);
+      continue;
+    }
+    children_.push_back({&node, processes_.start(node.argv)});
+    record_.json()["nodes"][node.name] = {{"pid", children_.back().pid}, {"command", command_line(node.argv)}};
+  }
+  record_.save();
+}
+
+Supervisor::Child* Supervisor::child_of(pid_t pid) {
+  for (auto& c : children_) {
+    if (c.pid == pid) return &c;
+  }
+  return nullptr;
+}
+
+void Supervisor::stop_all(int signal) {
+  for (auto& c : children_) {
+    if (c.running) processes_.signal(c.pid, signal);
+  }
+}
+
+void Supervisor::end_run(double grace_s) {
+  stopping_ = true;
+  stop_deadline_s_ = processes_.now_s() + grace_s;
+}
+
+void Supervisor::force_stragglers() {
+  stop_all(SIGTERM);
+  stop_deadline_s_ = processes_.now_s() + 5.0;
+  for (auto& c : children_) {
+    if (!c.running) continue;
+    exec::log::warn("node {} (pid {}) did not stop; sent SIGTERM", c.node->name, c.pid);
+    c.forced = true;
+  }
+}
+
+// A node that may be restarted is, while the run goes on (the plant waits for it).
+bool Supervisor::respawn(Child& c, int status) {
+  const std::string& node = c.node->name;
+  const int limit = c.node->policy.respawns;
+  if (stopping_ || exit_of(status) == core::ExitStatus::success || c.respawns >= limit) return false;
+  ++c.respawns;
+  exec::log::warn("node {} (pid {}) died: {}; restarting it ({} of {})", node, c.pid, describe_wait_status(status), c.respawns, limit);
+  const pid_t old_pid = c.pid;
+  c.pid = processes_.start(c.node->argv);
+  c.running = true;
+  record_.json()["respawns"].push_back({{"node", node}, {"pid", old_pid}, {"exit", describe_wait_status(status)}, {"new_pid", c.pid}});
+  record_.json()["nodes"][node]["pid"] = c.pid;
+  record_.json()["nodes"][node].erase("exit");
+  record_.save();
+  return true;
+}
+
+// Whether one of the node's peers (its standby, or the controller it stands by) still runs.
+bool Supervisor::backed(const Child& c) const {
+  const auto& peers = c.node->policy.peers;
+  return std::any_of(children_.begin(), children_.end(),
+                     [&](const Child& o) { return o.running && std::find(peers.begin(), peers.end(), o.node->name) != peers.end(); });
+}
+
+void Supervisor::on_exit(Child& c, int status) {
+  const std::string& node = c.node->name;
+  c.running = false;
+  record_.json()["nodes"][node]["exit"] = describe_wait_status(status);
+  const core::ExitStatus exit = exit_of(status);
+  const bool ok = exit == core::ExitStatus::success;
+  if (c.forced && node == names::kRecorder && !signalled_ && exit_status_ == 0) {
+    // It had not seen the final tick: the recording ends early, and its tail is not even
+    // counted as lost (the recorder cannot know how many ticks it missed).
+    exec::log::error("the recorder had not caught up when it was stopped: {} ends before the final tick (see recording.json)",
+                     (plan_.out / "recording.mcap").string());
+    exit_status_ = 1;
+  }
+  if (c.node->policy.time_master && exit == core::ExitStatus::lost_data) {
+    exec::log::error("the run completed, but its recording lost samples: see {}", (plan_.out / "recording.json").string());
+    exit_status_ = 1;
+    end_run(5.0);
+    return;
+  }
+  if (respawn(c, status)) return;
+  if (!stopping_ && !ok && backed(c)) {
+    const std::string& peer = c.node->policy.peers.front();
+    exec::log::warn(
+        "node {} (pid {}) died: {}{}", node, c.pid, describe_wait_status(status),
+        node == names::kStandbyController ? "; the active controller goes on without a standby" : "; the plant fails over to " + peer);
+    return;
+  }
+  if (!stopping_ && (!ok || c.node->policy.time_master)) {
+    if (!ok) {
+      exec::log::error("node {} (pid {}) died: {}; stopping the run", node, c.pid, describe_wait_status(status));
+      exit_status_ = 1;
+    }
+    // The plant finished (or a node died): the others stop on the final tick; give them a moment.
+    end_run(ok ? 5.0 : 1.0);
+    if (!ok) stop_all(SIGTERM);
+  } else if (!ok && exit_status_ == 0 && exit != core::ExitStatus::stopped) {
+    exec::log::error("node {} (pid {}) ended: {}", node, c.pid, describe_wait_status(status));
+    exit_status_ = 1;
+  }
+}
+
+int Supervisor::run(const std::function<int()>& stop_signal) {
+  start_all();
+  while (std::any_of(children_.begin(), children_.end(), [](const Child& c) { return c.running; })) {
+    const int sig = stop_signal();
+    signalled_ = signalled_ || sig != 0;
+    if (sig != 0 && !stopping_) {
+      exec::log::warn("{}: stopping every node", describe_signal(sig));
+      stop_all(SIGTERM);
+      exit_status_ = 128 + sig;
+      end_run(10.0);
+    }
+    if (auto exited = processes_.reap()) {
+      if (Child* c = child_of(exited->first)) on_exit(*c, exited->second);
+      continue;
+    }
+    if (stopping_ && processes_.now_s() > stop_deadline_s_) force_stragglers();
+    processes_.pause();
+  }
+  return exit_status_;
+}
+
+}  // namespace tecs::launch
