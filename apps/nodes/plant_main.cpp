@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tecs/core/node_names.hpp"
+
 #include "tecs/nodes/node_options.hpp"
 #include "tecs/nodes/plant_node.hpp"
 #include "tecs/exec/log.hpp"
@@ -20,7 +22,7 @@ int run_main(int argc, char** argv) {
   CLI::App app{
       "TECS plant node: simulates the scenario's plant and serves it over DDS at the control rate.\n"
       "Example: tecs-plant scenarios/crawl_1km_to_5km.yaml --domain 7 --partition tecs-1 --out out/crawl"};
-  tecs::nodes::add_node_options(app, opt.node, "plant");
+  tecs::nodes::add_node_options(app, opt.node, std::string(tecs::core::names::kPlant));
   app.add_option("--out", opt.out_dir, "Output folder (timeseries.csv, summary.json)")->required();
   tecs::nodes::add_time_mode_option(app, opt.mode, "lockstep (deterministic, as fast as the loop goes) or realtime (paced)");
   app.add_flag("--no-reel-controller", opt.without_reel_controller, "Do not wait for tecs/ActuatorCommand: open loop, every drive stopped");
@@ -59,7 +61,7 @@ int run_main(int argc, char** argv) {
   opt.recording.choice.first_tick = 0;
   opt.recording.choice.commands_every_tick = opt.mode == tecs::dds::TimeMode::lockstep;
   try {
-    const tecs::exec::log::Session log("plant", opt.node.log);
+    const tecs::exec::log::Session log(std::string(tecs::core::names::kPlant), opt.node.log);
     return tecs::core::exit_code(tecs::nodes::run_plant_node(opt));
   } catch (const std::exception& e) {
     tecs::exec::log::error("{}", e.what());

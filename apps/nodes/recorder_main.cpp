@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tecs/core/node_names.hpp"
+
 #include "tecs/nodes/node_options.hpp"
 #include "tecs/nodes/recorder.hpp"
 #include "tecs/exec/log.hpp"
@@ -22,7 +24,7 @@ int run_main(int argc, char** argv) {
   tecs::nodes::add_log_options(app, log);
   CLI11_PARSE(app, argc, argv);
   try {
-    const tecs::exec::log::Session session("recorder", log);
+    const tecs::exec::log::Session session(std::string(tecs::core::names::kRecorder), log);
     return tecs::nodes::run_recorder(opt);
   } catch (const std::exception& e) {
     tecs::exec::log::error("{}", e.what());

@@ -3,6 +3,7 @@
 
 #include "tecs/bridge/bridge_server.hpp"
 #include "commands.hpp"
+#include "tecs/core/node_names.hpp"
 #include "tecs/nodes/node_options.hpp"
 
 namespace tecs::apps {
@@ -15,7 +16,7 @@ CommandRunner add_bridge_command(CLI::App& app) {
       "ws://localhost:PORT): every TECS topic as a channel (omgidl schema, cdr messages), the run's sim time as\n"
       "the clock. A slow client is dropped from, never waited for. Stops with the run, on Ctrl-C or --duration.\n"
       "Example: tecs bridge --domain 17 --partition tecs-123-456 --port 8765   (tecs launch --live 8765 does it for you)");
-  nodes::add_dds_options(*cmd, opt->dds, "bridge");
+  nodes::add_dds_options(*cmd, opt->dds, std::string(core::names::kBridge));
   cmd->add_option("--port", opt->port, "TCP port of the WebSocket server")->capture_default_str();
   cmd->add_option("--address", opt->address, "Address to listen on (default loopback only)")->capture_default_str();
   cmd->add_option("--topics", opt->topics, "Topics to offer (default: every TECS topic)");

@@ -7,6 +7,7 @@
 #include "recording_decoders.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/core/timing.hpp"
+#include "tecs/dds/codec.hpp"
 #include "verify_recording.hpp"
 
 namespace tecs::apps {
@@ -141,7 +142,9 @@ analysis::RunData McapRunReader::read(const fs::path& path, const std::optional<
       const cdr::Value* final_tick = find_field(fields, "final_tick");
       const cdr::Value* state = find_field(fields, "state");
       if (final_tick && final_tick->b && state)
-        run.status = state->as_double() == 2.0 ? "completed" : "ended at tick " + std::to_string(stamp.tick);
+        run.status = static_cast<dds::RunState>(static_cast<std::int32_t>(state->as_double())) == dds::RunState::finished
+                         ? "completed"
+                         : "ended at tick " + std::to_string(stamp.tick);
       return;
     }
     if (!stride) {

@@ -42,10 +42,20 @@ namespace tecs::apps {
 
 namespace {
 
+//! How replay paces what it publishes.
+enum class ReplayMode { lockstep, scaled, fast };
+const std::map<std::string, ReplayMode> kReplayModes = {{"lockstep", ReplayMode::lockstep}, {"scaled", ReplayMode::scaled}, {"fast", ReplayMode::fast}};
+std::string to_string(ReplayMode m) {
+  for (const auto& [name, mode] : kReplayModes) {
+    if (mode == m) return name;
+  }
+  return "?";
+}
+
 struct ReplayOptions {
   std::string file;
   nodes::DdsRun dds;
-  std::string mode = "lockstep";
+  ReplayMode mode = ReplayMode::lockstep;
   std::vector<std::string> topics;
   std::string answer = "tecs/ActuatorCommand";
   std::vector<std::string> wait_readers = {"tecs/SensorFrame"};  // the nodes read it
@@ -111,7 +121,7 @@ std::string first_difference(RecordingDecoders& decoders, const recording::Messa
 // planner's guidance; else every recorded topic). Throws std::invalid_argument naming a topic
 // that is not a TECS topic, not in the file, or the answer itself.
 std::vector<std::string> replayed_topics(const ReplayOptions& opt, const recording::McapReader& reader) {
-  const bool lockstep = opt.mode == "lockstep";
+  const bool lockstep = opt.mode == ReplayMode::lockstep;
   std::set<std::string> recorded;
   for (const auto& [id, c] : reader.channels()) recorded.insert(c.topic);
   std::vector<std::string> topics = opt.topics;
@@ -136,7 +146,7 @@ class Replay {
  public:
   Replay(const ReplayOptions& opt, recording::McapReader& reader)
       : opt_(opt),
-        lockstep_(opt.mode == "lockstep"),
+        lockstep_(opt.mode == ReplayMode::lockstep),
         reader_(reader),
         decoders_(opt.file),
         domain_(nodes::join_run(opt.dds)),
@@ -182,7 +192,7 @@ class Replay {
     const double wall_s = std::chrono::duration<double>(Clock::now() - t0_).count();
     std::cout << "tecs replay: " << opt_.file << ": " << published_ << " messages of " << used_topics_.size() << " topics";
     if (first_tick_) std::cout << ", ticks " << *first_tick_ << ".." << *last_tick_;
-    std::cout << " on DDS domain " << opt_.dds.domain << ", partition " << opt_.dds.partition << " (" << opt_.mode << "), " << wall_s
+    std::cout << " on DDS domain " << opt_.dds.domain << ", partition " << opt_.dds.partition << " (" << to_string(opt_.mode) << "), " << wall_s
               << " s, " << static_cast<std::uint64_t>(wall_s > 0 ? static_cast<double>(published_) / wall_s : 0.0) << " messages/s\n";
     if (!lockstep_) return 0;
     std::cout << "answers: " << answered_ << " " << opt_.answer << ", " << identical_ << " identical to the recording";
@@ -311,17 +321,17 @@ class Replay {
       pending_ = tick;
       if (is_final(m)) pending_final_ = true;
       if (profile == dds::QosProfile::telemetry) pending_frame_ = true;
-    } else if (opt_.mode == "fast" && ticked) {
+    } else if (opt_.mode == ReplayMode::fast && ticked) {
       if (pending_ && tick != *pending_) flush_all();  // a tick's samples leave together
       pending_ = tick;
     }
-    if (opt_.mode == "scaled") {
+    if (opt_.mode == ReplayMode::scaled) {
       if (!first_log_ns_) first_log_ns_ = m.log_time_ns;
       const double at_s = static_cast<double>(m.log_time_ns - std::min(*first_log_ns_, m.log_time_ns)) * 1e-9 / opt_.rate;
       std::this_thread::sleep_until(loop_start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(at_s)));
     }
     w->second->write(m.data);
-    if (opt_.mode == "scaled") w->second->flush();
+    if (opt_.mode == ReplayMode::scaled) w->second->flush();
     ++published_;
     used_topics_.insert(m.channel.topic);
     if (ticked) {
@@ -353,7 +363,7 @@ class Replay {
 };
 
 int run_replay(const ReplayOptions& opt) {
-  if (opt.mode == "lockstep" && opt.loops != 1) {
+  if (opt.mode == ReplayMode::lockstep && opt.loops != 1) {
     throw std::invalid_argument("--loop " + std::to_string(opt.loops) +
                                 ": lockstep replays once (the unit under test's state would carry over into the next pass); "
                                 "use --mode scaled or fast");
@@ -379,7 +389,8 @@ CommandRunner add_replay_command(CLI::App& app) {
                          "         tecs replay out/crawl/recording.mcap --domain 9 --partition hil");
   cmd->add_option("file", opt->file, "MCAP recording")->required()->check(CLI::ExistingFile);
   nodes::add_dds_options(*cmd, opt->dds, "replay", "to publish on");
-  cmd->add_option("--mode", opt->mode, "lockstep, scaled (recorded sim time / --rate) or fast")
+  cmd->add_option_function<std::string>(
+         "--mode", [opt](const std::string& m) { opt->mode = kReplayModes.at(m); }, "lockstep, scaled (recorded sim time / --rate) or fast")
       ->check(CLI::IsMember({"lockstep", "scaled", "fast"}));
   cmd->add_option("--topics", opt->topics, "Topics to publish (default: lockstep the sensors and the guidance, else every recorded topic)");
   cmd->add_option("--answer", opt->answer,

@@ -50,7 +50,7 @@ struct VerifyOptions {
   std::string planner;     // in process: a crawler planner
   std::string node;        // external: reel-controller or crawler
   nodes::DdsRun dds;
-  std::string source = "reel-controller";  // whose recorded commands to hold a controller against
+  std::string source{core::names::kReelController};  // whose recorded commands to hold a controller against
   std::string scenario;
   std::vector<std::string> tolerance;
   double relative = 0.0;
@@ -164,13 +164,13 @@ Outcome verify_external(const VerifyOptions& opt, const RecordedRun& run, Compar
 int run_verify(const VerifyOptions& opt) {
   const int targets = (opt.controller.empty() ? 0 : 1) + (opt.planner.empty() ? 0 : 1) + (opt.node.empty() ? 0 : 1);
   if (targets != 1) throw std::invalid_argument("give one of --controller NAME, --planner NAME and --node NODE");
-  if (!opt.node.empty() && opt.node != "reel-controller" && opt.node != "crawler") {
+  if (!opt.node.empty() && opt.node != core::names::kReelController && opt.node != core::names::kCrawler) {
     throw std::invalid_argument("--node " + opt.node + ": reel-controller or crawler");
   }
   if (!opt.node.empty() && opt.dds.partition.empty()) throw std::invalid_argument("--node needs --domain and --partition");
   const Tolerances tolerances = Tolerances::parse(opt.tolerance, opt.relative);
   const RecordedRun run = read_recorded_run(opt.file, opt.scenario, opt.source);
-  const bool guidance = !opt.planner.empty() || opt.node == "crawler";
+  const bool guidance = !opt.planner.empty() || opt.node == core::names::kCrawler;
   if (!guidance && run.commands.empty()) throw UnusableRecording(opt.file + ": no tecs/ActuatorCommand of " + opt.source);
   if (guidance && run.guidance.empty()) throw UnusableRecording(opt.file + ": no tecs/Guidance samples");
   Comparison cmp(guidance ? "tecs/Guidance" : "tecs/ActuatorCommand", tolerances, opt.show);

@@ -7,10 +7,10 @@
 
 namespace tecs::nodes {
 
-nlohmann::json health_json(const std::string& node, const std::string& mode, std::int64_t period_ns, const exec::RateGroupHealth& h,
+nlohmann::json health_json(const std::string& node, dds::TimeMode mode, std::int64_t period_ns, const exec::RateGroupHealth& h,
                            const exec::PeriodErrorHistogram* errors) {
   nlohmann::json j = {{"node", node},
-                      {"mode", mode},
+                      {"mode", std::string(dds::to_string(mode))},
                       {"period_ns", period_ns},
                       {"cycles", h.cycles},
                       {"slips", h.slips},

@@ -10,6 +10,7 @@
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/core/text_file.hpp"
 #include "tecs/exec/clock.hpp"
+#include "tecs/nodes/peer_wait.hpp"
 
 namespace tecs::nodes {
 
@@ -23,20 +24,18 @@ NodeScenario node_scenario(const NodeOptions& opt, const dds::Domain& domain) {
   }
   n.source = "tecs/Scenario (domain " + std::to_string(domain.id()) + ", partition " + domain.partition() + ")";
   dds::Reader<tecs_msg_ScenarioText> reader(domain);
-  const std::int64_t deadline = exec::monotonic_ns() + static_cast<std::int64_t>(opt.match_timeout_s * 1e9);
   bool got = false;
-  while (!got) {
+  const auto missing = [&] {
     reader.take([&](const tecs_msg_ScenarioText& t) {
       if (got || !t.yaml) return;
       n.yaml = t.yaml;
       got = true;
     });
-    if (got) break;
-    if (exec::monotonic_ns() > deadline) {
-      throw std::runtime_error("no scenario file given and no " + n.source + " sample within " + std::to_string(opt.match_timeout_s) +
-                               " s (is the plant running?)");
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return got ? std::string() : " a tecs/Scenario sample";
+  };
+  if (wait_for_peers(missing, opt.match_timeout_s) != PeerWait::matched) {
+    throw std::runtime_error("no scenario file given and no " + n.source + " sample within " + std::to_string(opt.match_timeout_s) +
+                             " s (is the plant running?)");
   }
   n.scenario = core::parse_scenario(n.yaml, n.source);
   return n;

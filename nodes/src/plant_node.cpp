@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tecs/nodes/health_report.hpp"
+#include "tecs/nodes/peer_wait.hpp"
 #include "tecs/nodes/plant_authority.hpp"
 #include "tecs/nodes/plant_cycle.hpp"
 #include "tecs/nodes/plant_drivers.hpp"
@@ -55,7 +56,7 @@ struct Peers {
 nlohmann::json rate_group_json(const PlantNodeOptions& opt, const plant::Plant& plant, const PlantCycle& cycle, double wall_s,
                                const exec::PeriodErrorHistogram& period_errors) {
   const exec::RateGroupHealth& health = cycle.health();
-  nlohmann::json rg = health_json(std::string(core::names::kPlant), std::string(dds::to_string(opt.mode)), plant.timing().control_period_ns,
+  nlohmann::json rg = health_json(std::string(core::names::kPlant), opt.mode, plant.timing().control_period_ns,
                                   health, period_errors.count() > 0 ? &period_errors : nullptr);
   rg["ticks"] = plant.tick();
   rg["control_period_ns"] = plant.timing().control_period_ns;
@@ -168,18 +169,13 @@ std::string PlantNode::missing() const {
 
 bool PlantNode::wait_for_peers() {
   status_.write(-1, dds::NodeState::starting, "waiting for peers");
-  const std::int64_t match_deadline = exec::monotonic_ns() + static_cast<std::int64_t>(opt_.node.match_timeout_s * 1e9);
-  while (!missing().empty()) {
-    if (exec::stop_requested()) return false;
-    if (exec::monotonic_ns() > match_deadline) {
-      exec::log::error("peers not matched within {} s:{} (domain {}, partition {})", opt_.node.match_timeout_s, missing(), domain_.id(),
-                       domain_.partition());
-      run_control_.write(0, 0, dds::RunState::failed, "peers not matched:" + missing());
-      return false;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const PeerWait wait = nodes::wait_for_peers([&] { return missing(); }, opt_.node.match_timeout_s);
+  if (wait == PeerWait::timed_out) {
+    exec::log::error("peers not matched within {} s:{} (domain {}, partition {})", opt_.node.match_timeout_s, missing(), domain_.id(),
+                     domain_.partition());
+    run_control_.write(0, 0, dds::RunState::failed, "peers not matched:" + missing());
   }
-  return true;
+  return wait == PeerWait::matched;
 }
 
 core::RunResult PlantNode::run_ticks(PlantCycle& cycle, PlantAuthority& authority, exec::PeriodErrorHistogram& period_errors_ns) {

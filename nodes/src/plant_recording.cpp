@@ -14,8 +14,6 @@
 namespace tecs::nodes {
 
 namespace {
-constexpr auto kDrainPeriod = std::chrono::milliseconds(10);
-constexpr auto kFlushPeriod = std::chrono::seconds(1);
 constexpr int kRecordingNice = 19;  // the lowest priority SCHED_OTHER has
 }  // namespace
 
@@ -48,15 +46,8 @@ void PlantRecording::run() {
   } catch (const std::exception& e) {
     exec::log::warn("recording: {}; the recording thread stays on the plant's CPUs", e.what());
   }
-  auto last_flush = std::chrono::steady_clock::now();
-  while (!stop_.load(std::memory_order_acquire)) {
-    std::this_thread::sleep_for(kDrainPeriod);
-    session_.drain();
-    if (std::chrono::steady_clock::now() - last_flush >= kFlushPeriod) {
-      session_.flush();
-      last_flush = std::chrono::steady_clock::now();
-    }
-  }
+  RecordingPump pump(session_);
+  while (!stop_.load(std::memory_order_acquire)) pump.beat();
 }
 
 RecordingResult PlantRecording::finish(double linger_s, double wall_s) {
@@ -64,7 +55,7 @@ RecordingResult PlantRecording::finish(double linger_s, double wall_s) {
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(linger_s));
   const std::set<std::string> own(own_topics_.begin(), own_topics_.end());
   // The thread drains meanwhile; the session's state is read here only through DDS's counts.
-  while (std::chrono::steady_clock::now() < deadline && session_.writers_left(own)) std::this_thread::sleep_for(kDrainPeriod);
+  while (std::chrono::steady_clock::now() < deadline && session_.writers_left(own)) std::this_thread::sleep_for(RecordingPump::kDrainPeriod);
   if (session_.writers_left(own)) exec::log::warn("recording: writers still matched {} s after the final tick; stopping", linger_s);
   stop_ = true;
   if (thread_.joinable()) thread_.join();

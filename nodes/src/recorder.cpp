@@ -4,7 +4,9 @@
 #include <csignal>
 #include <thread>
 
+#include "tecs/core/node_names.hpp"
 #include "tecs/nodes/node_options.hpp"
+#include "tecs/nodes/peer_wait.hpp"
 #include "tecs/exec/stop_signal.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/dds/endpoints.hpp"
@@ -37,27 +39,21 @@ std::optional<dds::Writer<tecs_msg_ScenarioText>> publish_scenario(const dds::Do
 // Step 2: until the --wait-for writers are matched (or the time is up), recording meanwhile.
 void wait_for_writers(RecordingSession& session, const RecorderOptions& opt,
                       const std::vector<std::pair<std::string, std::uint32_t>>& waits) {
-  const auto deadline = Clock::now() + seconds(opt.match_timeout_s);
-  for (std::string missing = session.unmatched(waits); !missing.empty(); missing = session.unmatched(waits)) {
-    if (exec::stop_requested()) return;
-    if (Clock::now() > deadline) {
-      exec::log::warn("recording: writers not matched within {} s:{}; recording anyway (their first samples may be missed)",
-                      opt.match_timeout_s, missing);
-      return;
-    }
-    session.drain();
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const PeerWait wait = wait_for_peers([&] { return session.unmatched(waits); }, opt.match_timeout_s, std::chrono::milliseconds(5),
+                                       [&] { session.drain(); });
+  if (wait == PeerWait::timed_out) {
+    exec::log::warn("recording: writers not matched within {} s:{}; recording anyway (their first samples may be missed)",
+                    opt.match_timeout_s, session.unmatched(waits));
   }
 }
 
 // Step 3 on: drains every 10 ms until the final tick (and the writers leave), a signal or the duration.
 std::string record_until_done(RecordingSession& session, const RecorderOptions& opt, Clock::time_point wall_start) {
-  auto last_flush = Clock::now();
+  RecordingPump pump(session, opt.flush_interval_s);
   auto final_deadline = Clock::time_point::max();
   for (;;) {
     if (exec::stop_requested()) return "a signal";
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    session.drain();
+    pump.beat();
     const auto now = Clock::now();
     if (session.final_seen()) {
       // The writers of the run leave after the final tick (the nodes stop, replay exits once
@@ -70,17 +66,13 @@ std::string record_until_done(RecordingSession& session, const RecorderOptions& 
       }
     }
     if (opt.max_duration_s > 0 && now - wall_start > seconds(opt.max_duration_s)) return "--duration";
-    if (now - last_flush >= seconds(opt.flush_interval_s)) {
-      session.flush();
-      last_flush = now;
-    }
   }
 }
 
 }  // namespace
 
 void add_recorder_options(CLI::App& app, RecorderOptions& o) {
-  add_dds_options(app, o.dds, "recorder");
+  add_dds_options(app, o.dds, std::string(core::names::kRecorder));
   app.add_option("--out", o.out_file, "MCAP file to write (its folder is created)")->required();
   app.add_option("--stats", o.stats_file, "Statistics JSON (default: beside the MCAP file, <name>.json)");
   app.add_option("--topics", o.choice.topics, "Topics to record (default: every TECS topic)");

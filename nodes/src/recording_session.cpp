@@ -1,5 +1,7 @@
 #include "tecs/nodes/recording_session.hpp"
 
+#include <thread>
+
 #include <algorithm>
 #include <fstream>
 #include <limits>
@@ -403,6 +405,15 @@ RecordingResult RecordingSession::finish(const std::string& stopped_by, double w
     exec::log::info("{}", summary);
   }
   return result;
+}
+
+void RecordingPump::beat() {
+  std::this_thread::sleep_for(kDrainPeriod);
+  session_.drain();
+  if (std::chrono::steady_clock::now() - last_flush_ >= flush_interval_) {
+    session_.flush();
+    last_flush_ = std::chrono::steady_clock::now();
+  }
 }
 
 }  // namespace tecs::nodes

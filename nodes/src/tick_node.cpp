@@ -153,7 +153,7 @@ core::ExitStatus TickNode::lockstep() {
   {
     std::lock_guard<std::mutex> hold(state_.lock);
     state_.finished = true;  // a listener still running returns at once
-    report = health_json(spec_.name, "lockstep", period_ns_, lockstep_health_, nullptr);
+    report = health_json(spec_.name, dds::TimeMode::lockstep, period_ns_, lockstep_health_, nullptr);
   }
   report["retransmitted_bytes"] = output_.retransmitted_bytes();
   supervision_.publish_health(state_.last_tick);

@@ -26,7 +26,7 @@ core::ExitStatus TickNode::realtime() {
   nlohmann::json report;
   {
     std::lock_guard<std::mutex> hold(state_.lock);
-    report = health_json(spec_.name, "realtime", period_ns_, rg.health(), &rg.period_errors());
+    report = health_json(spec_.name, dds::TimeMode::realtime, period_ns_, rg.health(), &rg.period_errors());
   }
   report["retransmitted_bytes"] = output_.retransmitted_bytes();
   supervision_.publish_health(state_.last_tick);

@@ -12,9 +12,10 @@
 // so that T = k (L - l_ref) + (2 zeta k / w) L': a proportional term on the length and a
 // derivative term, hauling in while the segment lengthens. Then  mu L'' = -k (L - l_ref) -
 // (2 zeta k / w) L', i.e.  L'' + 2 zeta w L' + w^2 (L - l_ref) = 0: exactly zeta of critical.
-// L' is the segment's length rate from navigation; l0'_others is the rate the crawler
-// planner's feed-forward gives the segment (echoed in the sensors), so a commanded crawl is not
-// damped away. (Estimating it as "measured reel rate minus my own command" feeds the reel's
+// L' is the segment's length rate from navigation; l0'_others is the natural-length rate the
+// feed-forward gives the segment (the crawler's and the reels' feed-forward the reel controller
+// itself applied over the tick just ended: it owns the feed-forward, docs/architecture.md), so a
+// commanded crawl is not damped away. (Estimating it as "measured reel rate minus my own command" feeds the reel's
 // acceleration lag back through the gain 2 zeta/(w tau) ~ 400 and is unstable.) d goes back to zero whenever the segment stops
 // stretching, so the damper pays out nothing net, whatever w does meanwhile. The reel is a
 // rate actuator, so d is servoed: rate = (d - d_paid) / tau with tau = two control periods.

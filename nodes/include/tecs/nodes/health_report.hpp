@@ -8,13 +8,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tecs/dds/codec.hpp"
 #include "tecs/exec/period_error_histogram.hpp"
 #include "tecs/exec/rate_group.hpp"
 
 namespace tecs::nodes {
 
-//! mode: "lockstep" or "realtime"; period_errors: null when the group had no deadlines.
-nlohmann::json health_json(const std::string& node, const std::string& mode, std::int64_t period_ns, const exec::RateGroupHealth& health,
+//! period_errors: null when the group had no deadlines.
+nlohmann::json health_json(const std::string& node, dds::TimeMode mode, std::int64_t period_ns, const exec::RateGroupHealth& health,
                            const exec::PeriodErrorHistogram* period_errors);
 //! Writes it (nothing when path is empty); throws naming the path when it cannot.
 void write_health_report(const std::string& path, const nlohmann::json& report);

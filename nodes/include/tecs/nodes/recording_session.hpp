@@ -19,6 +19,7 @@
 // the samples of ticks that are multiples of N are written, and losses are counted on those
 // ticks; every other topic is written whole. The channel's metadata says so (`tecs.record_every`).
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -82,6 +83,24 @@ class RecordingSession {
  private:
   struct State;
   std::unique_ptr<State> state_;
+};
+
+//! The recording's pace, written once for the plant's recording thread and the recorder node:
+//! every 10 ms the session is drained, and at least every flush interval a chunk is closed.
+class RecordingPump {
+ public:
+  explicit RecordingPump(RecordingSession& session, double flush_interval_s = 1.0)
+      : session_(session),
+        flush_interval_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(flush_interval_s))),
+        last_flush_(std::chrono::steady_clock::now()) {}
+  //! Sleeps one drain period, drains, and flushes when the interval has passed.
+  void beat();
+  static constexpr std::chrono::milliseconds kDrainPeriod{10};
+
+ private:
+  RecordingSession& session_;
+  std::chrono::steady_clock::duration flush_interval_;
+  std::chrono::steady_clock::time_point last_flush_;
 };
 
 //! "--wait-for TOPIC[=N]" into {TOPIC, N}; throws std::runtime_error on a bad count.
