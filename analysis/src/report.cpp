@@ -263,7 +263,10 @@ void write_file(const fs::path& path, const std::string& text) {
 }
 }  // namespace
 
-void build_comparison_rows(Analysis& a) {
+namespace {
+
+// The station keeping's figures against the paper's (Figs. 4-5).
+void station_keeping_rows(Analysis& a) {
   const auto& sk = a.station_keeping;
   const auto& st = a.station_accelerations.axes;
   const auto& el = a.elevator_accelerations.axes;
@@ -324,8 +327,13 @@ void build_comparison_rows(Analysis& a) {
        sk.elevator_long_thermal_band_rms_g ? g(*sk.elevator_long_thermal_band_rms_g) : not_resolved,
        sk.elevator_long_thermal_band_rms_g ? order_agreement(*sk.elevator_long_thermal_band_rms_g, paper::kElevatorThermalLines_g) : "-"},
   };
-  // NOLINTEND(bugprone-suspicious-missing-comma)
+}
 
+// The requirements: the Station below 1e-5 g, the elevator's g-level in its range.
+void requirement_rows(Analysis& a) {
+  const auto& sk = a.station_keeping;
+  const auto& st = a.station_accelerations.axes;
+  const auto& el = a.elevator_accelerations.axes;
   const double station_max = a.station_accelerations.max_magnitude_g;
   const bool met = station_max < paper::kStationRequirement_g;
   const double elevator_level = std::abs(el[2].spectrum.dc);
@@ -347,6 +355,10 @@ void build_comparison_rows(Analysis& a) {
                                   relative(*sk.tip_long_dc_g, paper::kGLevelHigh_g)});
   }
 
+}
+
+// The crawl's figures against the paper's (Figs. 6-7).
+void maneuver_rows(Analysis& a) {
   a.maneuver_rows.clear();
   if (a.maneuver) {
     const auto& m = *a.maneuver;
@@ -389,6 +401,15 @@ void build_comparison_rows(Analysis& a) {
         final_level >= paper::kGLevelLow_g && final_level <= paper::kGLevelHigh_g ? "inside the range" : "outside the range"};
   }
 }
+
+}  // namespace
+
+void build_comparison_rows(Analysis& a) {
+  station_keeping_rows(a);
+  requirement_rows(a);
+  maneuver_rows(a);
+}
+// NOLINTEND(bugprone-suspicious-missing-comma)
 
 void write_report(Analysis& a) {
   const std::string title = "Analysis of run " + a.run.scenario_name;

@@ -113,12 +113,16 @@ void McapReader::Impl::add_channel(const Channel& c, std::uint64_t at) {
   }
 }
 
-bool McapReader::Impl::read_summary() {
+namespace {
+constexpr const char* kScanning = "; reading the data section by scanning";
+}  // namespace
+
+std::optional<detail::Footer> McapReader::Impl::read_footer() {
   const std::uint64_t size = file.size();
-  const char* fallback = "; reading the data section by scanning";
+  const char* fallback = kScanning;
   if (size < header_end + kTrailerBytes) {
     note(issue(size, "file ends without a Footer record and closing magic (expected in its last 37 bytes)" + std::string(fallback)));
-    return false;
+    return std::nullopt;
   }
   const std::uint64_t footer_at = size - kTrailerBytes;
   std::vector<std::byte> t;
@@ -127,99 +131,120 @@ bool McapReader::Impl::read_summary() {
   if (!is_magic(trailer.last(kMagic.size()))) {
     note(issue(size - kMagic.size(), "expected the Footer record and the closing MCAP magic at the end of the file, found " +
                                          hex_bytes(trailer.last(kMagic.size())) + fallback));
-    return false;
+    return std::nullopt;
   }
   if (static_cast<std::uint8_t>(trailer[0]) != static_cast<std::uint8_t>(Opcode::footer) ||
       detail::load_u64(trailer.data() + 1) != kFooterContentBytes) {
     note(issue(footer_at, "expected the Footer record (op 0x02, 20 content bytes) before the closing magic, found op " +
                               hex_bytes(trailer.first(1)) + " with " + std::to_string(detail::load_u64(trailer.data() + 1)) +
                               " content bytes" + fallback));
-    return false;
+    return std::nullopt;
   }
   const detail::Footer footer = detail::parse_footer(trailer.subspan(kRecordPrefixBytes, kFooterContentBytes));
-  if (footer.summary_start == 0) return false;  // a file without summary: scanned, not a problem
+  if (footer.summary_start == 0) return std::nullopt;  // a file without summary: scanned, not a problem
   if (footer.summary_start < header_end || footer.summary_start > footer_at) {
     note(issue(footer_at + kRecordPrefixBytes, "Footer.summary_start " + std::to_string(footer.summary_start) +
                                                    " lies outside the file's records [" + std::to_string(header_end) + ", " +
                                                    std::to_string(footer_at) + "]" + fallback));
-    return false;
+    return std::nullopt;
   }
   if (footer.summary_offset_start != 0 && (footer.summary_offset_start < footer.summary_start || footer.summary_offset_start > footer_at)) {
     note(issue(footer_at + kRecordPrefixBytes + 8, "Footer.summary_offset_start " + std::to_string(footer.summary_offset_start) +
                                                        " lies outside the summary [" + std::to_string(footer.summary_start) + ", " +
                                                        std::to_string(footer_at) + "]" + fallback));
-    return false;
+    return std::nullopt;
   }
-  // The summary, the summary offsets and the footer up to its summary_crc.
-  std::vector<std::byte> s;
+  return footer;
+}
+
+// The summary, the summary offsets and the footer up to its summary_crc; false when the CRC
+// does not hold.
+bool McapReader::Impl::read_summary_bytes(const detail::Footer& footer, std::vector<std::byte>& s) {
+  const std::uint64_t footer_at = file.size() - kTrailerBytes;
   const std::uint64_t crc_end = footer_at + kRecordPrefixBytes + 16;
   file.read(footer.summary_start, crc_end - footer.summary_start, s);
-  if (footer.summary_crc != 0) {
-    const std::uint32_t got = crc32(s);
-    if (got != footer.summary_crc) {
-      note(issue(footer.summary_start, "summary CRC mismatch: the footer says " + hex32(footer.summary_crc) +
-                                           ", the bytes from summary_start to the footer's summary_crc give " + hex32(got) + fallback));
-      return false;
+  if (footer.summary_crc == 0) return true;
+  const std::uint32_t got = crc32(s);
+  if (got == footer.summary_crc) return true;
+  note(issue(footer.summary_start, "summary CRC mismatch: the footer says " + hex32(footer.summary_crc) +
+                                       ", the bytes from summary_start to the footer's summary_crc give " + hex32(got) + kScanning));
+  return false;
+}
+
+// One record of the summary into `out`; false (noted) when it points outside the data section.
+bool McapReader::Impl::summary_record(const RecordSpan& r, std::span<const std::byte> content, const detail::Footer& footer,
+                                      SummaryRecords& out) {
+  switch (static_cast<Opcode>(r.opcode)) {
+    case Opcode::schema: {
+      Schema sc = detail::parse_schema(content);
+      if (sc.id != 0) out.schemas.emplace(sc.id, std::move(sc));
+      break;
     }
+    case Opcode::channel: {
+      Channel c = detail::parse_channel(content);
+      out.channels.emplace(c.id, std::move(c));
+      break;
+    }
+    case Opcode::statistics:
+      out.statistics = detail::parse_statistics(content);
+      break;
+    case Opcode::chunk_index: {
+      detail::ChunkIndex ci = detail::parse_chunk_index(content);
+      if (ci.chunk_start_offset < header_end || ci.chunk_length < kRecordPrefixBytes || ci.chunk_start_offset > footer.summary_start ||
+          ci.chunk_length > footer.summary_start - ci.chunk_start_offset) {
+        note(issue(r.offset, "Chunk Index points at bytes [" + std::to_string(ci.chunk_start_offset) + ", +" +
+                                 std::to_string(ci.chunk_length) + "), outside the data section [" + std::to_string(header_end) + ", " +
+                                 std::to_string(footer.summary_start) + ")" + kScanning));
+        return false;
+      }
+      out.indexes.push_back(std::move(ci));
+      break;
+    }
+    default:
+      break;  // attachment/metadata indexes and future records: not needed here
   }
+  return true;
+}
+
+bool McapReader::Impl::parse_summary(const detail::Footer& footer, const std::vector<std::byte>& s, SummaryRecords& out) {
+  const std::uint64_t footer_at = file.size() - kTrailerBytes;
   const std::uint64_t summary_end = footer.summary_offset_start != 0 ? footer.summary_offset_start : footer_at;
   std::uint64_t pos = footer.summary_start;
-  std::vector<detail::ChunkIndex> indexes;
-  std::map<std::uint16_t, Schema> found_schemas;
-  std::map<std::uint16_t, Channel> found_channels;
-  std::optional<Statistics> found_stats;
   while (pos < summary_end) {
     RecordSpan r;
     if (auto i = frame(pos, summary_end, r)) {
-      i->what = "in the summary: " + i->what + fallback;
+      i->what = "in the summary: " + i->what + kScanning;
       note(*i);
       return false;
     }
     const auto content = std::span<const std::byte>(s).subspan(pos - footer.summary_start + kRecordPrefixBytes, r.content_length);
     try {
-      switch (static_cast<Opcode>(r.opcode)) {
-        case Opcode::schema: {
-          Schema sc = detail::parse_schema(content);
-          if (sc.id != 0) found_schemas.emplace(sc.id, std::move(sc));
-          break;
-        }
-        case Opcode::channel: {
-          Channel c = detail::parse_channel(content);
-          found_channels.emplace(c.id, std::move(c));
-          break;
-        }
-        case Opcode::statistics:
-          found_stats = detail::parse_statistics(content);
-          break;
-        case Opcode::chunk_index: {
-          detail::ChunkIndex ci = detail::parse_chunk_index(content);
-          if (ci.chunk_start_offset < header_end || ci.chunk_length < kRecordPrefixBytes || ci.chunk_start_offset > footer.summary_start ||
-              ci.chunk_length > footer.summary_start - ci.chunk_start_offset) {
-            note(issue(pos, "Chunk Index points at bytes [" + std::to_string(ci.chunk_start_offset) + ", +" +
-                                std::to_string(ci.chunk_length) + "), outside the data section [" + std::to_string(header_end) + ", " +
-                                std::to_string(footer.summary_start) + ")" + fallback));
-            return false;
-          }
-          indexes.push_back(std::move(ci));
-          break;
-        }
-        default:
-          break;  // attachment/metadata indexes and future records: not needed here
-      }
+      if (!summary_record(r, content, footer, out)) return false;
     } catch (const FormatError& e) {
-      note(issue(pos + kRecordPrefixBytes + e.offset(), record_name(r.opcode) + " in the summary: " + e.what() + fallback));
+      note(issue(pos + kRecordPrefixBytes + e.offset(), record_name(r.opcode) + " in the summary: " + e.what() + kScanning));
       return false;
     }
     pos = r.end();
   }
-  schemas = std::move(found_schemas);
-  channels = std::move(found_channels);
-  statistics = std::move(found_stats);
-  if (indexes.empty() && !(statistics && statistics->message_count == 0)) {
+  return true;
+}
+
+bool McapReader::Impl::read_summary() {
+  const std::optional<detail::Footer> footer = read_footer();
+  if (!footer) return false;
+  std::vector<std::byte> s;
+  if (!read_summary_bytes(*footer, s)) return false;
+  SummaryRecords found;
+  if (!parse_summary(*footer, s, found)) return false;
+  schemas = std::move(found.schemas);
+  channels = std::move(found.channels);
+  statistics = std::move(found.statistics);
+  if (found.indexes.empty() && !(statistics && statistics->message_count == 0)) {
     return false;  // a summary without chunk indexes: the messages are found by scanning
   }
-  std::sort(indexes.begin(), indexes.end(), [](const auto& a, const auto& b) { return a.chunk_start_offset < b.chunk_start_offset; });
-  for (const auto& ci : indexes) {
+  std::sort(found.indexes.begin(), found.indexes.end(),
+            [](const auto& a, const auto& b) { return a.chunk_start_offset < b.chunk_start_offset; });
+  for (const auto& ci : found.indexes) {
     ChunkInfo info{ci.chunk_start_offset, ci.chunk_length,    ci.message_start_time, ci.message_end_time,
                    ci.compression,        ci.compressed_size, ci.uncompressed_size,  {}};
     for (const auto& [id, off] : ci.message_index_offsets) info.channel_ids.push_back(id);

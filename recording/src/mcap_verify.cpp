@@ -229,7 +229,19 @@ class Verifier {
     return std::nullopt;
   }
 
-  std::optional<Issue> summary() {
+  // The summary's records, and how they are grouped by opcode: (opcode, start, length) of each run.
+  struct SummaryRecords {
+    std::vector<detail::SummaryOffset> groups;
+    std::vector<detail::ChunkIndex> indexes;
+    std::map<std::uint16_t, Schema> schemas;
+    std::map<std::uint16_t, Channel> channels;
+    std::optional<Statistics> stats;
+  };
+
+  // The trailer: the footer record and the closing magic, the footer's fields against the file.
+  // `has_summary` false: the footer says there is none (and rightly).
+  std::optional<Issue> footer(detail::Footer& f, bool& has_summary) {
+    has_summary = false;
     if (size_ < found_.data_end_end + kTrailerBytes) {
       return r_.issue(found_.data_end_end,
                       "expected the footer and closing magic after the data section; the file ends at byte " + std::to_string(size_));
@@ -238,14 +250,12 @@ class Verifier {
     std::vector<std::byte> t;
     r_.file.read(footer_at, kTrailerBytes, t);
     const std::span<const std::byte> trailer(t);
-    if (!std::ranges::equal(trailer.last(kMagic.size()), kMagic)) {
-      return r_.issue(size_ - kMagic.size(), "expected the closing MCAP magic");
-    }
+    if (!std::ranges::equal(trailer.last(kMagic.size()), kMagic)) return r_.issue(size_ - kMagic.size(), "expected the closing MCAP magic");
     if (static_cast<std::uint8_t>(trailer[0]) != static_cast<std::uint8_t>(Opcode::footer) ||
         detail::load_u64(trailer.data() + 1) != kFooterContentBytes) {
       return r_.issue(footer_at, "expected the Footer record (op 0x02, 20 content bytes) before the closing magic");
     }
-    const detail::Footer f = detail::parse_footer(trailer.subspan(kRecordPrefixBytes));
+    f = detail::parse_footer(trailer.subspan(kRecordPrefixBytes));
     const std::uint64_t footer_fields = footer_at + kRecordPrefixBytes;
     if (f.summary_start == 0) {
       if (f.summary_offset_start != 0 || found_.data_end_end != footer_at) {
@@ -263,67 +273,78 @@ class Verifier {
       return r_.issue(footer_fields + 8, "Footer.summary_offset_start " + std::to_string(f.summary_offset_start) + " lies outside [" +
                                              std::to_string(f.summary_start) + ", " + std::to_string(footer_at) + "]");
     }
+    has_summary = true;
+    return std::nullopt;
+  }
+
+  // One record of the summary, its opcode's group kept together as the spec asks.
+  std::optional<Issue> summary_record(const RecordSpan& rec, std::uint64_t pos, std::span<const std::byte> content, SummaryRecords& out) {
+    if (!out.groups.empty() && out.groups.back().group_opcode == rec.opcode) {
+      out.groups.back().group_length += rec.end() - pos;
+    } else {
+      for (const auto& g : out.groups) {
+        if (g.group_opcode == rec.opcode) {
+          return r_.issue(pos, record_name(rec.opcode) +
+                                   " in the summary apart from the others of its opcode "
+                                   "(the spec asks for them grouped)");
+        }
+      }
+      out.groups.push_back({rec.opcode, pos, rec.end() - pos});
+    }
+    switch (static_cast<Opcode>(rec.opcode)) {
+      case Opcode::schema: {
+        Schema sc = detail::parse_schema(content);
+        out.schemas.emplace(sc.id, std::move(sc));
+        break;
+      }
+      case Opcode::channel: {
+        Channel c = detail::parse_channel(content);
+        out.channels.emplace(c.id, std::move(c));
+        break;
+      }
+      case Opcode::chunk_index:
+        out.indexes.push_back(detail::parse_chunk_index(content));
+        break;
+      case Opcode::statistics:
+        if (out.stats) return r_.issue(pos, "a second Statistics record in the summary");
+        out.stats = detail::parse_statistics(content);
+        break;
+      case Opcode::attachment_index:
+      case Opcode::metadata_index:
+        break;
+      default:
+        return r_.issue(pos, record_name(rec.opcode) + " in the summary, where the spec does not allow it");
+    }
+    return std::nullopt;
+  }
+
+  std::optional<Issue> summary() {
+    detail::Footer f;
+    bool has_summary = false;
+    if (auto i = footer(f, has_summary)) return i;
+    if (!has_summary) return std::nullopt;
+    const std::uint64_t footer_at = size_ - kTrailerBytes;
+    const std::uint64_t summary_end = f.summary_offset_start != 0 ? f.summary_offset_start : footer_at;
     std::vector<std::byte> s;
-    r_.file.read(f.summary_start, footer_fields + 16 - f.summary_start, s);
+    r_.file.read(f.summary_start, footer_at + kRecordPrefixBytes + 16 - f.summary_start, s);
     if (f.summary_crc != 0 && crc32(s) != f.summary_crc) {
       return r_.issue(f.summary_start,
                       "summary CRC mismatch: the footer says " + hex32(f.summary_crc) + ", the summary gives " + hex32(crc32(s)));
     }
-    // The summary's records, grouped by opcode: (opcode, start, length) of each run.
-    std::vector<detail::SummaryOffset> groups;
-    std::vector<detail::ChunkIndex> indexes;
-    std::map<std::uint16_t, Schema> schemas;
-    std::map<std::uint16_t, Channel> channels;
-    std::optional<Statistics> stats;
-    std::uint64_t pos = f.summary_start;
-    while (pos < summary_end) {
+    SummaryRecords found;
+    for (std::uint64_t pos = f.summary_start; pos < summary_end;) {
       RecordSpan rec;
       if (auto i = r_.frame(pos, summary_end, rec)) return i;
       const auto content = std::span<const std::byte>(s).subspan(pos - f.summary_start + kRecordPrefixBytes, rec.content_length);
-      if (!groups.empty() && groups.back().group_opcode == rec.opcode) {
-        groups.back().group_length += rec.end() - pos;
-      } else {
-        for (const auto& g : groups) {
-          if (g.group_opcode == rec.opcode) {
-            return r_.issue(pos, record_name(rec.opcode) +
-                                     " in the summary apart from the others of its opcode "
-                                     "(the spec asks for them grouped)");
-          }
-        }
-        groups.push_back({rec.opcode, pos, rec.end() - pos});
-      }
       try {
-        switch (static_cast<Opcode>(rec.opcode)) {
-          case Opcode::schema: {
-            Schema sc = detail::parse_schema(content);
-            schemas.emplace(sc.id, std::move(sc));
-            break;
-          }
-          case Opcode::channel: {
-            Channel c = detail::parse_channel(content);
-            channels.emplace(c.id, std::move(c));
-            break;
-          }
-          case Opcode::chunk_index:
-            indexes.push_back(detail::parse_chunk_index(content));
-            break;
-          case Opcode::statistics:
-            if (stats) return r_.issue(pos, "a second Statistics record in the summary");
-            stats = detail::parse_statistics(content);
-            break;
-          case Opcode::attachment_index:
-          case Opcode::metadata_index:
-            break;
-          default:
-            return r_.issue(pos, record_name(rec.opcode) + " in the summary, where the spec does not allow it");
-        }
+        if (auto i = summary_record(rec, pos, content, found)) return i;
       } catch (const FormatError& e) {
         return r_.issue(pos + kRecordPrefixBytes + e.offset(), record_name(rec.opcode) + ": " + e.what());
       }
       pos = rec.end();
     }
-    if (auto i = summary_offsets(f, footer_at, groups)) return i;
-    return cross_check(f.summary_start, schemas, channels, indexes, stats);
+    if (auto i = summary_offsets(f, footer_at, found.groups)) return i;
+    return cross_check(f.summary_start, found.schemas, found.channels, found.indexes, found.stats);
   }
 
   std::optional<Issue> summary_offsets(const detail::Footer& f, std::uint64_t footer_at, const std::vector<detail::SummaryOffset>& groups) {

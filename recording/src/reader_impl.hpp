@@ -62,6 +62,17 @@ struct McapReader::Impl {
   std::optional<Issue> frame(std::uint64_t offset, std::uint64_t limit, RecordSpan& out) const;
   std::optional<Issue> read_header();
   bool read_summary();
+  //! What a summary holds that the reader keeps.
+  struct SummaryRecords {
+    std::vector<detail::ChunkIndex> indexes;
+    std::map<std::uint16_t, Schema> schemas;
+    std::map<std::uint16_t, Channel> channels;
+    std::optional<Statistics> statistics;
+  };
+  std::optional<detail::Footer> read_footer();
+  bool read_summary_bytes(const detail::Footer& footer, std::vector<std::byte>& s);
+  bool parse_summary(const detail::Footer& footer, const std::vector<std::byte>& s, SummaryRecords& out);
+  bool summary_record(const RecordSpan& r, std::span<const std::byte> content, const detail::Footer& footer, SummaryRecords& out);
   void scan_data();
   void add_schema(const Schema& s, std::uint64_t at);
   void add_channel(const Channel& c, std::uint64_t at);
