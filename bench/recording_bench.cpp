@@ -10,11 +10,11 @@
 //   build/bin/recording_bench [RUNS] [FILE]     (default 3 runs, <tmp>/recording_bench.mcap)
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -31,8 +31,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "tecs/exec/cpu_placement.hpp"
 #include "tecs/exec/clock.hpp"
+#include "tecs/exec/cpu_placement.hpp"
 #include "tecs/exec/real_time_priority.hpp"
 
 namespace {

@@ -354,7 +354,6 @@ void requirement_rows(Analysis& a) {
                                   stated_g(paper::kGLevelHigh_g) + " at the tip", g(*sk.tip_long_dc_g),
                                   relative(*sk.tip_long_dc_g, paper::kGLevelHigh_g)});
   }
-
 }
 
 // The crawl's figures against the paper's (Figs. 6-7).

@@ -11,10 +11,10 @@
 
 #include "tecs/core/node_names.hpp"
 
-#include "tecs/nodes/node_options.hpp"
-#include "tecs/nodes/plant_node.hpp"
 #include "tecs/exec/log.hpp"
 #include "tecs/nodes/guarded_main.hpp"
+#include "tecs/nodes/node_options.hpp"
+#include "tecs/nodes/plant_node.hpp"
 
 namespace {
 int run_main(int argc, char** argv) {

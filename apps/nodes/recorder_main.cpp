@@ -6,10 +6,10 @@
 
 #include "tecs/core/node_names.hpp"
 
-#include "tecs/nodes/node_options.hpp"
-#include "tecs/nodes/recorder.hpp"
 #include "tecs/exec/log.hpp"
 #include "tecs/nodes/guarded_main.hpp"
+#include "tecs/nodes/node_options.hpp"
+#include "tecs/nodes/recorder.hpp"
 
 namespace {
 int run_main(int argc, char** argv) {

@@ -1,8 +1,8 @@
 // `tecs bridge`: a running stack's topics, live, in Foxglove Studio (apps/bridge/bridge_server.hpp).
 #include <memory>
 
-#include "tecs/bridge/bridge_server.hpp"
 #include "commands.hpp"
+#include "tecs/bridge/bridge_server.hpp"
 #include "tecs/core/node_names.hpp"
 #include "tecs/nodes/node_options.hpp"
 

@@ -6,9 +6,9 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
-#include "tecs/nodes/node_options.hpp"
 #include "tecs/exec/log.hpp"
 #include "tecs/nodes/guarded_main.hpp"
+#include "tecs/nodes/node_options.hpp"
 
 namespace {
 

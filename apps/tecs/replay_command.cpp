@@ -29,13 +29,13 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "tecs/nodes/node_options.hpp"
 #include "recording_decoders.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/dds/raw_endpoints.hpp"
 #include "tecs/dds/topic_registry.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/nodes/node_options.hpp"
 #include "tecs/nodes/stand_in_plant.hpp"
 
 namespace tecs::apps {
@@ -44,7 +44,8 @@ namespace {
 
 //! How replay paces what it publishes.
 enum class ReplayMode { lockstep, scaled, fast };
-const std::map<std::string, ReplayMode> kReplayModes = {{"lockstep", ReplayMode::lockstep}, {"scaled", ReplayMode::scaled}, {"fast", ReplayMode::fast}};
+const std::map<std::string, ReplayMode> kReplayModes = {
+    {"lockstep", ReplayMode::lockstep}, {"scaled", ReplayMode::scaled}, {"fast", ReplayMode::fast}};
 std::string to_string(ReplayMode m) {
   for (const auto& [name, mode] : kReplayModes) {
     if (mode == m) return name;
@@ -192,8 +193,9 @@ class Replay {
     const double wall_s = std::chrono::duration<double>(Clock::now() - t0_).count();
     std::cout << "tecs replay: " << opt_.file << ": " << published_ << " messages of " << used_topics_.size() << " topics";
     if (first_tick_) std::cout << ", ticks " << *first_tick_ << ".." << *last_tick_;
-    std::cout << " on DDS domain " << opt_.dds.domain << ", partition " << opt_.dds.partition << " (" << to_string(opt_.mode) << "), " << wall_s
-              << " s, " << static_cast<std::uint64_t>(wall_s > 0 ? static_cast<double>(published_) / wall_s : 0.0) << " messages/s\n";
+    std::cout << " on DDS domain " << opt_.dds.domain << ", partition " << opt_.dds.partition << " (" << to_string(opt_.mode) << "), "
+              << wall_s << " s, " << static_cast<std::uint64_t>(wall_s > 0 ? static_cast<double>(published_) / wall_s : 0.0)
+              << " messages/s\n";
     if (!lockstep_) return 0;
     std::cout << "answers: " << answered_ << " " << opt_.answer << ", " << identical_ << " identical to the recording";
     if (first_mismatch_) std::cout << "; first difference: " << *first_mismatch_;

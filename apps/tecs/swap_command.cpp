@@ -22,13 +22,13 @@
 #include <unistd.h>
 
 #include "commands.hpp"
-#include "tecs/nodes/node_options.hpp"
 #include "tecs/core/node_names.hpp"
 #include "tecs/dds/authority_codec.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/exec/log.hpp"
 #include "tecs/launch/spawn.hpp"
+#include "tecs/nodes/node_options.hpp"
 #include "tecs/nodes/peer_wait.hpp"
 
 namespace tecs::apps {

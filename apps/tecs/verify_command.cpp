@@ -24,21 +24,21 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "tecs/nodes/node_options.hpp"
 #include "recording_decoders.hpp"
-#include "verify_compare.hpp"
-#include "verify_recording.hpp"
 #include "tecs/controllers/crawler_planner.hpp"
 #include "tecs/controllers/reel_controller.hpp"
+#include "tecs/core/node_names.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/core/timing.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/dds/raw_endpoints.hpp"
 #include "tecs/dds/topic_registry.hpp"
-#include "tecs/core/node_names.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/nodes/node_options.hpp"
 #include "tecs/nodes/stand_in_plant.hpp"
+#include "verify_compare.hpp"
+#include "verify_recording.hpp"
 
 namespace tecs::apps {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "tecs/core/scenario.hpp"
 #include "recording_decoders.hpp"
+#include "tecs/core/scenario.hpp"
 #include "tecs/core/signals.hpp"
 
 namespace tecs::apps {

@@ -7,12 +7,12 @@
 #include <optional>
 
 #include "tecs/bridge/foxglove_protocol.hpp"
+#include "tecs/bridge/websocket_server.hpp"
 #include "tecs/cdr/cdr_decoder.hpp"
 #include "tecs/dds/raw_endpoints.hpp"
 #include "tecs/dds/topic_registry.hpp"
 #include "tecs/exec/log.hpp"
 #include "tecs/exec/stop_signal.hpp"
-#include "tecs/bridge/websocket_server.hpp"
 
 namespace tecs::bridge {
 

@@ -11,9 +11,9 @@
 #include <unistd.h>
 
 #include <spdlog/async.h>
-#include "tecs/exec/real_time_priority.hpp"
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
+#include "tecs/exec/real_time_priority.hpp"
 
 namespace tecs::exec::log {
 

@@ -4,9 +4,9 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
-#include <utility>
 #include <sstream>
 #include <system_error>
+#include <utility>
 
 #include "loopback_config.hpp"
 #include "tecs/dds/dds_error.hpp"

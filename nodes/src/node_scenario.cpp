@@ -7,8 +7,8 @@
 #include <thread>
 
 #include "tecs/core/scenario_loader.hpp"
-#include "tecs/dds/endpoints.hpp"
 #include "tecs/core/text_file.hpp"
+#include "tecs/dds/endpoints.hpp"
 #include "tecs/exec/clock.hpp"
 #include "tecs/nodes/peer_wait.hpp"
 

@@ -8,11 +8,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tecs/nodes/health_report.hpp"
-#include "tecs/nodes/peer_wait.hpp"
-#include "tecs/nodes/plant_authority.hpp"
-#include "tecs/nodes/plant_cycle.hpp"
-#include "tecs/nodes/plant_drivers.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/core/text_file.hpp"
 #include "tecs/dds/codec.hpp"
@@ -22,6 +17,11 @@
 #include "tecs/exec/clock.hpp"
 #include "tecs/exec/log.hpp"
 #include "tecs/exec/stop_signal.hpp"
+#include "tecs/nodes/health_report.hpp"
+#include "tecs/nodes/peer_wait.hpp"
+#include "tecs/nodes/plant_authority.hpp"
+#include "tecs/nodes/plant_cycle.hpp"
+#include "tecs/nodes/plant_drivers.hpp"
 #include "tecs/plant/plant.hpp"
 
 namespace tecs::nodes {
@@ -56,8 +56,8 @@ struct Peers {
 nlohmann::json rate_group_json(const PlantNodeOptions& opt, const plant::Plant& plant, const PlantCycle& cycle, double wall_s,
                                const exec::PeriodErrorHistogram& period_errors) {
   const exec::RateGroupHealth& health = cycle.health();
-  nlohmann::json rg = health_json(std::string(core::names::kPlant), opt.mode, plant.timing().control_period_ns,
-                                  health, period_errors.count() > 0 ? &period_errors : nullptr);
+  nlohmann::json rg = health_json(std::string(core::names::kPlant), opt.mode, plant.timing().control_period_ns, health,
+                                  period_errors.count() > 0 ? &period_errors : nullptr);
   rg["ticks"] = plant.tick();
   rg["control_period_ns"] = plant.timing().control_period_ns;
   rg["late_commands"] = health.late_inputs;  // the plant's late inputs are late actuator commands

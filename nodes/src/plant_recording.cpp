@@ -55,7 +55,8 @@ RecordingResult PlantRecording::finish(double linger_s, double wall_s) {
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(linger_s));
   const std::set<std::string> own(own_topics_.begin(), own_topics_.end());
   // The thread drains meanwhile; the session's state is read here only through DDS's counts.
-  while (std::chrono::steady_clock::now() < deadline && session_.writers_left(own)) std::this_thread::sleep_for(RecordingPump::kDrainPeriod);
+  while (std::chrono::steady_clock::now() < deadline && session_.writers_left(own))
+    std::this_thread::sleep_for(RecordingPump::kDrainPeriod);
   if (session_.writers_left(own)) exec::log::warn("recording: writers still matched {} s after the final tick; stopping", linger_s);
   stop_ = true;
   if (thread_.joinable()) thread_.join();

@@ -5,13 +5,13 @@
 #include <thread>
 
 #include "tecs/core/node_names.hpp"
-#include "tecs/nodes/node_options.hpp"
-#include "tecs/nodes/peer_wait.hpp"
-#include "tecs/exec/stop_signal.hpp"
 #include "tecs/core/scenario_loader.hpp"
+#include "tecs/core/text_file.hpp"
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/exec/log.hpp"
-#include "tecs/core/text_file.hpp"
+#include "tecs/exec/stop_signal.hpp"
+#include "tecs/nodes/node_options.hpp"
+#include "tecs/nodes/peer_wait.hpp"
 
 namespace tecs::nodes {
 
@@ -39,8 +39,8 @@ std::optional<dds::Writer<tecs_msg_ScenarioText>> publish_scenario(const dds::Do
 // Step 2: until the --wait-for writers are matched (or the time is up), recording meanwhile.
 void wait_for_writers(RecordingSession& session, const RecorderOptions& opt,
                       const std::vector<std::pair<std::string, std::uint32_t>>& waits) {
-  const PeerWait wait = wait_for_peers([&] { return session.unmatched(waits); }, opt.match_timeout_s, std::chrono::milliseconds(5),
-                                       [&] { session.drain(); });
+  const PeerWait wait =
+      wait_for_peers([&] { return session.unmatched(waits); }, opt.match_timeout_s, std::chrono::milliseconds(5), [&] { session.drain(); });
   if (wait == PeerWait::timed_out) {
     exec::log::warn("recording: writers not matched within {} s:{}; recording anyway (their first samples may be missed)",
                     opt.match_timeout_s, session.unmatched(waits));

@@ -20,12 +20,12 @@
 
 #include <gtest/gtest.h>
 
-#include "test_output_dir.hpp"
 #include "tecs/analysis/analyze.hpp"
 #include "tecs/analysis/paper_values.hpp"
 #include "tecs/analysis/spectrum.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/loop/closed_loop_run.hpp"
+#include "test_output_dir.hpp"
 #include "tree_paths.hpp"
 
 namespace tecs::analysis {

@@ -7,11 +7,11 @@
 #include <Eigen/Geometry>
 
 #include "sensor_frames.hpp"
-#include "test_scenarios.hpp"
 #include "tecs/controllers/centre_of_mass_hold.hpp"
 #include "tecs/controllers/control_error.hpp"
 #include "tecs/controllers/reel_controller.hpp"
 #include "tecs/core/radial_equilibrium.hpp"
+#include "test_scenarios.hpp"
 
 namespace tecs::controllers {
 namespace {

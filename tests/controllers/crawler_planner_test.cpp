@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "sensor_frames.hpp"
-#include "test_scenarios.hpp"
 #include "tecs/controllers/control_error.hpp"
 #include "tecs/controllers/crawler_planner.hpp"
 #include "tecs/controllers/stretch_correction.hpp"
 #include "tecs/core/constants.hpp"
+#include "test_scenarios.hpp"
 
 namespace tecs::controllers {
 namespace {

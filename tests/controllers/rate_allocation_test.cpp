@@ -1,9 +1,9 @@
 // Allocation of segment rates to reels and crawler.
 #include <gtest/gtest.h>
 
-#include "test_scenarios.hpp"
 #include "tecs/controllers/chain_parameters.hpp"
 #include "tecs/controllers/rate_allocation.hpp"
+#include "test_scenarios.hpp"
 
 namespace tecs::controllers {
 namespace {

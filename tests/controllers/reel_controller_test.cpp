@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "sensor_frames.hpp"
-#include "test_scenarios.hpp"
 #include "tecs/controllers/control_error.hpp"
 #include "tecs/controllers/reel_controller.hpp"
+#include "test_scenarios.hpp"
 
 namespace tecs::controllers {
 namespace {

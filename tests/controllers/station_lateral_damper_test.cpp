@@ -8,10 +8,10 @@
 #include <Eigen/Eigenvalues>
 
 #include "sensor_frames.hpp"
-#include "test_scenarios.hpp"
 #include "tecs/controllers/chain_parameters.hpp"
 #include "tecs/controllers/coriolis_damper.hpp"
 #include "tecs/controllers/station_lateral_damper.hpp"
+#include "test_scenarios.hpp"
 
 namespace tecs::controllers {
 namespace {

@@ -7,9 +7,9 @@
 #include "tecs/core/constants.hpp"
 
 #include "sensor_frames.hpp"
-#include "test_scenarios.hpp"
 #include "tecs/controllers/control_error.hpp"
 #include "tecs/controllers/stretch_correction.hpp"
+#include "test_scenarios.hpp"
 
 namespace tecs::controllers {
 namespace {

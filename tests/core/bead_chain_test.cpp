@@ -4,11 +4,11 @@
 
 #include <numeric>
 
-#include "test_scenarios.hpp"
 #include "tecs/core/bead_chain.hpp"
 #include "tecs/core/constants.hpp"
 #include "tecs/core/radial_equilibrium.hpp"
 #include "tecs/core/signals.hpp"
+#include "test_scenarios.hpp"
 
 namespace tecs::core {
 namespace {

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "test_scenarios.hpp"
 #include "tecs/core/orbit_geometry.hpp"
 #include "tecs/core/radial_equilibrium.hpp"
+#include "test_scenarios.hpp"
 
 namespace tecs::core {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "test_output_dir.hpp"
 #include "tecs/core/text_file.hpp"
+#include "test_output_dir.hpp"
 
 namespace tecs::core {
 namespace {

@@ -14,13 +14,13 @@
 #include <vector>
 
 #include "sensor_frames.hpp"
-#include "test_scenarios.hpp"
 #include "tecs/controllers/crawler_planner.hpp"
 #include "tecs/controllers/reel_controller.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/exec/clock.hpp"
 #include "tecs/exec/rate_group.hpp"
 #include "tecs/exec/tick_slot.hpp"
+#include "test_scenarios.hpp"
 
 namespace {
 std::atomic<bool> g_counting{false};

@@ -10,10 +10,10 @@
 #include <csignal>
 #include <thread>
 
+#include "sched_fifo.hpp"
+#include "tecs/exec/clock.hpp"
 #include "tecs/exec/cpu_placement.hpp"
 #include "tecs/exec/deadline_wait.hpp"
-#include "tecs/exec/clock.hpp"
-#include "sched_fifo.hpp"
 
 namespace tecs::exec {
 namespace {

@@ -6,10 +6,10 @@
 
 #include "lower_platform_release.hpp"
 #include "second_order_fit.hpp"
-#include "test_systems.hpp"
 #include "tecs/controllers/longitudinal_damper.hpp"
 #include "tecs/core/radial_equilibrium.hpp"
 #include "tecs/loop/closed_loop.hpp"
+#include "test_systems.hpp"
 
 namespace tecs::loop {
 namespace {

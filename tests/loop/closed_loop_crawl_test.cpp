@@ -7,12 +7,12 @@
 #include <string>
 
 #include "sensor_frames.hpp"
-#include "test_systems.hpp"
 #include "tecs/controllers/chain_parameters.hpp"
 #include "tecs/controllers/station_lateral_damper.hpp"
 #include "tecs/core/constants.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/loop/closed_loop.hpp"
+#include "test_systems.hpp"
 #include "tree_paths.hpp"
 
 namespace tecs::loop {

@@ -5,13 +5,13 @@
 
 #include "lower_platform_release.hpp"
 #include "second_order_fit.hpp"
-#include "test_systems.hpp"
 #include "sensor_frames.hpp"
 #include "tecs/controllers/chain_parameters.hpp"
 #include "tecs/controllers/longitudinal_damper.hpp"
 #include "tecs/controllers/station_lateral_damper.hpp"
 #include "tecs/core/orbit_geometry.hpp"
 #include "tecs/loop/closed_loop.hpp"
+#include "test_systems.hpp"
 
 namespace tecs::loop {
 namespace {

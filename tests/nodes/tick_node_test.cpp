@@ -18,8 +18,8 @@
 #include "tecs/nodes/stand_in_plant.hpp"
 #include "tecs/nodes/tick_node.hpp"
 #include "test_domain.hpp"
-#include "test_scenarios.hpp"
 #include "test_output_dir.hpp"
+#include "test_scenarios.hpp"
 #include "tree_paths.hpp"
 
 namespace tecs::nodes {

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "test_systems.hpp"
 #include "tecs/plant/plant.hpp"
+#include "test_systems.hpp"
 
 namespace tecs::plant {
 namespace {

@@ -8,11 +8,11 @@
 
 #include <Eigen/Geometry>
 
-#include "test_systems.hpp"
 #include "tecs/core/orbit_geometry.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/plant/aerodynamic_drag.hpp"
 #include "tecs/plant/earth_rotation.hpp"
+#include "test_systems.hpp"
 #include "tree_paths.hpp"
 
 namespace tecs::plant {

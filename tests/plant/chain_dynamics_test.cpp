@@ -6,10 +6,10 @@
 
 #include <Eigen/Geometry>
 
-#include "test_systems.hpp"
 #include "tecs/core/orbit_geometry.hpp"
 #include "tecs/plant/gravity.hpp"
 #include "tecs/plant/initial_state.hpp"
+#include "test_systems.hpp"
 
 namespace tecs {
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "test_systems.hpp"
 #include "tecs/core/radial_equilibrium.hpp"
+#include "test_systems.hpp"
 
 namespace tecs::plant {
 namespace {

@@ -3,11 +3,11 @@
 
 #include <cmath>
 
-#include "test_scenarios.hpp"
 #include "tecs/plant/earth_rotation.hpp"
 #include "tecs/plant/environment_model.hpp"
 #include "tecs/plant/epoch.hpp"
 #include "tecs/plant/geodetic.hpp"
+#include "test_scenarios.hpp"
 
 namespace tecs::plant {
 namespace {

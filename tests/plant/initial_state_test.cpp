@@ -5,9 +5,9 @@
 
 #include <Eigen/Geometry>
 
-#include "test_systems.hpp"
 #include "tecs/core/orbit_geometry.hpp"
 #include "tecs/plant/initial_state.hpp"
+#include "test_systems.hpp"
 
 namespace tecs::plant {
 namespace {

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "test_systems.hpp"
 #include "tecs/plant/adams_bashforth_moulton4.hpp"
 #include "tecs/plant/dormand_prince45.hpp"
 #include "tecs/plant/leapfrog.hpp"
 #include "tecs/plant/runge_kutta4.hpp"
+#include "test_systems.hpp"
 
 namespace tecs::plant {
 namespace {

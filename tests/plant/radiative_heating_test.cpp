@@ -7,9 +7,9 @@
 #include <cmath>
 #include <memory>
 
-#include "test_scenarios.hpp"
 #include "tecs/plant/radiative_heating.hpp"
 #include "tecs/plant/wire_view_factor.hpp"
+#include "test_scenarios.hpp"
 
 namespace tecs::plant {
 namespace {

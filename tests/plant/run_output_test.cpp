@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "test_systems.hpp"
 #include "tecs/core/orbit_geometry.hpp"
 #include "tecs/plant/run_output.hpp"
+#include "test_systems.hpp"
 #include "tree_paths.hpp"
 
 namespace tecs::plant {

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "test_systems.hpp"
 #include "tecs/plant/plant.hpp"
 #include "tecs/plant/sensor_actuator_mapping.hpp"
+#include "test_systems.hpp"
 
 namespace tecs::plant {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <vector>
 
-#include "test_systems.hpp"
 #include "tecs/core/orbit_geometry.hpp"
 #include "tecs/plant/sun_ephemeris.hpp"
+#include "test_systems.hpp"
 
 namespace tecs::plant {
 namespace {

@@ -6,19 +6,19 @@
 #include <cmath>
 #include <functional>
 #include <memory>
-#include <vector>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
-#include "test_systems.hpp"
 #include "tecs/core/bead_chain.hpp"
 #include "tecs/core/radial_equilibrium.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/core/signals.hpp"
 #include "tecs/plant/aerodynamic_drag.hpp"
 #include "tecs/plant/plant.hpp"
+#include "test_systems.hpp"
 #include "tree_paths.hpp"
 
 namespace tecs::plant {

@@ -4,9 +4,9 @@
 #include <functional>
 #include <vector>
 
-#include "test_scenarios.hpp"
 #include "tecs/core/constants.hpp"
 #include "tecs/plant/plant.hpp"
+#include "test_scenarios.hpp"
 
 namespace tecs::testing {
 

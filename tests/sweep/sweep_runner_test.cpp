@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "test_output_dir.hpp"
 #include "tecs/sweep/sweep_runner.hpp"
+#include "test_output_dir.hpp"
 #include "tree_paths.hpp"
 
 namespace tecs::sweep {

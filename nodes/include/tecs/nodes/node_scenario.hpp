@@ -6,9 +6,9 @@
 
 #include <string>
 
-#include "tecs/nodes/node_options.hpp"
 #include "tecs/core/scenario.hpp"
 #include "tecs/dds/domain.hpp"
+#include "tecs/nodes/node_options.hpp"
 
 namespace tecs::nodes {
 

@@ -14,11 +14,11 @@
 #include <cstdint>
 #include <string>
 
+#include "tecs/core/run_result.hpp"
+#include "tecs/exec/period_error_histogram.hpp"
 #include "tecs/nodes/command_inbox.hpp"
 #include "tecs/nodes/plant_authority.hpp"
 #include "tecs/nodes/plant_cycle.hpp"
-#include "tecs/core/run_result.hpp"
-#include "tecs/exec/period_error_histogram.hpp"
 
 namespace tecs::nodes {
 

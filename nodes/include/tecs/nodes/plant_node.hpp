@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "tecs/nodes/node_options.hpp"
 #include "tecs/core/node_names.hpp"
 #include "tecs/core/run_result.hpp"
 #include "tecs/dds/codec.hpp"
+#include "tecs/nodes/node_options.hpp"
 #include "tecs/nodes/plant_recording.hpp"
 
 namespace tecs::nodes {

@@ -15,9 +15,9 @@
 #include <nlohmann/json.hpp>
 
 #include "tecs/core/scenario.hpp"
+#include "tecs/plant/initial_state.hpp"
 #include "tecs/plant/measurements.hpp"
 #include "tecs/plant/ode.hpp"
-#include "tecs/plant/initial_state.hpp"
 
 namespace tecs::plant {
 
