@@ -33,6 +33,7 @@
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/dds/raw_endpoints.hpp"
+#include "tecs/dds/readers.hpp"
 #include "tecs/dds/topic_registry.hpp"
 #include "tecs/exec/log.hpp"
 #include "tecs/nodes/node_options.hpp"
@@ -292,15 +293,15 @@ bool ExternalNode::exchange(std::int64_t tick) {
   return plant_.await_answer(
       [&] {
         if (controller_) {
-          commands_.take([&](const core::ActuatorCommand& c, std::string_view source) {
-            if (got || c.tick != answer_tick || source != opt_.source) return;
-            command_ = c;
+          commands_.take([&](const dds::ReceivedCommand& c) {
+            if (got || c.tick() != answer_tick || c.source() != opt_.source) return;
+            c.decode(command_);
             got = true;
           });
         } else {
-          answers_.take([&](const core::Guidance& g) {
-            if (got || g.tick != answer_tick) return;
-            answer_ = g;
+          answers_.take([&](const dds::ReceivedGuidance& g) {
+            if (got || g.tick() != answer_tick) return;
+            g.decode(answer_);
             got = true;
           });
         }

@@ -4,6 +4,7 @@
 
 #include "recording_decoders.hpp"
 #include "tecs/core/scenario_loader.hpp"
+#include "tecs/dds/codec.hpp"
 #include "tecs/dds/topics.hpp"
 
 namespace tecs::apps {
@@ -139,7 +140,7 @@ RecordedRun read_recorded_run(const std::string& file, const std::string& scenar
       c.command.tick = stamp.tick;
       c.command.reel_rate_m_per_s = r.sequence("reel_rate_m_per_s");
       c.command.crawler_rate_m_per_s = r.real("crawler_rate_m_per_s");
-      c.held = r.value("origin").i == tecs_msg_COMMAND_HELD;
+      c.held = r.value("origin").i == static_cast<std::int64_t>(dds::CommandOrigin::held);
     }
   });
   run.complete = reader.data_complete();

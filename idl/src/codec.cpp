@@ -1,4 +1,5 @@
 #include "tecs/dds/codec.hpp"
+#include "tecs/dds/readers.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -274,9 +275,9 @@ void HealthWriter::write(std::int64_t tick, std::int64_t time_ns, const exec::Ra
   writer_.flush();
 }
 
-void write_scenario(const Writer<tecs_msg_ScenarioText>& w, const core::Scenario& scenario, const std::string& yaml) {
-  w.write({.stamp = stamp(0, 0), .name = const_cast<char*>(scenario.name.c_str()), .yaml = const_cast<char*>(yaml.c_str())});
-  w.flush();
+void ScenarioWriter::write(const std::string& name, const std::string& yaml, std::int64_t tick) const {
+  writer_.write({.stamp = stamp(tick, 0), .name = const_cast<char*>(name.c_str()), .yaml = const_cast<char*>(yaml.c_str())});
+  writer_.flush();
 }
 
 }  // namespace tecs::dds

@@ -4,7 +4,7 @@
 
 namespace tecs::nodes {
 
-CommandInbox::CommandInbox(const dds::Reader<tecs_msg_ActuatorCommand>& reader, std::size_t segment_count, std::string active_source,
+CommandInbox::CommandInbox(const dds::ActuatorCommandReader& reader, std::size_t segment_count, std::string active_source,
                            OnComplete on_complete)
     : reader_(reader), segment_count_(segment_count), on_complete_(std::move(on_complete)), active_(std::move(active_source)) {
   source(active_);
@@ -71,11 +71,11 @@ void CommandInbox::set_active(const std::string& name) {
 
 void CommandInbox::take() {
   std::unique_lock<std::mutex> held(lock_);
-  reader_.take_with_writer([&](const tecs_msg_ActuatorCommand& c, dds_instance_handle_t writer) {
-    Source& s = source(c.source ? c.source : "");
+  reader_.take_with_writer([&](const dds::ReceivedCommand& c, dds_instance_handle_t writer) {
+    Source& s = source(std::string(c.source()));
     s.writer = writer;
-    if (c.stamp.tick != expected_ || s.in) return;
-    dds::from_msg(c, s.command);
+    if (c.tick() != expected_ || s.in) return;
+    c.decode(s.command);
     s.in = true;
   });
   complete_if_in(held);

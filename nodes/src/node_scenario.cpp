@@ -9,6 +9,7 @@
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/core/text_file.hpp"
 #include "tecs/dds/endpoints.hpp"
+#include "tecs/dds/readers.hpp"
 #include "tecs/exec/clock.hpp"
 #include "tecs/nodes/peer_wait.hpp"
 
@@ -23,12 +24,12 @@ NodeScenario node_scenario(const NodeOptions& opt, const dds::Domain& domain) {
     return n;
   }
   n.source = "tecs/Scenario (domain " + std::to_string(domain.id()) + ", partition " + domain.partition() + ")";
-  dds::Reader<tecs_msg_ScenarioText> reader(domain);
+  dds::ScenarioReader reader(domain);
   bool got = false;
   const auto missing = [&] {
-    reader.take([&](const tecs_msg_ScenarioText& t) {
-      if (got || !t.yaml) return;
-      n.yaml = t.yaml;
+    reader.take([&](std::string_view yaml) {
+      if (got) return;
+      n.yaml = yaml;
       got = true;
     });
     return got ? std::string() : " a tecs/Scenario sample";

@@ -12,6 +12,7 @@
 #include "tecs/core/text_file.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"
+#include "tecs/dds/readers.hpp"
 #include "tecs/engine/run_sink.hpp"
 #include "tecs/engine/tick_engine.hpp"
 #include "tecs/exec/clock.hpp"
@@ -31,7 +32,7 @@ namespace {
 // The peers a run needs before its first tick, and who is missing.
 struct Peers {
   const dds::TelemetryWriters& telemetry;
-  const dds::Reader<tecs_msg_ActuatorCommand>& commands;
+  const dds::ActuatorCommandReader& commands;
   std::uint32_t frame_readers = 0;
   std::uint32_t instance_readers = 0;
   bool want_commands = true;
@@ -124,11 +125,11 @@ class PlantNode {
   dds::Domain domain_;
   std::optional<PlantRecording> recording_;
   dds::TelemetryWriters telemetry_;
-  dds::Reader<tecs_msg_ActuatorCommand> commands_;
+  dds::ActuatorCommandReader commands_;
   dds::StatusWriter status_;
   dds::HealthWriter health_;
   dds::RunControlWriter run_control_;
-  dds::Writer<tecs_msg_ScenarioText> scenario_topic_;
+  dds::ScenarioWriter scenario_topic_;
 };
 
 PlantNode::PlantNode(const PlantNodeOptions& opt, const std::string& yaml)
@@ -149,7 +150,7 @@ PlantNode::PlantNode(const PlantNodeOptions& opt, const std::string& yaml)
       run_control_(domain_, plant_.timing().ticks, plant_.timing().control_period_ns, opt.mode),
       scenario_topic_(domain_) {
   // The scenario and the run's mode, for nodes that configure from the topics (transient-local).
-  dds::write_scenario(scenario_topic_, scenario_, yaml);
+  scenario_topic_.write(scenario_, yaml);
   run_control_.write(0, 0, dds::RunState::starting);
 }
 

@@ -8,6 +8,7 @@
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/core/text_file.hpp"
 #include "tecs/dds/endpoints.hpp"
+#include "tecs/dds/readers.hpp"
 #include "tecs/exec/log.hpp"
 #include "tecs/exec/stop_signal.hpp"
 #include "tecs/nodes/node_options.hpp"
@@ -22,17 +23,12 @@ using Clock = std::chrono::steady_clock;
 Clock::duration seconds(double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); }
 
 // The scenario on tecs/Scenario (transient-local), for a plant that does not publish it.
-std::optional<dds::Writer<tecs_msg_ScenarioText>> publish_scenario(const dds::Domain& domain, const std::optional<std::string>& path) {
+std::optional<dds::ScenarioWriter> publish_scenario(const dds::Domain& domain, const std::optional<std::string>& path) {
   if (!path) return std::nullopt;
   const std::string yaml = core::read_text_file(*path);
   const core::Scenario sc = core::parse_scenario(yaml, *path);  // refuse a bad one
-  std::optional<dds::Writer<tecs_msg_ScenarioText>> writer(std::in_place, domain);
-  tecs_msg_ScenarioText m{};
-  m.stamp.tick = -1;  // before the first tick
-  m.stamp.time_ns = 0;
-  m.name = const_cast<char*>(sc.name.c_str());
-  m.yaml = const_cast<char*>(yaml.c_str());
-  writer->write(m);
+  std::optional<dds::ScenarioWriter> writer(std::in_place, domain);
+  writer->write(sc.name, yaml, -1);  // before the first tick
   return writer;
 }
 

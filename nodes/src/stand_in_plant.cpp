@@ -17,7 +17,7 @@ void StandInPlant::publish_scenario(std::span<const std::byte> recorded) {
 
 void StandInPlant::publish_scenario(const core::Scenario& scenario, const std::string& yaml) {
   scenario_.emplace(domain_);
-  dds::write_scenario(*scenario_, scenario, yaml);
+  scenario_->write(scenario, yaml);
 }
 
 void StandInPlant::start() { run_control_.write(0, 0, dds::RunState::running); }

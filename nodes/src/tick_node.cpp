@@ -33,15 +33,15 @@ TickNode::TickNode(TickLaw& law, const NodeOutput& output, const TickNodeSpec& s
 
 void TickNode::on_frames() {
   const std::int64_t now = exec::monotonic_ns();
-  frames_->take([&](const tecs_msg_SensorFrame& m) {
+  frames_->take([&](const dds::ReceivedFrame& m) {
     // Frames before the tick it starts on are heard (the plant is there) but not kept.
-    const bool first_kept = m.stamp.tick >= spec_.from_tick && inputs_.frames.newest_tick() < 0;
-    if (m.stamp.tick >= spec_.from_tick) inputs_.frames.put(m.stamp.tick, now, [&](core::SensorFrame& f) { dds::from_msg(m, f); });
+    const bool first_kept = m.tick() >= spec_.from_tick && inputs_.frames.newest_tick() < 0;
+    if (m.tick() >= spec_.from_tick) inputs_.frames.put(m.tick(), now, [&](core::SensorFrame& f) { m.decode(f); });
     std::lock_guard<std::mutex> hold(state_.lock);
     // A real-time node anchors on its first kept frame. Only then: a notify with the supervisor
     // waiting is a wake-up of its thread, every tick (it cost 28 us a lockstep tick).
     if (first_kept) state_.changed.notify_one();
-    if (m.stamp.tick > state_.last_tick) state_.last_tick = m.stamp.tick;
+    if (m.tick() > state_.last_tick) state_.last_tick = m.tick();
     state_.last_heard_ns = now;
     state_.input_arrived.notify_one();
   });
@@ -51,7 +51,7 @@ void TickNode::on_frames() {
 void TickNode::on_guidance() {
   const std::int64_t now = exec::monotonic_ns();
   guidance_reader_->take(
-      [&](const tecs_msg_Guidance& m) { inputs_.guidance.put(m.stamp.tick, now, [&](core::Guidance& g) { dds::from_msg(m, g); }); });
+      [&](const dds::ReceivedGuidance& m) { inputs_.guidance.put(m.tick(), now, [&](core::Guidance& g) { m.decode(g); }); });
   {
     std::lock_guard<std::mutex> hold(state_.lock);  // orders the put before a waiter's check
   }
@@ -60,13 +60,13 @@ void TickNode::on_guidance() {
 }
 
 void TickNode::on_run_control() {
-  run_control_.take([&](const tecs_msg_RunControl& r) {
+  run_control_.take([&](const dds::RunControlSample& r) {
     std::lock_guard<std::mutex> hold(state_.lock);
-    if (!state_.mode) state_.mode = static_cast<dds::TimeMode>(r.mode);
+    if (!state_.mode) state_.mode = r.mode;
     if (r.final_tick && !state_.finished) {
       state_.finished = true;
-      state_.finish_message = std::string("the plant's run ended at tick ") + std::to_string(r.stamp.tick) +
-                              (r.message && *r.message ? std::string(": ") + r.message : std::string());
+      state_.finish_message =
+          std::string("the plant's run ended at tick ") + std::to_string(r.tick) + (!r.message.empty() ? ": " + r.message : std::string());
     }
     state_.changed.notify_one();
   });

@@ -7,6 +7,7 @@
 
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"
+#include "tecs/dds/readers.hpp"
 #include "tecs/nodes/tick_node.hpp"
 #include "tick_node_parts.hpp"
 
@@ -43,9 +44,9 @@ class TickNode {
   TickNodeState state_;
   TickInputs inputs_;
   TickCycle cycle_;
-  std::optional<dds::Reader<tecs_msg_SensorFrame>> frames_;  // made once the output has a reader
-  std::optional<dds::Reader<tecs_msg_Guidance>> guidance_reader_;
-  dds::Reader<tecs_msg_RunControl> run_control_;
+  std::optional<dds::SensorFrameReader> frames_;  // made once the output has a reader
+  std::optional<dds::GuidanceReader> guidance_reader_;
+  dds::RunControlReader run_control_;
   dds::StatusWriter status_;
   std::optional<dds::HealthWriter> health_writer_;
   Supervision supervision_;

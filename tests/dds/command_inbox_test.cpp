@@ -89,7 +89,7 @@ struct Delivery {
 // source and the standby in step have answered; on_complete expects the next tick. The test's
 // thread makes b active halfway, racing the receive thread.
 TEST(CommandInbox, LockstepDeliversEveryTickOnceWhileTheActiveSourceIsSwapped) {
-  const dds::Reader<tecs_msg_ActuatorCommand> reader(domain());
+  const dds::ActuatorCommandReader reader(domain());
   TickGate gate;
   std::mutex deliveries_lock;
   std::condition_variable delivered;
@@ -146,7 +146,7 @@ TEST(CommandInbox, LockstepDeliversEveryTickOnceWhileTheActiveSourceIsSwapped) {
 // answering at tick 100 (it died), the inbox names it lagging, and it is dropped.
 TEST(CommandInbox, RealTimeWaitsForTheActiveCommandAndAStandbyThatStopsIsDropped) {
   constexpr std::int64_t kStandbyLastTick = 100;
-  const dds::Reader<tecs_msg_ActuatorCommand> reader(domain());
+  const dds::ActuatorCommandReader reader(domain());
   TickGate gate;
   nodes::CommandInbox inbox(reader, 2, "a");
   Source a("a", gate, kTicks - 1), b("b", gate, kStandbyLastTick);

@@ -15,6 +15,7 @@
 
 #include "tecs/core/timing.hpp"
 #include "tecs/dds/codec.hpp"
+#include "tecs/dds/readers.hpp"
 #include "tecs/nodes/stand_in_plant.hpp"
 #include "tecs/nodes/tick_node.hpp"
 #include "test_domain.hpp"
@@ -106,8 +107,10 @@ class RuntimeRun {
     auto sent = std::chrono::steady_clock::now();
     plant_.await_answer(
         [&] {
-          commands_.take([&](const core::ActuatorCommand& c, std::string_view) {
-            if (c.tick == k) rate = c.crawler_rate_m_per_s;
+          commands_.take([&](const dds::ReceivedCommand& c) {
+            if (c.tick() != k) return;
+            c.decode(answer_);
+            rate = answer_.crawler_rate_m_per_s;
           });
           if (keep_alive && std::chrono::steady_clock::now() - sent > std::chrono::milliseconds(100)) {
             publish(*keep_alive);
@@ -139,6 +142,7 @@ class RuntimeRun {
   StandInPlant plant_;
   dds::TelemetryWriters telemetry_;
   dds::ActuatorCommandReader commands_;
+  core::ActuatorCommand answer_;
   std::vector<Eigen::Vector3d> forces_;
   NodeOptions options_;
   std::thread node_;

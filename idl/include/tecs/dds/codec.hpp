@@ -70,46 +70,6 @@ class ActuatorCommandWriter {
   std::string source_;
 };
 
-//! A reader of tecs/ActuatorCommand (the plant's, a tool's), into core::ActuatorCommand.
-class ActuatorCommandReader {
- public:
-  explicit ActuatorCommandReader(const Domain& domain) : reader_(domain) {}
-  //! each(command, source) for every command come (decoded into the reader's buffer: copy what
-  //! is kept). Returns how many.
-  template <typename Each>
-  int take(Each&& each) const {
-    return reader_.take([&](const tecs_msg_ActuatorCommand& m) {
-      from_msg(m, buffer_);
-      each(static_cast<const core::ActuatorCommand&>(buffer_), std::string_view(m.source ? m.source : ""));
-    });
-  }
-  std::uint32_t matched_writers() const { return reader_.matched_writers(); }
-
- private:
-  Reader<tecs_msg_ActuatorCommand> reader_;
-  mutable core::ActuatorCommand buffer_;
-};
-
-//! A reader of tecs/Guidance (a tool's), into core::Guidance.
-class GuidanceReader {
- public:
-  explicit GuidanceReader(const Domain& domain) : reader_(domain) {}
-  //! each(guidance) for every sample come (decoded into the reader's buffer: copy what is kept).
-  //! Returns how many.
-  template <typename Each>
-  int take(Each&& each) const {
-    return reader_.take([&](const tecs_msg_Guidance& m) {
-      from_msg(m, buffer_);
-      each(static_cast<const core::Guidance&>(buffer_));
-    });
-  }
-  std::uint32_t matched_writers() const { return reader_.matched_writers(); }
-
- private:
-  Reader<tecs_msg_Guidance> reader_;
-  mutable core::Guidance buffer_;
-};
-
 //! The crawler planner's tecs/Guidance writer.
 class GuidanceWriter {
  public:
@@ -214,8 +174,5 @@ class HealthWriter {
   TimeMode mode_;
   std::int64_t period_ns_;
 };
-
-//! The scenario of the run on tecs/Scenario (the plant publishes it; transient-local).
-void write_scenario(const Writer<tecs_msg_ScenarioText>& w, const core::Scenario& scenario, const std::string& yaml);
 
 }  // namespace tecs::dds

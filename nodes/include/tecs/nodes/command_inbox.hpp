@@ -20,6 +20,7 @@
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/data_listener.hpp"
 #include "tecs/dds/endpoints.hpp"
+#include "tecs/dds/readers.hpp"
 
 namespace tecs::nodes {
 
@@ -31,7 +32,7 @@ class CommandInbox {
   using OnComplete = std::function<void(const core::ActuatorCommand&)>;
 
   //! segment_count sizes the commands kept (no allocation per tick for the sources seen).
-  CommandInbox(const dds::Reader<tecs_msg_ActuatorCommand>& reader, std::size_t segment_count, std::string active_source,
+  CommandInbox(const dds::ActuatorCommandReader& reader, std::size_t segment_count, std::string active_source,
                OnComplete on_complete = nullptr);
 
   //! Lockstep: the first expected tick also waits for these sources (the standbys, in step
@@ -83,7 +84,7 @@ class CommandInbox {
   void complete_if_in(std::unique_lock<std::mutex>& held);
   bool all_in() const;  // lock_ held: the active's, and every required one's
 
-  const dds::Reader<tecs_msg_ActuatorCommand>& reader_;
+  const dds::ActuatorCommandReader& reader_;
   const std::size_t segment_count_;
   const OnComplete on_complete_;
   std::mutex lock_;

@@ -24,7 +24,7 @@ namespace tecs::nodes {
 
 struct DriverContext {
   PlantCycle& cycle;
-  const dds::Reader<tecs_msg_ActuatorCommand>& commands;
+  const dds::ActuatorCommandReader& commands;
   const dds::StatusWriter& status;
   PlantAuthority& authority;  //!< whose commands are applied (plant_authority.hpp)
   std::size_t segment_count = 0;

@@ -17,6 +17,7 @@
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/dds/raw_endpoints.hpp"
+#include "tecs/dds/readers.hpp"
 #include "tecs/nodes/peer_wait.hpp"
 
 namespace tecs::nodes {
@@ -46,7 +47,7 @@ class StandInPlant {
   const dds::Domain& domain_;
   dds::RunControlWriter run_control_;
   std::optional<dds::RawWriter> recorded_scenario_;
-  std::optional<dds::Writer<tecs_msg_ScenarioText>> scenario_;
+  std::optional<dds::ScenarioWriter> scenario_;
 };
 
 }  // namespace tecs::nodes
