@@ -26,7 +26,8 @@ target_precompile_headers(tecs_test_pch PRIVATE
 function(tecs_add_test name source)
   cmake_parse_arguments(ARG "LONG" "RESOURCE_LOCK" "LIBS;LABELS" ${ARGN})
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  # Eigen and nlohmann/json too: the precompiled header includes them (header-only).
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main Eigen3::Eigen nlohmann_json::nlohmann_json)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
   target_precompile_headers(${name} REUSE_FROM tecs_test_pch)
   tecs_idl_source_without_pch(${name})

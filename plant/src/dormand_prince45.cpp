@@ -8,7 +8,8 @@
 namespace tecs::plant {
 
 namespace {
-// Dormand & Prince (1980) coefficients.
+// Dormand & Prince (1980) coefficients, by the Butcher tableau's own names (c_i, a_ij, b_i).
+// NOLINTBEGIN(readability-identifier-naming)
 constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
 constexpr double a21 = 1.0 / 5;
 constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
@@ -22,6 +23,7 @@ constexpr double e1 = b1 - 5179.0 / 57600, e3 = b3 - 7571.0 / 16695, e4 = b4 - 3
 // Dense output weights d_i of the continuous extension (Hairer, Nørsett and Wanner, II.6).
 constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0, d4 = -10690763975.0 / 1880347072.0,
                  d5 = 701980252875.0 / 199316789632.0, d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+// NOLINTEND(readability-identifier-naming)
 constexpr double kMinStepFraction = 1e-12;  // of the interval: below this the problem is not integrable
 }  // namespace
 

@@ -17,7 +17,7 @@ class CountingSink final : public RunSink {
  public:
   void row(const plant::Plant& plant) override { row_ticks.push_back(plant.tick()); }
   void finish(const plant::Plant&, double, const core::RunResult& r) override { result = r; }
-  void add_to_summary(const std::string& key, nlohmann::json value) override { summary[key] = std::move(value); }
+  void add_to_summary(const std::string& key, const nlohmann::json& value) override { summary[key] = value; }
   std::vector<std::int64_t> row_ticks;
   std::optional<core::RunResult> result;
   nlohmann::json summary = nlohmann::json::object();

@@ -129,7 +129,7 @@ TEST(LaunchPlan, RespawnIsAPolicyOfTheNodesThatMayBeRestarted) {
 }
 
 TEST(LaunchPlan, BadOptionsAreRefusedBeforeAnythingStarts) {
-  auto refused = [](LaunchOptions o, const std::string& says) {
+  auto refused = [](const LaunchOptions& o, const std::string& says) {
     try {
       plan_launch(o, context());
       ADD_FAILURE() << "taken: " << says;

@@ -34,7 +34,7 @@ class ScriptedProcesses final : public Processes {
   pid_t start(const std::vector<std::string>& argv) override {
     const pid_t pid = next_pid_++;
     node_of_[pid] = argv.front();
-    started.push_back(argv.front());
+    started.emplace_back(argv.front());
     return pid;
   }
   std::optional<std::pair<pid_t, int>> reap() override {
@@ -55,7 +55,7 @@ class ScriptedProcesses final : public Processes {
     return std::nullopt;
   }
   void signal(pid_t pid, int sig) override {
-    signals.push_back({node_of_.count(pid) ? node_of_[pid] : "?", sig});
+    signals.emplace_back(node_of_.count(pid) ? node_of_[pid] : "?", sig);
     if (sig == SIGTERM && node_of_.count(pid)) {
       pending_.emplace_back(pid, exited(2));
       node_of_.erase(pid);

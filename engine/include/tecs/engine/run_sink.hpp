@@ -22,7 +22,7 @@ class RunSink {
   //! The run is over: result and the wall time of its ticks [s].
   virtual void finish(const plant::Plant& plant, double wall_s, const core::RunResult& result) = 0;
   //! One key more in the run's summary (`handovers`), written by finish; the last value counts.
-  virtual void add_to_summary(const std::string& key, nlohmann::json value) {
+  virtual void add_to_summary(const std::string& key, const nlohmann::json& value) {
     (void)key;
     (void)value;
   }
@@ -37,7 +37,7 @@ class FolderSink final : public RunSink {
   void finish(const plant::Plant& plant, double wall_s, const core::RunResult& result) override {
     output_.finish(plant.measure(), plant.integrator().stats(), plant.initial_equilibrium(), wall_s, result.text(), &extra_);
   }
-  void add_to_summary(const std::string& key, nlohmann::json value) override { extra_[key] = std::move(value); }
+  void add_to_summary(const std::string& key, const nlohmann::json& value) override { extra_[key] = value; }
   const std::filesystem::path& dir() const { return output_.dir(); }
 
  private:
