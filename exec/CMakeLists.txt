@@ -9,6 +9,7 @@ add_library(tecs_exec
   src/real_time_priority.cpp
   src/log.cpp
   src/stop_signal.cpp
+  src/launcher_watch.cpp
 )
 add_library(tecs::exec ALIAS tecs_exec)
 target_include_directories(tecs_exec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -87,6 +87,9 @@ CommandRunner add_launch_command(CLI::App& app) {
   cmd->add_option("--failover-ticks", opt->failover_ticks,
                   "Real time: ticks the active controller may miss in a row before its standby takes over")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--detach", opt->detach,
+                "Let the nodes run on if this launcher dies (by default a node stops at a tick boundary, every file valid, "
+                "when its launcher is gone, even killed by SIGKILL)");
   cmd->add_flag("--idle-poll", opt->idle_poll,
                 "Real time: keep every CPU busy at idle priority (SCHED_IDLE spinners) while the run lasts, so that a "
                 "vCPU never halts between ticks; costs every CPU");

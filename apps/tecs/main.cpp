@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "tecs/exec/launcher_watch.hpp"
 #include "tecs/exec/log.hpp"
 #include "tecs/nodes/guarded_main.hpp"
 #include "tecs/nodes/node_options.hpp"
@@ -31,6 +32,7 @@ std::string unknown_command(int argc, char** argv, const std::map<std::string, t
 
 namespace {
 int run_main(int argc, char** argv) {
+  tecs::exec::stop_when_launcher_dies();  // tecs bridge, started by tecs launch --live
   CLI::App app{
       "TECS: simulate and control the Tether Elevator/Crawler System (Lorenzini et al.).\n"
       "Examples:\n  tecs sim scenarios/station_keeping.yaml --out out/station_keeping\n"

@@ -12,12 +12,12 @@ template <typename T>
 TopicInfo info_of() {
   const std::string name = TopicTraits<T>::name;
   std::string type = TopicTraits<T>::descriptor()->m_typename;  // "tecs::msg::X"
-  return {name, type, TopicTraits<T>::descriptor(), TopicTraits<T>::profile};
+  return {name, type, TopicTraits<T>::descriptor(), TopicTraits<T>::profile, TopicTraits<T>::cadence};
 }
 }  // namespace
 
 const std::vector<TopicInfo>& all_topics() {
-#define TECS_TOPIC_INFO(TYPE, NAME, PROFILE) info_of<TYPE>(),
+#define TECS_TOPIC_INFO(TYPE, NAME, PROFILE, CADENCE) info_of<TYPE>(),
   static const std::vector<TopicInfo> topics = {TECS_TOPICS(TECS_TOPIC_INFO)};
 #undef TECS_TOPIC_INFO
   return topics;

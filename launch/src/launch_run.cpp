@@ -106,7 +106,7 @@ int run_launch(const LaunchOptions& opt) {
   exec::log::info("{} on DDS domain {}, partition {} ({}{}); node logs in {}", plan.scenario.name, plan.domain, plan.partition,
                   dds::to_string(opt.mode), opt.keystore.empty() ? "" : ", DDS Security with keystore " + opt.keystore,
                   (plan.out / "logs").string());
-  PosixProcesses processes;
+  PosixProcesses processes(!opt.detach);
   Supervisor supervisor(plan, processes, record);
   int exit_status = supervisor.run([] { return exec::stop_requested() ? exec::stop_signal() : 0; });
   if (hosts) count_dropped(plan, *hosts, record);

@@ -6,9 +6,11 @@
 #include <thread>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "tecs/core/node_names.hpp"
 #include "tecs/core/run_result.hpp"
+#include "tecs/exec/launcher_watch.hpp"
 #include "tecs/exec/log.hpp"
 #include "tecs/launch/spawn.hpp"
 
@@ -23,7 +25,11 @@ core::ExitStatus exit_of(int status) { return WIFEXITED(status) ? core::node_exi
 
 }  // namespace
 
-pid_t PosixProcesses::start(const std::vector<std::string>& argv) { return spawn(argv); }
+PosixProcesses::PosixProcesses(bool watched) {
+  if (watched) options_.environment = {std::string(exec::kLauncherPidVariable) + "=" + std::to_string(getpid())};
+}
+
+pid_t PosixProcesses::start(const std::vector<std::string>& argv) { return spawn(argv, options_); }
 
 std::optional<std::pair<pid_t, int>> PosixProcesses::reap() {
   int status = 0;

@@ -1,6 +1,7 @@
 #include "tecs/nodes/node_options.hpp"
 
 #include "tecs/exec/cpu_placement.hpp"
+#include "tecs/exec/launcher_watch.hpp"
 #include "tecs/exec/real_time_priority.hpp"
 #include "tecs/security/credentials.hpp"
 #include "tecs/security/openssl.hpp"
@@ -52,6 +53,7 @@ void add_node_options(CLI::App& app, NodeOptions& o, const std::string& identity
                "so a node on the same CPU answers first (tecs launch --pin: the crawler planner); --rt-priority overrides it");
   add_log_options(app, o.log);
   apply_when_parsed(app, [&o] {
+    exec::stop_when_launcher_dies();
     exec::run_on_cpus(o.cpus);
     exec::run_in_background(o.sched_batch);
     exec::run_at_rt_priority(o.rt_priority);
@@ -101,7 +103,10 @@ CLI::Option* add_time_mode_option(CLI::App& app, dds::TimeMode& mode, const std:
 
 void add_cpus_option(CLI::App& app, std::vector<int>& cpus) {
   add_cpus_flag(app, cpus);
-  apply_when_parsed(app, [&cpus] { exec::run_on_cpus(cpus); });
+  apply_when_parsed(app, [&cpus] {
+    exec::stop_when_launcher_dies();
+    exec::run_on_cpus(cpus);
+  });
 }
 
 }  // namespace tecs::nodes

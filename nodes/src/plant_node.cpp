@@ -123,6 +123,9 @@ class PlantNode {
   engine::TickEngine engine_;
   const bool want_commands_;
   dds::Domain domain_;
+  // Before the recording's readers: a request written as soon as a reader of tecs/HandoverRequest
+  // is matched (tecs swap started with the stack) must reach this one (volatile durability).
+  PlantAuthority authority_;
   std::optional<PlantRecording> recording_;
   dds::TelemetryWriters telemetry_;
   dds::ActuatorCommandReader commands_;
@@ -140,6 +143,7 @@ PlantNode::PlantNode(const PlantNodeOptions& opt, const std::string& yaml)
       engine_(plant_, &sink_),
       want_commands_(!opt.without_reel_controller),
       domain_(join_run(opt.node.dds)),
+      authority_(domain_, plant_.timing().control_period_ns, opt.source, opt.standby_sources),
       // Its readers before the plant's own: a controller that has matched the plant's command
       // reader has seen them too (one participant announces them in order).
       recording_(opt.recording.file.empty() ? std::nullopt : std::make_optional<PlantRecording>(domain_, opt.recording)),
@@ -211,7 +215,7 @@ core::ExitStatus PlantNode::run() {
   const std::int64_t start_ns = exec::monotonic_ns() + 20'000'000;
   run_control_.write(0, 0, dds::RunState::running);
   PlantCycle cycle(engine_, PlantWriters{telemetry_, status_, health_, run_control_}, start_ns);
-  PlantAuthority authority(domain_, plant_.timing().control_period_ns, opt_.source, opt_.standby_sources);
+  PlantAuthority& authority = authority_;
   schedule_handovers(opt_.handovers, authority.policy());
   exec::PeriodErrorHistogram period_errors_ns;
   const core::RunResult result = run_ticks(cycle, authority, period_errors_ns);
@@ -229,7 +233,7 @@ core::ExitStatus PlantNode::run() {
   engine_.finish(wall_s, result);
   report(cycle, authority, period_errors_ns, wall_s);
   status_.write(plant_.tick(), result.ok() ? dds::NodeState::finished : dds::NodeState::failed, result.text());
-  exec::log::info("{}: {} at tick {}, {:.3f} s wall", scenario_.name, result.text(), plant_.tick(), wall_s);
+  exec::log::info("{}: {}; last tick {}, {:.3f} s wall", scenario_.name, result.text(), plant_.tick(), wall_s);
   const bool recording_lost = recording_ && recording_->finish(opt_.record_linger_s, wall_s).lost > 0;
   if (result.ok()) return recording_lost ? core::ExitStatus::lost_data : core::ExitStatus::success;
   return exec::stop_requested() ? core::ExitStatus::stopped : core::ExitStatus::failed;

@@ -56,10 +56,9 @@ const char* qos_text(dds::QosProfile p) {
   return "?";
 }
 
-// Whether a sample's Stamp ticks one by one per instance (so that a skipped tick is a lost sample).
-bool counts_ticks(dds::QosProfile p) {
-  return p == dds::QosProfile::telemetry || p == dds::QosProfile::command || p == dds::QosProfile::guidance;
-}
+// Whether a topic's Stamp ticks one by one per instance (so that a skipped tick is a lost
+// sample): the per-tick topics; a request's tick says when it applies, not that one is missing.
+bool counts_ticks(const dds::TopicInfo& t) { return t.cadence == dds::Cadence::every_tick; }
 
 rec::Compression compression_of(const std::string& c) {
   if (c == "zstd") return rec::Compression::zstd;
@@ -180,7 +179,7 @@ void RecordingSession::State::add_topic(const dds::TopicInfo& info) {
                                                  {"dds.profile", profile_name(t.info.profile)},
                                                  {"dds.domain", std::to_string(domain.id())},
                                                  {"dds.partition", domain.partition()}};
-  if (counts_ticks(t.info.profile)) metadata["tecs.record_every"] = std::to_string(choice.record_every);
+  if (counts_ticks(t.info)) metadata["tecs.record_every"] = std::to_string(choice.record_every);
   t.channel = writer->add_channel(t.info.name, "cdr", schema_id, metadata);
   if (const cdr::StructDef* s = schema.find_struct(t.info.type_name)) {
     const bool has_final = std::any_of(s->members.begin(), s->members.end(), [](const cdr::Member& m) {
@@ -189,7 +188,7 @@ void RecordingSession::State::add_topic(const dds::TopicInfo& info) {
     });
     if (has_final) t.final_decoder = std::make_unique<cdr::CdrDecoder>(schema, t.info.type_name);
     const bool keyed = std::any_of(s->members.begin(), s->members.end(), [](const cdr::Member& m) { return m.key; });
-    if (keyed && counts_ticks(t.info.profile)) t.key_decoder = std::make_unique<cdr::CdrDecoder>(schema, t.info.type_name);
+    if (keyed && counts_ticks(t.info)) t.key_decoder = std::make_unique<cdr::CdrDecoder>(schema, t.info.type_name);
   }
 }
 
@@ -225,7 +224,7 @@ void RecordingSession::State::record(TopicState& t, std::span<const std::byte> b
     ++t.bad_stamps;
   }
   const std::int64_t every = choice.record_every;
-  if (stamped && every > 1 && counts_ticks(t.info.profile) && tick % every != 0) {
+  if (stamped && every > 1 && counts_ticks(t.info) && tick % every != 0) {
     ++t.decimated;
     return;
   }
@@ -251,7 +250,7 @@ void RecordingSession::State::record(TopicState& t, std::span<const std::byte> b
   } catch (const cdr::DecodeError& e) {
     exec::log::error("recording: {} tick {}: {}", t.info.name, tick, e.what());
   }
-  if (counts_ticks(t.info.profile)) {
+  if (counts_ticks(t.info)) {
     const std::int64_t slot = floor_div(tick, every);
     const auto key = t.key_of_handle.find(instance);
     auto [it, inserted] =
@@ -282,7 +281,7 @@ bool RecordingSession::final_seen() const { return state_->final_seen; }
 
 bool RecordingSession::writers_left(const std::set<std::string>& own) const {
   return std::any_of(state_->topics.begin(), state_->topics.end(), [&](const TopicState& t) {
-    return counts_ticks(t.info.profile) && !own.count(t.info.name) && t.reader && t.reader->matched_writers() > 0;
+    return counts_ticks(t.info) && !own.count(t.info.name) && t.reader && t.reader->matched_writers() > 0;
   });
 }
 
@@ -356,8 +355,8 @@ RecordingResult RecordingSession::finish(const std::string& stopped_by, double w
                         {"dds_samples_rejected", rejected},
                         {"tick_gaps", t.slot_gaps},
                         {"lost", topic_lost}};
-    if (!counts_ticks(t.info.profile)) j.erase("instances");
-    if (counts_ticks(t.info.profile) && s.choice.record_every > 1) {
+    if (!counts_ticks(t.info)) j.erase("instances");
+    if (counts_ticks(t.info) && s.choice.record_every > 1) {
       j["record_every"] = s.choice.record_every;
       j["decimated"] = t.decimated;
     }

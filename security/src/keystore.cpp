@@ -94,7 +94,7 @@ void check_topics(const std::vector<std::string>& topics, const std::string& nod
 }  // namespace
 
 const std::vector<std::string>& tecs_topics() {
-#define TECS_TOPIC_NAME(TYPE, NAME, PROFILE) NAME,
+#define TECS_TOPIC_NAME(TYPE, NAME, PROFILE, CADENCE) NAME,
   static const std::vector<std::string> names = {TECS_TOPICS(TECS_TOPIC_NAME)};
 #undef TECS_TOPIC_NAME
   return names;

@@ -17,6 +17,10 @@ tecs_add_test(binary_contents_test binary_contents_test.cpp LIBS tecs::core)
 add_dependencies(binary_contents_test tecs-plant tecs-reel-controller tecs-crawler tecs-recorder tecs)
 # Controllers swapped while the loop runs: full-speed stacks, one at a time with the others.
 tecs_add_test(handover_test handover_test.cpp LIBS tecs::core RESOURCE_LOCK recorded_stack)
+# A launcher killed mid-run: its nodes end the run cleanly (or, --detach, run on).
+tecs_add_test(launcher_gone_test launcher_gone_test.cpp LIBS tecs::core nlohmann_json::nlohmann_json RESOURCE_LOCK recorded_stack)
+# The same handovers with the recording on (the launch's default): nothing lost.
+tecs_add_test(recorded_handover_test recorded_handover_test.cpp LIBS tecs::core nlohmann_json::nlohmann_json RESOURCE_LOCK recorded_stack)
 # The command line's refusals (an unknown command, an unknown log level).
 tecs_add_test(command_line_test command_line_test.cpp LIBS tecs::core)
 # Nodes on separate hosts (network namespaces the launcher makes; root): label multihost.

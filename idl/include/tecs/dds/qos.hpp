@@ -28,6 +28,11 @@ namespace tecs::dds {
 
 enum class QosProfile { telemetry, command, guidance, heartbeat, config };
 
+//! How often a topic's samples come (topics.hpp): every tick of the run (a missing tick is a
+//! lost sample: the recorder counts it), or now and then (requests, run control, health,
+//! heartbeats: their ticks say when, not how many).
+enum class Cadence { every_tick, sporadic };
+
 //! Which end the QoS is for (they differ only in the writers' history depth).
 enum class Endpoint { reader, writer };
 

@@ -18,6 +18,7 @@ struct TopicInfo {
   std::string type_name;  //!< "tecs::msg::SegmentTelemetry" (the IDL's scoped name)
   const dds_topic_descriptor_t* descriptor = nullptr;
   QosProfile profile = QosProfile::telemetry;
+  Cadence cadence = Cadence::every_tick;
 };
 
 const std::vector<TopicInfo>& all_topics();

@@ -38,6 +38,7 @@ struct LaunchOptions {
   std::vector<std::string> standby;  //!< nodes to back with a hot standby (reel-controller)
   std::vector<std::string> respawn;  //!< NODE or NODE=N: restart it when it dies, at most N times (3)
   std::vector<std::string> swaps;    //!< TICK:CONTROLLER, as tecs run --swap
+  bool detach = false;               //!< the nodes run on if the launcher dies (default: they stop with it)
   double handover_timeout_s = 5.0;
   int failover_ticks = 2;
 };

@@ -11,8 +11,9 @@
 namespace tecs::launch {
 
 struct SpawnOptions {
-  bool new_session = false;  //!< its own session (it outlives the caller: tecs swap's controller)
-  std::string output_file;   //!< its stdout and stderr appended to this file (empty: the caller's)
+  bool new_session = false;              //!< its own session (it outlives the caller: tecs swap's controller)
+  std::string output_file;               //!< its stdout and stderr appended to this file (empty: the caller's)
+  std::vector<std::string> environment;  //!< NAME=VALUE set in its environment, beside this process's
 };
 
 //! Starts the program; throws std::runtime_error naming it and the reason when it cannot.

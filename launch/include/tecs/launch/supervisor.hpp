@@ -17,6 +17,7 @@
 
 #include "tecs/launch/launch_plan.hpp"
 #include "tecs/launch/launch_record.hpp"
+#include "tecs/launch/spawn.hpp"
 
 namespace tecs::launch {
 
@@ -34,13 +35,19 @@ class Processes {
   virtual double now_s() const = 0;
 };
 
+//! The system's processes. watched: each started with TECS_LAUNCHER_PID (this process), so that
+//! it stops when this process dies (exec/launcher_watch.hpp); false: they run on (--detach).
 class PosixProcesses final : public Processes {
  public:
+  explicit PosixProcesses(bool watched = true);
   pid_t start(const std::vector<std::string>& argv) override;
   std::optional<std::pair<pid_t, int>> reap() override;
   void signal(pid_t pid, int signal) override;
   void pause() override;
   double now_s() const override;
+
+ private:
+  SpawnOptions options_;
 };
 
 class Supervisor {
