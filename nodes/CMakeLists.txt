@@ -9,6 +9,7 @@
 #                           `tecs record`, and the plant's own
 add_library(tecs_nodes
   src/node_options.cpp
+  src/cli_checks.cpp
   src/node_scenario.cpp
   src/health_report.cpp
   src/peer_wait.cpp

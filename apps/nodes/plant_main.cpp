@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "tecs/core/node_names.hpp"
+#include "tecs/nodes/cli_checks.hpp"
 
 #include "tecs/exec/log.hpp"
 #include "tecs/nodes/guarded_main.hpp"
@@ -34,24 +35,24 @@ int run_main(int argc, char** argv) {
                  "TICK:SOURCE: apply that reel controller's commands from that tick on, as a tecs/HandoverRequest; repeatable");
   app.add_option("--handover-timeout", opt.handover_timeout_s,
                  "Lockstep: seconds a controller handed over to may take to answer before the previous one goes on")
-      ->check(CLI::PositiveNumber);
+      ->check(tecs::nodes::positive_number());
   app.add_option("--failover-ticks", opt.failover_ticks,
                  "Real time: ticks the active controller may miss in a row before a standby that answers takes over")
-      ->check(CLI::PositiveNumber);
+      ->check(tecs::nodes::positive_number());
   app.add_option("--expect-peers", opt.expected_frame_readers,
                  "tecs/SensorFrame readers to wait for before the first tick (default: the reel controller, and the "
                  "crawler planner when the scenario has a crawler; none with --no-reel-controller)");
   app.add_option("--expect-instance-readers", opt.expected_instance_readers,
                  "Readers of the per-instance telemetry topics (SegmentTelemetry, AccelSample, NavSample) to wait for "
                  "before the first tick (a recorder of them; default 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(tecs::nodes::non_negative_number());
   app.add_option("--record", opt.recording.file,
                  "Record the run's topics to this MCAP file from inside the plant, off its hot path (tecs launch does; "
                  "docs/tools.md)");
   app.add_option("--record-topics", opt.recording.choice.topics, "Topics to record (default: every TECS topic)");
   app.add_option("--record-every", opt.recording.choice.record_every,
                  "Of the per-tick topics (telemetry, commands, guidance) record only ticks that are multiples of N")
-      ->check(CLI::PositiveNumber);
+      ->check(tecs::nodes::positive_number());
   app.add_option("--record-compression", opt.recording.choice.compression, "Chunk compression: zstd, lz4 or none")
       ->check(CLI::IsMember({"zstd", "lz4", "none"}));
   app.add_option("--record-cpus", opt.recording.cpus, "CPUs of the recording thread (default: the plant's)")

@@ -10,6 +10,7 @@
 
 #include "tecs/core/node_names.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/nodes/cli_checks.hpp"
 #include "tecs/nodes/guarded_main.hpp"
 #include "tecs/nodes/node_options.hpp"
 #include "tecs/nodes/node_scenario.hpp"
@@ -52,7 +53,7 @@ void add_options(CLI::App& app, Options& opt) {
                "A hot standby: computes every tick; the plant applies its commands only if the active controller is lost");
   app.add_option("--from-tick", opt.law.from_tick,
                  "The first tick it answers, activated on that tick's frame (a controller swapped in at a tick)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nodes::non_negative_number());
 }
 
 int run_main(int argc, char** argv) {

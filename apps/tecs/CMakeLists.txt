@@ -1,5 +1,6 @@
 add_executable(tecs
   main.cpp
+  error_status.cpp
   run_driver.cpp
   sim_command.cpp
   run_command.cpp

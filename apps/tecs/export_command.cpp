@@ -18,6 +18,8 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <set>
+#include <stdexcept>
 #include <unordered_map>
 
 #include <nlohmann/json.hpp>
@@ -25,6 +27,7 @@
 #include "commands.hpp"
 #include "recording_decoders.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/exec/say.hpp"
 
 namespace tecs::apps {
 
@@ -92,6 +95,20 @@ struct OutFile {
   std::uint64_t rows = 0;
 };
 
+// --topics that the recording does not have: refused, naming those it has (an empty export
+// would look like a recording without samples).
+void refuse_absent_topics(const ExportOptions& opt, const recording::McapReader& reader, const std::map<std::string, Columns>& columns) {
+  std::set<std::string> recorded;
+  for (const auto& [id, channel] : reader.channels()) recorded.insert(channel.topic);
+  for (const auto& t : opt.topics) {
+    if (columns.count(t)) continue;
+    std::string names;
+    for (const auto& r : recorded) names += (names.empty() ? "" : ", ") + r;
+    throw std::invalid_argument("--topics " + t + ": " + (recorded.count(t) ? "no message of it in " : "no such topic in ") + opt.file +
+                                " (its topics: " + names + ")");
+  }
+}
+
 int run_export(const ExportOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   recording::McapReader reader = open_recording(opt.file, "tecs export");
@@ -109,6 +126,7 @@ int run_export(const ExportOptions& opt) {
     ++messages;
   });
   if (error) exec::log::warn("{}", error->to_string());
+  refuse_absent_topics(opt, reader, columns);
 
   // Pass 2: the rows, one file per topic and instance.
   fs::create_directories(opt.csv_dir);
@@ -157,8 +175,8 @@ int run_export(const ExportOptions& opt) {
   }
   std::ofstream(fs::path(opt.csv_dir) / "export.json") << index.dump(2) << "\n";
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  exec::log::info("{}: {} messages of {} topics to {} CSV files in {} ({:.3f} s, {} messages/s)", opt.file, messages, columns.size(),
-                  files.size(), opt.csv_dir, wall_s, static_cast<std::uint64_t>(wall_s > 0 ? static_cast<double>(messages) / wall_s : 0.0));
+  exec::say("tecs export: {}: {} messages of {} topics to {} CSV files in {} ({:.3f} s, {} messages/s)", opt.file, messages, columns.size(),
+            files.size(), opt.csv_dir, wall_s, static_cast<std::uint64_t>(wall_s > 0 ? static_cast<double>(messages) / wall_s : 0.0));
   // A recording cut short (recorder killed) exports what its complete chunks hold.
   return error && reader.data_complete() ? 1 : 0;
 }

@@ -12,9 +12,11 @@
 #include <string>
 
 #include "commands.hpp"
+#include "tecs/controllers/reel_controller.hpp"
 #include "tecs/exec/real_time_priority.hpp"
 #include "tecs/launch/launch_options.hpp"
 #include "tecs/launch/launch_run.hpp"
+#include "tecs/nodes/cli_checks.hpp"
 #include "tecs/nodes/node_options.hpp"
 
 namespace tecs::apps {
@@ -40,10 +42,14 @@ CommandRunner add_launch_command(CLI::App& app) {
                   "Run each node on its own host: the file names hosts, their addresses and nodes; here they are network "
                   "namespaces made for the run and deleted after it (needs root; docs/dds.md, Network)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--domain", opt->domain, "DDS domain id of the run, 1-230 (default: one of its own)")->check(CLI::Range(1, 230));
+  cmd->add_option("--domain", opt->domain, "DDS domain id of the run (default: one of its own, 1-230)")->check(nodes::domain_id_check());
   cmd->add_option("--partition", opt->partition, "DDS partition of the run (default: one of its own, tecs-PID-N)");
   cmd->add_option("--controller", opt->controller, "Reel controller implementation for the reel-controller node");
-  cmd->add_option("--peer-timeout", opt->peer_timeout_s, "Seconds a silent peer is waited for")->check(CLI::PositiveNumber);
+  cmd->add_option("--peer-timeout", opt->peer_timeout_s, "Seconds a peer silent during the run is waited for before it is lost")
+      ->check(nodes::positive_number());
+  cmd->add_option("--match-timeout", opt->match_timeout_s,
+                  "Seconds every node waits for its peers to match at start-up (a node left out by --without: yours)")
+      ->check(nodes::positive_number());
   cmd->add_flag("--no-record", opt->no_record, "Do not record the run (default: every topic to OUT/recording.mcap)");
   cmd->add_flag("--record-instances", opt->record_instances,
                 "Record the per-instance telemetry topics too (SegmentTelemetry, AccelSample, NavSample: what "
@@ -61,7 +67,7 @@ CommandRunner add_launch_command(CLI::App& app) {
   cmd->add_option("--record-topics", opt->record_topics, "Topics to record (default: every topic but the per-instance telemetry)");
   cmd->add_option("--record-every", opt->record_every,
                   "Of the per-tick topics (telemetry, commands, guidance) record every Nth tick only (long runs)")
-      ->check(CLI::PositiveNumber);
+      ->check(nodes::positive_number());
   cmd->add_flag("--pin", opt->pin,
                 "Pin the nodes to CPUs: the plant and the recording thread on the last CPU; the reel controller and the "
                 "crawler (under SCHED_BATCH, yielding to the controller) on the one before (the fastest lockstep layout on "
@@ -83,17 +89,20 @@ CommandRunner add_launch_command(CLI::App& app) {
                   "repeatable");
   cmd->add_option("--handover-timeout", opt->handover_timeout_s,
                   "Lockstep: seconds a controller handed over to may take to answer before the previous one goes on")
-      ->check(CLI::PositiveNumber);
+      ->check(nodes::positive_number());
   cmd->add_option("--failover-ticks", opt->failover_ticks,
                   "Real time: ticks the active controller may miss in a row before its standby takes over")
-      ->check(CLI::PositiveNumber);
+      ->check(nodes::positive_number());
   cmd->add_flag("--detach", opt->detach,
                 "Let the nodes run on if this launcher dies (by default a node stops at a tick boundary, every file valid, "
                 "when its launcher is gone, even killed by SIGKILL)");
   cmd->add_flag("--idle-poll", opt->idle_poll,
                 "Real time: keep every CPU busy at idle priority (SCHED_IDLE spinners) while the run lasts, so that a "
                 "vCPU never halts between ticks; costs every CPU");
-  return [opt] { return launch::run_launch(*opt); };
+  return [opt] {
+    opt->known_controllers = controllers::reel_controller_names();  // refused before anything starts
+    return launch::run_launch(*opt);
+  };
 }
 
 }  // namespace tecs::apps

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "error_status.hpp"
 #include "tecs/exec/launcher_watch.hpp"
 #include "tecs/exec/log.hpp"
 #include "tecs/nodes/guarded_main.hpp"
@@ -40,6 +41,7 @@ int run_main(int argc, char** argv) {
       "  tecs analyze out/crawl\n"
       "  tecs sweep scenarios/sweeps/mht_alpha_gamma.yaml --out out/sweep\n"
       "  tecs verify out/crawl/recording.mcap --controller paper"};
+  app.name("tecs");  // the usage line says `tecs launch`, not the binary's path
   app.require_subcommand(1);
   app.fallthrough();  // --log-level and --log-file after the command name too
   tecs::exec::log::Options log;
@@ -67,12 +69,14 @@ int run_main(int argc, char** argv) {
     std::string known;
     for (const auto& [name, run] : runners) known += (known.empty() ? "" : ", ") + name;
     tecs::exec::log::error("tecs: no command {} (commands: {}; tecs --help)", bad, known);
-    return 2;
+    return tecs::core::exit_code(tecs::core::ExitStatus::bad_input);
   }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are CLI11's "successes"; every other parse error is bad input.
+    const int code = app.exit(e);
+    return code == 0 ? 0 : tecs::core::exit_code(tecs::core::ExitStatus::bad_input);
   }
   for (const auto& [name, run] : runners) {
     if (app.got_subcommand(name)) {
@@ -81,7 +85,7 @@ int run_main(int argc, char** argv) {
         return run();
       } catch (const std::exception& e) {
         tecs::exec::log::error("tecs {}: {}", name, e.what());
-        return 1;
+        return tecs::core::exit_code(tecs::apps::exit_status_of_error(e));
       }
     }
   }

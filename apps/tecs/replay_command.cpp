@@ -30,11 +30,14 @@
 
 #include "commands.hpp"
 #include "recording_decoders.hpp"
+#include "tecs/core/run_result.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/dds/raw_endpoints.hpp"
 #include "tecs/dds/topic_registry.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/exec/say.hpp"
+#include "tecs/nodes/cli_checks.hpp"
 #include "tecs/nodes/node_options.hpp"
 #include "tecs/nodes/stand_in_plant.hpp"
 
@@ -159,17 +162,27 @@ class Replay {
 
   //! Until the unit under test (lockstep) or the readers asked for are matched; false on timeout.
   bool wait_for_peers() {
+    const std::string waiting = unmatched();
+    if (!waiting.empty()) {
+      exec::say("tecs replay: waiting up to {} s (--match-timeout) for{} on DDS domain {}, partition {}", opt_.match_timeout_s, waiting,
+                opt_.dds.domain, opt_.dds.partition);
+    }
     if (nodes::wait_for_peers([&] { return unmatched(); }, opt_.match_timeout_s, std::chrono::milliseconds(5)) ==
         nodes::PeerWait::matched) {
       return true;
     }
-    exec::log::error("not matched within {} s:{} (domain {}, partition {})", opt_.match_timeout_s, unmatched(), opt_.dds.domain,
-                     opt_.dds.partition);
+    exec::say("tecs replay: not matched within {} s:{} (DDS domain {}, partition {}): nothing replayed", opt_.match_timeout_s, unmatched(),
+              opt_.dds.domain, opt_.dds.partition);
     return false;
   }
 
   //! Publishes the recording --loop times (lockstep: once, tick by tick, each answer compared).
   void publish() {
+    exec::say("tecs replay: {}: publishing {} topics on DDS domain {}, partition {} ({}{})", opt_.file, writers_.size(), opt_.dds.domain,
+              opt_.dds.partition, to_string(opt_.mode),
+              opt_.mode == ReplayMode::scaled     ? fmt::format(", --rate {} sim s a wall s", opt_.rate)
+              : opt_.mode == ReplayMode::lockstep ? ", tick by tick, each answer compared"
+                                                  : ", as fast as the readers take it");
     t0_ = Clock::now();
     for (int loop = 0; loop < opt_.loops && !failed_; ++loop) {
       first_log_ns_.reset();
@@ -372,7 +385,7 @@ int run_replay(const ReplayOptions& opt) {
   }
   recording::McapReader reader = open_recording(opt.file, "tecs replay");
   Replay replay(opt, reader);
-  if (!replay.wait_for_peers()) return 1;
+  if (!replay.wait_for_peers()) return core::exit_code(core::ExitStatus::bad_input);
   replay.publish();
   return replay.report();
 }
@@ -386,7 +399,8 @@ CommandRunner add_replay_command(CLI::App& app) {
                          "Publish a recording's topics back on DDS (the recorded CDR bytes). Lockstep (default): the plant's\n"
                          "sensors and the planner's guidance tick by tick, waiting for the unit under test's answer and comparing it\n"
                          "with the recorded one.\n"
-                         "Exit status: 0 done (lockstep: every answer identical); 1 a different or missing answer; 2 bad input.\n"
+                         "Exit status: 0 done (lockstep: every answer identical); 1 a different or missing answer; 2 bad input,\n"
+                         "or the unit under test not matched within --match-timeout.\n"
                          "Example: tecs-reel-controller SCENARIO --domain 9 --partition hil &\n"
                          "         tecs replay out/crawl/recording.mcap --domain 9 --partition hil");
   cmd->add_option("file", opt->file, "MCAP recording")->required()->check(CLI::ExistingFile);
@@ -399,21 +413,17 @@ CommandRunner add_replay_command(CLI::App& app) {
                   "Lockstep: the topic whose sample of tick k ends tick k (tecs/ActuatorCommand; tecs/Guidance: of tick k+1)");
   cmd->add_option("--wait-readers", opt->wait_readers, "Lockstep: topics that need a matched reader before the first tick");
   cmd->add_option("--expect-readers", opt->expect_readers, "Wait until every topic has this many matched readers (default 0)");
-  cmd->add_option("--rate", opt->rate, "Scaled: sim seconds per wall second")->check(CLI::PositiveNumber);
+  cmd->add_option("--rate", opt->rate, "Scaled: sim seconds per wall second (1: real time)")
+      ->check(nodes::positive_number())
+      ->capture_default_str();
   cmd->add_option("--loop", opt->loops, "Scaled and fast: publish the recording N times over (a soak, a dashboard)")
-      ->check(CLI::PositiveNumber);
+      ->check(nodes::positive_number());
   cmd->add_option("--start", opt->start, "First tick to publish");
   cmd->add_option("--stop", opt->stop, "Last tick to publish");
-  cmd->add_option("--answer-timeout", opt->answer_timeout_s, "Lockstep: seconds to wait for an answer")->check(CLI::PositiveNumber);
-  cmd->add_option("--match-timeout", opt->match_timeout_s, "Seconds to wait for peers before the first sample")->check(CLI::PositiveNumber);
-  return [opt] {
-    try {
-      return run_replay(*opt);
-    } catch (const std::invalid_argument& e) {
-      exec::log::error("{}", e.what());
-      return 2;
-    }
-  };
+  cmd->add_option("--answer-timeout", opt->answer_timeout_s, "Lockstep: seconds to wait for an answer")->check(nodes::positive_number());
+  cmd->add_option("--match-timeout", opt->match_timeout_s, "Seconds to wait for peers before the first sample")
+      ->check(nodes::positive_number());
+  return [opt] { return run_replay(*opt); };
 }
 
 }  // namespace tecs::apps

@@ -5,6 +5,7 @@
 #include "tecs/engine/progress.hpp"
 #include "tecs/engine/run_to_end.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/exec/say.hpp"
 #include "tecs/exec/stop_signal.hpp"
 
 namespace tecs::apps {
@@ -17,14 +18,12 @@ core::ExitStatus drive_run(const RunDriverOptions& opt, engine::TickEngine& engi
   engine.start();
   const engine::RunEnd end = engine::run_to_end(
       engine, tick, [] { return exec::stop_requested(); }, &progress);
-  const std::string what = fmt::format("{}: {}, {} s simulated in {:.3f} s wall; output: {} (timeseries.csv, summary.json)",
-                                       plant.scenario().name, end.result.text(), plant.time_s(), end.wall_s, sink.dir().string());
-  if (end.result.ok()) {
-    exec::log::info("{}", what);
-  } else {
-    exec::log::error("{}", what);
-  }
-  return end.result.ok() ? core::ExitStatus::success : core::ExitStatus::failed;
+  const std::string what =
+      fmt::format("tecs {}: {}: {}, {} s simulated in {:.3f} s wall; wrote {} (timeseries.csv, summary.json)", opt.command,
+                  plant.scenario().name, end.result.text(), plant.time_s(), end.wall_s, sink.dir().string());
+  exec::say(what);
+  if (!end.result.ok()) exec::log::error("{}", what);
+  return core::exit_status_of(end.result);
 }
 
 }  // namespace tecs::apps

@@ -3,11 +3,13 @@
 // every node's --secure use it.
 #include <ctime>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/exec/say.hpp"
 #include "tecs/security/keystore.hpp"
 #include "tecs/security/openssl.hpp"
 
@@ -51,14 +53,18 @@ int run_init(const SecurityOptions& o) {
   security::init_keystore(o.dir, validity_of(o));
   std::string nodes;
   for (const auto& g : security::tecs_node_grants()) nodes += (nodes.empty() ? "" : ", ") + g.node;
-  exec::log::info("keystore {}: identity and permissions CAs, governance, and the nodes {} ({} days)", o.dir, nodes, o.days);
+  exec::say("tecs security init: wrote keystore {}: identity and permissions CAs, governance, and the nodes {} ({} days)", o.dir, nodes,
+            o.days);
   return 0;
 }
 
 int run_add_node(const SecurityOptions& o) {
+  if (o.publish.empty() && o.subscribe.empty()) {
+    throw std::invalid_argument("add-node " + o.node + ": neither --allow-publish nor --allow-subscribe: it would be granted nothing");
+  }
   security::add_node(o.dir, security::NodeGrant{o.node, o.publish, o.subscribe}, validity_of(o));
-  exec::log::info("keystore {}: node {} may publish {} topic(s) and subscribe to {} ({} days)", o.dir, o.node, o.publish.size(),
-                  o.subscribe.size(), o.days);
+  exec::say("tecs security add-node: keystore {}: node {} may publish {} topic(s) and subscribe to {} ({} days)", o.dir, o.node,
+            o.publish.size(), o.subscribe.size(), o.days);
   return 0;
 }
 

@@ -22,12 +22,16 @@
 #include <unistd.h>
 
 #include "commands.hpp"
+#include "tecs/controllers/reel_controller.hpp"
 #include "tecs/core/node_names.hpp"
+#include "tecs/core/run_result.hpp"
 #include "tecs/dds/authority_codec.hpp"
 #include "tecs/dds/codec.hpp"
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/exec/say.hpp"
 #include "tecs/launch/spawn.hpp"
+#include "tecs/nodes/cli_checks.hpp"
 #include "tecs/nodes/node_options.hpp"
 #include "tecs/nodes/peer_wait.hpp"
 
@@ -60,7 +64,7 @@ pid_t start_controller(const SwapOptions& opt, const std::string& source) {
   if (opt.dds.config) argv.insert(argv.end(), {"--dds-config", *opt.dds.config});
   if (opt.dds.keystore) argv.insert(argv.end(), {"--secure", fs::absolute(*opt.dds.keystore).string()});  // its identity: reel-controller
   const pid_t pid = launch::spawn(argv, {.new_session = true, .output_file = opt.log});
-  exec::log::info("started {} (pid {}): {}", source, pid, launch::command_line(argv));
+  exec::say("tecs swap: started {} (pid {}): {}", source, pid, launch::command_line(argv));
   return pid;
 }
 
@@ -88,6 +92,7 @@ PlantAnswer await_answer(const dds::ControlAuthorityReader& authority, const std
 
 int run_swap(const SwapOptions& opt) {
   if (opt.to.empty() == opt.to_source.empty()) throw std::invalid_argument("give one of --to NAME and --to-source NAME");
+  if (!opt.to.empty()) controllers::make_reel_controller(opt.to);  // an unknown name refused before anything starts
   const std::string source =
       !opt.to_source.empty() ? opt.to_source : (!opt.source.empty() ? opt.source : core::names::swapped_in_source(opt.to));
   dds::Domain domain = nodes::join_run(opt.dds);
@@ -96,53 +101,51 @@ int run_swap(const SwapOptions& opt) {
   if (!opt.to.empty()) start_controller(opt, source);
   const auto started = std::chrono::steady_clock::now();
   const auto plant_missing = [&] { return requests.matched_readers() == 0 ? std::string(" the plant") : std::string(); };
+  exec::say("tecs swap: waiting up to {} s (--timeout) for the plant on DDS domain {}, partition {}", opt.timeout_s, opt.dds.domain,
+            opt.dds.partition);
   if (nodes::wait_for_peers(plant_missing, opt.timeout_s) != nodes::PeerWait::matched) {
-    exec::log::error("no plant on domain {}, partition {} within {} s", opt.dds.domain, opt.dds.partition, opt.timeout_s);
-    return 1;
+    exec::say("tecs swap: no plant on DDS domain {}, partition {} within {} s: nothing swapped", opt.dds.domain, opt.dds.partition,
+              opt.timeout_s);
+    return core::exit_code(core::ExitStatus::bad_input);
   }
   const std::int64_t request_id = static_cast<std::int64_t>(getpid()) * 1000 + 1;
   requests.write({request_id, source, opt.at_tick});
-  exec::log::info("asked the plant to apply {}{}", source,
-                  opt.at_tick >= 0 ? " from tick " + std::to_string(opt.at_tick) : std::string(" at once"));
+  exec::say("tecs swap: asked the plant to apply {}{}", source,
+            opt.at_tick >= 0 ? " from tick " + std::to_string(opt.at_tick) : std::string(" at once"));
   const double left_s = opt.timeout_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const PlantAnswer answer = await_answer(authority, source, request_id, left_s);
   if (answer.applied_from) {
-    exec::log::info("the plant applies {} from tick {}", source, *answer.applied_from);
-    return 0;
+    exec::say("tecs swap: applied: the plant applies {} from tick {}", source, *answer.applied_from);
+    return core::exit_code(core::ExitStatus::success);
   }
-  exec::log::error("{}", answer.went_back_to ? "the plant went back to " + *answer.went_back_to + ": " + source + " did not answer"
-                                             : "the plant did not apply " + source + " within " + std::to_string(opt.timeout_s) + " s");
-  return 1;
+  exec::say("tecs swap: NOT applied: {}", answer.went_back_to
+                                              ? "the plant went back to " + *answer.went_back_to + ": " + source + " did not answer"
+                                              : "the plant did not apply " + source + " within " + fmt::format("{}", opt.timeout_s) + " s");
+  return core::exit_code(core::ExitStatus::failed);
 }
 
 }  // namespace
 
 CommandRunner add_swap_command(CLI::App& app) {
   auto opt = std::make_shared<SwapOptions>();
-  auto* cmd = app.add_subcommand("swap",
-                                 "Hand a running stack's actuators to another reel controller while the loop runs: ours by name (started\n"
-                                 "here, activated on the frame of --at-tick), or one already answering (--to-source). The plant switches\n"
-                                 "at the tick boundary; the handover is in launch.json and summary.json (handovers).\n"
-                                 "Exit status: 0 applied; 1 not applied (the plant went back, or timed out).\n"
-                                 "Example: tecs swap --domain 17 --partition tecs-123-456 --to passive --at-tick 20000");
+  auto* cmd = app.add_subcommand(
+      "swap",
+      "Hand a running stack's actuators to another reel controller while the loop runs: ours by name (started\n"
+      "here, activated on the frame of --at-tick), or one already answering (--to-source). The plant switches\n"
+      "at the tick boundary; the handover is in launch.json and summary.json (handovers).\n"
+      "Exit status: 0 applied; 1 not applied (the plant went back, or timed out); 2 bad input, or no plant within --timeout.\n"
+      "Example: tecs swap --domain 17 --partition tecs-123-456 --to passive --at-tick 20000");
   nodes::add_dds_options(*cmd, opt->dds, "operator", "of the run (launch.json)");
   cmd->add_option("--to", opt->to, "Start our reel controller of this implementation (paper, passive, none) and apply it");
   cmd->add_option("--source", opt->source, "Its source name (default reel-controller-NAME)");
   cmd->add_option("--to-source", opt->to_source, "Apply a controller already answering, by its source name");
   cmd->add_option("--at-tick", opt->at_tick, "The first tick to apply it on (default: the next tick the plant runs)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nodes::non_negative_number());
   cmd->add_option("--scenario", opt->scenario, "Scenario file for the started controller (default: the run's tecs/Scenario)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--log", opt->log, "Write the started controller's output to this file (default: this terminal)");
-  cmd->add_option("--timeout", opt->timeout_s, "Seconds to wait for the plant's answer")->check(CLI::PositiveNumber);
-  return [opt] {
-    try {
-      return run_swap(*opt);
-    } catch (const std::invalid_argument& e) {
-      exec::log::error("{}", e.what());
-      return 2;
-    }
-  };
+  cmd->add_option("--timeout", opt->timeout_s, "Seconds to wait for the plant's answer")->check(nodes::positive_number());
+  return [opt] { return run_swap(*opt); };
 }
 
 }  // namespace tecs::apps

@@ -16,8 +16,11 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "tecs/core/run_result.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/exec/say.hpp"
 #include "tecs/exec/stop_signal.hpp"
+#include "tecs/nodes/cli_checks.hpp"
 #include "tecs/sweep/case_scenario.hpp"
 #include "tecs/sweep/slurm_job.hpp"
 #include "tecs/sweep/sweep_file.hpp"
@@ -111,18 +114,32 @@ SweepPlan plan_sweep(const std::string& path) {
   return plan;
 }
 
+// The indices of the cases with `status`, as ranges: "3-5, 9".
+std::string cases_with(const sweep::Collected& c, const std::string& status) {
+  std::string out;
+  for (std::size_t i = 0; i < c.cases.size(); ++i) {
+    if (c.cases[i].status != status) continue;
+    std::size_t last = i;
+    while (last + 1 < c.cases.size() && c.cases[last + 1].status == status) ++last;
+    out += (out.empty() ? "" : ", ") + std::to_string(c.cases[i].index) + (last > i ? "-" + std::to_string(c.cases[last].index) : "");
+    i = last;
+  }
+  return out;
+}
+
 int collect(const fs::path& dir, const std::vector<sweep::SweepCase>* plan) {
   const sweep::Collected c = sweep::read_results(dir, plan);
   sweep::write_results(dir, c);
   const std::string what = std::to_string(c.cases.size()) + " cases: " + std::to_string(c.completed) + " completed, " +
-                           std::to_string(c.not_completed) + " failed or refused, " + std::to_string(c.missing) + " missing; " +
-                           (dir / "results.csv").string() + ", " + (dir / "results.json").string();
+                           std::to_string(c.not_completed) + " failed or refused, " + std::to_string(c.missing) + " missing" +
+                           (c.missing ? " (cases " + cases_with(c, "missing") + ")" : "") + "; wrote " + (dir / "results.csv").string() +
+                           ", " + (dir / "results.json").string();
   if (c.missing) {
-    exec::log::warn("tecs sweep: {} (run the sweep again, or resubmit the job array, to run the missing ones)", what);
-    return 3;
+    exec::say("tecs sweep: {} (run the sweep again, or resubmit the job array, to run the missing ones)", what);
+    return core::exit_code(core::ExitStatus::lost_data);
   }
-  exec::log::info("tecs sweep: {}", what);
-  return 0;
+  exec::say("tecs sweep: {}", what);
+  return core::exit_code(core::ExitStatus::success);
 }
 
 int run_local(const SweepCliOptions& o, const SweepPlan& plan) {
@@ -140,12 +157,13 @@ int run_local(const SweepCliOptions& o, const SweepPlan& plan) {
   };
   const sweep::SweepProgress p = sweep::run_sweep(plan.file, plan.cases, *plan.base, folder, run);
   line.finish();
-  exec::log::info("tecs sweep: {}: {} cases in range, {} already done, {} run ({} failed or refused) in {:.1f} s on {} threads{}",
-                  plan.file.name, p.total, p.already_done, p.ran, p.not_completed, p.wall_s, run.jobs,
-                  exec::stop_requested() ? "; interrupted: the same command resumes" : "");
-  if (!o.case_range.empty()) return exec::stop_requested() ? 1 : 0;  // a cluster task: `collect` merges
+  exec::say("tecs sweep: {}: {} cases in range, {} already done, {} run ({} failed or refused) in {:.1f} s on {} threads{}", plan.file.name,
+            p.total, p.already_done, p.ran, p.not_completed, p.wall_s, run.jobs,
+            exec::stop_requested() ? "; interrupted: the same command resumes" : "");
+  const int stopped = core::exit_code(core::ExitStatus::stopped);
+  if (!o.case_range.empty()) return exec::stop_requested() ? stopped : 0;  // a cluster task: `collect` merges
   const int status = collect(o.out, &plan.cases);
-  return exec::stop_requested() ? 1 : status;
+  return exec::stop_requested() ? stopped : status;
 }
 
 int write_slurm(const SweepCliOptions& o, const SweepPlan& plan) {
@@ -164,8 +182,8 @@ int write_slurm(const SweepCliOptions& o, const SweepPlan& plan) {
   fs::create_directories(job.dir / "slurm");
   sweep::write_file_atomically(job.dir / "sweep.sbatch", sweep::slurm_script(job));
   fs::permissions(job.dir / "sweep.sbatch", fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
-  exec::log::info("tecs sweep: {} cases in {} array tasks: sbatch {}, then tecs sweep collect {}", job.cases, sweep::array_tasks(job),
-                  (job.dir / "sweep.sbatch").string(), job.dir.string());
+  exec::say("tecs sweep: {} cases in {} array tasks: wrote {}; sbatch it, then tecs sweep collect {}", job.cases, sweep::array_tasks(job),
+            (job.dir / "sweep.sbatch").string(), job.dir.string());
   return 0;
 }
 
@@ -198,8 +216,8 @@ int run_report(const SweepCliOptions& o) {
   const sweep::SweepReport r = sweep::write_sweep_report(opt);
   std::string front;
   for (std::size_t i : r.pareto_cases) front += (front.empty() ? "" : ", ") + std::to_string(i);
-  exec::log::info("tecs sweep report: Pareto front (crawl time against the Station's peak acceleration): cases {}; report: {}, {}",
-                  front.empty() ? "none" : front, r.report_md.string(), r.report_html.string());
+  exec::say("tecs sweep report: Pareto front (crawl time against the Station's peak acceleration): cases {}; wrote {}, {}",
+            front.empty() ? "none" : front, r.report_md.string(), r.report_html.string());
   return 0;
 }
 }  // namespace
@@ -217,14 +235,14 @@ CommandRunner add_sweep_command(CLI::App& app) {
   cmd->add_option("sweep_file", o->sweep_file, "Sweep YAML file")->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Sweep folder: run the cases here (created; a case already there is not run again)");
   cmd->add_option("--jobs,-j", o->jobs, "Worker threads (default: every core, " + std::to_string(o->jobs) + ")")
-      ->check(CLI::PositiveNumber);
+      ->check(nodes::positive_number());
   cmd->add_option("--case-range", o->case_range, "FIRST:END: only cases FIRST to END-1 (a cluster task's block); no results.csv");
   cmd->add_flag("--quiet", o->quiet, "No progress line");
   cmd->add_option("--slurm", o->slurm, "Sweep folder on a shared file system: write DIR/sweep.sbatch, a Slurm job array of the cases");
   cmd->add_option("--cases-per-task", o->cases_per_task, "With --slurm: cases per array task (default: at most 100 tasks)")
-      ->check(CLI::PositiveNumber);
+      ->check(nodes::positive_number());
   cmd->add_option("--cpus-per-task", o->cpus_per_task, "With --slurm: CPUs of each task, its worker threads (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(nodes::positive_number());
   cmd->add_option("--partition", o->partition, "With --slurm: the partition");
   cmd->add_option("--time", o->time_limit, "With --slurm: each task's time limit, e.g. 00:30:00");
   auto* collect_cmd =

@@ -36,6 +36,7 @@
 #include "tecs/dds/readers.hpp"
 #include "tecs/dds/topic_registry.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/nodes/cli_checks.hpp"
 #include "tecs/nodes/node_options.hpp"
 #include "tecs/nodes/stand_in_plant.hpp"
 #include "verify_compare.hpp"
@@ -372,10 +373,10 @@ CommandRunner add_verify_command(CLI::App& app) {
   cmd->add_option("--tolerance", opt->tolerance,
                   "X: largest |difference| that agrees, every field; FIELD=X: for one field (reel_rate_m_per_s covers "
                   "every element); repeatable (default: bit for bit)");
-  cmd->add_option("--relative", opt->relative, "Also agree within this fraction of |recorded|")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--show", opt->show, "Divergences to print (default 1: the first)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--relative", opt->relative, "Also agree within this fraction of |recorded|")->check(nodes::non_negative_number());
+  cmd->add_option("--show", opt->show, "Divergences to print (default 1: the first)")->check(nodes::non_negative_number());
   cmd->add_option("--report", opt->report, "Also write the result as JSON to this file");
-  cmd->add_option("--answer-timeout", opt->answer_timeout_s, "--node: seconds to wait for each answer")->check(CLI::PositiveNumber);
+  cmd->add_option("--answer-timeout", opt->answer_timeout_s, "--node: seconds to wait for each answer")->check(nodes::positive_number());
   return [opt] {
     try {
       return run_verify(*opt);

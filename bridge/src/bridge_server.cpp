@@ -9,9 +9,11 @@
 #include "tecs/bridge/foxglove_protocol.hpp"
 #include "tecs/bridge/websocket_server.hpp"
 #include "tecs/cdr/cdr_decoder.hpp"
+#include "tecs/core/run_result.hpp"
 #include "tecs/dds/raw_endpoints.hpp"
 #include "tecs/dds/topic_registry.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/exec/say.hpp"
 #include "tecs/exec/stop_signal.hpp"
 
 namespace tecs::bridge {
@@ -56,16 +58,27 @@ class Bridge {
     open_channels();
   }
 
+  static constexpr const char* kNoWriter = "no writer";
+
   int run() {
     if (const std::string error = server_.listen(opt_.address, opt_.port); !error.empty()) {
       exec::log::error("cannot listen on {}", error);
       return 1;
     }
-    exec::log::info("serving {} channels of DDS domain {}, partition {} on ws://{}:{} (Foxglove WebSocket protocol)", channels_.size(),
+    const std::string serving =
+        fmt::format("serving {} channels of DDS domain {}, partition {} on ws://{}:{} (Foxglove WebSocket protocol)", channels_.size(),
                     opt_.dds.domain, opt_.dds.partition, opt_.address, opt_.port);
+    exec::say("tecs bridge: {}; waiting up to {} s (--idle-timeout) for the run's first sample", serving, opt_.idle_timeout_s);
+    exec::log::info("{}", serving);  // in the node's log too (tecs launch --live: OUT/logs/bridge.log)
     server_.run(kDrainPeriodMs);
     for (const auto& [id, c] : clients_) report(c);
-    return 0;
+    if (ended_by_ == kNoWriter) {
+      exec::say("tecs bridge: no TECS writer on DDS domain {}, partition {} within {} s: nothing served", opt_.dds.domain,
+                opt_.dds.partition, opt_.idle_timeout_s);
+      return core::exit_code(core::ExitStatus::bad_input);
+    }
+    exec::say("tecs bridge: {}; {} clients served", ended_by_, served_);
+    return core::exit_code(exec::stop_requested() ? core::ExitStatus::stopped : core::ExitStatus::success);
   }
 
  private:
@@ -105,6 +118,7 @@ class Bridge {
                              opt_.dds.partition));
     server_.send_text(id, advertise_json(infos));
     exec::log::info("client {} connected", c.name);
+    ++served_;
   }
 
   void close(ClientId id) {
@@ -172,6 +186,7 @@ class Bridge {
   }
 
   void forward(const Channel& ch, std::span<const std::byte> bytes, Clock::time_point now) {
+    heard_ = true;
     const cdr::StampValue stamp = cdr::read_stamp(bytes);
     const std::uint64_t log_ns = stamp.time_ns > 0 ? static_cast<std::uint64_t>(stamp.time_ns) : 0;
     if (ch.info.topic == "tecs/SensorFrame" && stamp.time_ns > sim_time_ns_) {
@@ -218,18 +233,22 @@ class Bridge {
     }
   }
 
-  bool done(Clock::time_point now) const {
-    if (exec::stop_requested()) return true;
-    if (opt_.duration_s > 0 && now - start_ > std::chrono::duration<double>(opt_.duration_s)) return true;
-    return opt_.stop_on_final_tick && final_at_ && now - *final_at_ > std::chrono::seconds(1);
+  // Why the bridge stops now; empty while it serves on.
+  std::string done(Clock::time_point now) const {
+    if (exec::stop_requested()) return "stopped by a signal";
+    if (opt_.duration_s > 0 && now - start_ > std::chrono::duration<double>(opt_.duration_s)) return "--duration reached";
+    if (!heard_ && now - start_ > std::chrono::duration<double>(opt_.idle_timeout_s)) return kNoWriter;
+    return opt_.stop_on_final_tick && final_at_ && now - *final_at_ > std::chrono::seconds(1) ? "the run ended" : "";
   }
 
   void tick() {
     drain();
-    if (stopping_ || !done(Clock::now())) return;
+    if (stopping_) return;
+    ended_by_ = done(Clock::now());
+    if (ended_by_.empty()) return;
     stopping_ = true;
-    exec::log::info("{}: closing {} clients", exec::stop_requested() ? "stopped" : "the run ended", clients_.size());
-    server_.stop("the run ended");
+    exec::log::info("{}: closing {} clients", ended_by_, clients_.size());
+    server_.stop(ended_by_);
   }
 
   BridgeOptions opt_;
@@ -239,6 +258,9 @@ class Bridge {
   std::unique_ptr<cdr::CdrDecoder> final_decoder_;
   std::map<ClientId, Client> clients_;
   bool stopping_ = false;
+  bool heard_ = false;      //!< a sample of the run has come in
+  std::string ended_by_;    //!< why it stopped
+  std::size_t served_ = 0;  //!< clients that connected
   std::int64_t sim_time_ns_ = -1;
   std::optional<Clock::time_point> final_at_;
   Clock::time_point start_;

@@ -238,7 +238,7 @@ std::vector<std::string> crawler_planner_names() { return {"mht"}; }
 
 std::unique_ptr<CrawlerPlanner> make_crawler_planner(const std::string& name) {
   if (name == "mht") return std::make_unique<MhtCrawlerPlanner>();
-  throw ControlError("unknown crawler planner '" + name + "' (known: mht)");
+  throw UnknownImplementation("unknown crawler planner '" + name + "' (known: mht)");
 }
 
 }  // namespace tecs::controllers

@@ -17,7 +17,7 @@ std::unique_ptr<ReelController> make_reel_controller(const std::string& name) {
   if (name == "none") return make_no_reel_controller();
   std::string known;
   for (const auto& n : reel_controller_names()) known += (known.empty() ? "" : ", ") + n;
-  throw ControlError("unknown reel controller '" + name + "' (known: " + known + ")");
+  throw UnknownImplementation("unknown reel controller '" + name + "' (known: " + known + ")");
 }
 
 }  // namespace tecs::controllers

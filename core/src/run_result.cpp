@@ -14,6 +14,18 @@ std::string RunResult::text() const {
   return "failed: " + why;
 }
 
+ExitStatus exit_status_of(const RunResult& result) {
+  switch (result.outcome) {
+    case RunOutcome::completed:
+      return ExitStatus::success;
+    case RunOutcome::interrupted:
+      return ExitStatus::stopped;
+    case RunOutcome::failed:
+      break;
+  }
+  return ExitStatus::failed;
+}
+
 ExitStatus node_exit_status(int code) {
   switch (code) {
     case exit_code(ExitStatus::success):

@@ -164,6 +164,29 @@ std::map<std::string, int> respawn_limits(const std::vector<std::string>& asked)
   return limits;
 }
 
+namespace {
+
+// --controller and every --swap's implementation must be a reel controller the nodes have:
+// refused here, before any node starts or the output folder is touched.
+void check_controllers(const LaunchOptions& opt, const std::vector<Swap>& swaps) {
+  if (opt.known_controllers.empty()) return;
+  const auto& known = opt.known_controllers;
+  auto refuse = [&](const std::string& where, const std::string& name) {
+    std::string names;
+    for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;
+    throw std::invalid_argument(where + ": unknown reel controller '" + name + "' (known: " + names + ")");
+  };
+  if (!opt.controller.empty() && std::find(known.begin(), known.end(), opt.controller) == known.end())
+    refuse("--controller", opt.controller);
+  for (const Swap& sw : swaps) {
+    if (!sw.implementation.empty() && std::find(known.begin(), known.end(), sw.implementation) == known.end()) {
+      refuse("--swap " + std::to_string(sw.tick) + ":" + sw.implementation, sw.implementation);
+    }
+  }
+}
+
+}  // namespace
+
 LaunchPlan plan_launch(const LaunchOptions& opt, const LaunchContext& context) {
   check_options(opt);
   LaunchPlan plan;
@@ -174,6 +197,7 @@ LaunchPlan plan_launch(const LaunchOptions& opt, const LaunchContext& context) {
   std::vector<std::string> sources = {std::string(names::kReelController)};
   if (!opt.standby.empty()) sources.emplace_back(names::kStandbyController);
   plan.swaps = parse_swaps(opt.swaps, sources);
+  check_controllers(opt, plan.swaps);
   identify_run(opt, context, plan);
   plan.cpus = node_placement(opt.pin, opt.cpu, context.available_cpus);
   plan.out = opt.out.empty() ? fs::path("out") / plan.scenario.name : fs::path(opt.out);
@@ -181,6 +205,7 @@ LaunchPlan plan_launch(const LaunchOptions& opt, const LaunchContext& context) {
   plan.plant_records = !opt.no_record && opt.recorder == RecorderKind::plant && !plant_left_out;
   plan.recorder_process = !opt.no_record && !plan.plant_records;
   if (!opt.keystore.empty()) plan.keystore = fs::absolute(opt.keystore).string();
+  plan.match_timeout_s = opt.match_timeout_s;
   const CommandLineInputs in{opt, plan, context.bin_dir, recorded_topics(opt)};
   for (const auto& node : node_names(opt, plan)) {
     const bool left_out = std::find(opt.without.begin(), opt.without.end(), node) != opt.without.end();

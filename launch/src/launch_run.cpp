@@ -1,5 +1,6 @@
 #include "tecs/launch/launch_run.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -10,10 +11,12 @@
 #include <nlohmann/json.hpp>
 
 #include "tecs/core/node_names.hpp"
+#include "tecs/core/run_result.hpp"
 #include "tecs/core/text_file.hpp"
 #include "tecs/dds/network_config.hpp"
 #include "tecs/exec/cpu_placement.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/exec/say.hpp"
 #include "tecs/exec/stop_signal.hpp"
 #include "tecs/launch/idle_pollers.hpp"
 #include "tecs/launch/launch_plan.hpp"
@@ -34,8 +37,10 @@ void prepare_output(const fs::path& out) {
   fs::remove(out / "rate_group.json", no_matter);
   fs::remove(out / "recording.mcap", no_matter);
   fs::remove(out / "recording.json", no_matter);
-  fs::remove(out / "timeseries.csv", no_matter);              // a cut counts from this run's first row, not an old one
-  for (const char* dir : {"rate_groups", "state", "logs"}) {  // the planner's state: never resumed by a new run
+  fs::remove(out / "timeseries.csv", no_matter);  // a cut counts from this run's first row, not an old one
+  fs::remove(out / "summary.json", no_matter);    // a plant that fails early leaves none, not an old run's
+  for (const char* dir : {"analysis", "csv"}) fs::remove_all(out / dir, no_matter);  // an old run's analysis and export
+  for (const char* dir : {"rate_groups", "state", "logs"}) {                         // the planner's state: never resumed by a new run
     fs::remove_all(out / dir, no_matter);
     fs::create_directories(out / dir);
   }
@@ -77,20 +82,37 @@ void count_dropped(const LaunchPlan& plan, const NetworkHosts& hosts, LaunchReco
   }
 }
 
-void say_result(const LaunchPlan& plan, int exit_status) {
-  const std::string what = fmt::format("{}; output: {} (timeseries.csv, summary.json, rate_group.json, launch.json, logs/{})",
-                                       exit_status == 0 ? "completed" : "ended with errors", plan.out.string(),
-                                       plan.records() ? ", recording.mcap, recording.json" : "");
-  if (exit_status == 0) {
-    exec::log::info("{}", what);
-  } else {
-    exec::log::error("{}", what);
+// The files of the run that exist in its folder, as the result line lists them.
+std::string written_files(const fs::path& out) {
+  std::string files;
+  for (const char* f : {"timeseries.csv", "summary.json", "rate_group.json", "launch.json", "logs/", "recording.mcap", "recording.json"}) {
+    if (fs::exists(out / f)) files += std::string(files.empty() ? "" : ", ") + f;
   }
+  return files.empty() ? "nothing" : files;
+}
+
+std::string verdict(int exit_status) {
+  switch (core::node_exit_status(exit_status)) {
+    case core::ExitStatus::success:
+      return "completed";
+    case core::ExitStatus::stopped:
+      return "stopped by a signal";
+    case core::ExitStatus::lost_data:
+      return "completed, but its recording lost samples (recording.json)";
+    default:
+      return "ended with errors";
+  }
+}
+
+void say_result(const LaunchPlan& plan, int exit_status, double wall_s) {
+  exec::say("tecs launch: {}: {} in {:.1f} s wall; wrote {} ({})", plan.scenario.name, verdict(exit_status), wall_s, plan.out.string(),
+            written_files(plan.out));
 }
 
 }  // namespace
 
 int run_launch(const LaunchOptions& opt) {
+  const auto wall_start = std::chrono::steady_clock::now();
   const LaunchPlan plan = plan_launch(opt, LaunchContext::of_this_process());
   prepare_output(plan.out);
   const exec::StopOnSignal stop_on_signal;
@@ -103,21 +125,21 @@ int run_launch(const LaunchOptions& opt) {
     pollers.emplace(poll_cpus);
     record.json()["idle_poll_cpus"] = poll_cpus;
   }
-  exec::log::info("{} on DDS domain {}, partition {} ({}{}); node logs in {}", plan.scenario.name, plan.domain, plan.partition,
-                  dds::to_string(opt.mode), opt.keystore.empty() ? "" : ", DDS Security with keystore " + opt.keystore,
-                  (plan.out / "logs").string());
+  exec::say("tecs launch: {} on DDS domain {}, partition {} ({}{}); node logs in {}", plan.scenario.name, plan.domain, plan.partition,
+            dds::to_string(opt.mode), opt.keystore.empty() ? "" : ", DDS Security with keystore " + opt.keystore,
+            (plan.out / "logs").string());
   PosixProcesses processes(!opt.detach);
   Supervisor supervisor(plan, processes, record);
   int exit_status = supervisor.run([] { return exec::stop_requested() ? exec::stop_signal() : 0; });
   if (hosts) count_dropped(plan, *hosts, record);
-  if (plan.records() && exit_status == 0 && recording_lost(plan.out)) exit_status = 1;
+  if (plan.records() && exit_status == 0 && recording_lost(plan.out)) exit_status = core::exit_code(core::ExitStatus::lost_data);
   gather_rate_groups(plan.out);
   record.json()["handovers"] = handovers_of(plan.out / "rate_group.json");
   record.save();
   if (opt.mode == dds::TimeMode::realtime && !plan.left_out(std::string(core::names::kPlant))) {
     report_real_time(plan.out / "rate_group.json", opt.idle_poll);
   }
-  say_result(plan, exit_status);
+  say_result(plan, exit_status, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
   return exit_status;
 }
 

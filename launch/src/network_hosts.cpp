@@ -107,61 +107,61 @@ HostsFile load_hosts(const fs::path& file) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw std::runtime_error(file.string() + ": " + e.what());
+    throw std::invalid_argument(file.string() + ": " + e.what());
   }
   HostsFile h;
   h.file = file;
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     if (key != "hosts" && key != "prefix_length")
-      throw std::runtime_error(where(file, kv.first, key) + ": unknown key (hosts, prefix_length)");
+      throw std::invalid_argument(where(file, kv.first, key) + ": unknown key (hosts, prefix_length)");
   }
   if (root["prefix_length"]) {
     h.prefix_length = root["prefix_length"].as<int>();
     if (h.prefix_length < 8 || h.prefix_length > 30)
-      throw std::runtime_error(where(file, root["prefix_length"], "prefix_length") + ": 8-30");
+      throw std::invalid_argument(where(file, root["prefix_length"], "prefix_length") + ": 8-30");
   }
   const YAML::Node list = root["hosts"];
-  if (!list || !list.IsSequence() || list.size() == 0) throw std::runtime_error(file.string() + ": hosts: a list of hosts is needed");
+  if (!list || !list.IsSequence() || list.size() == 0) throw std::invalid_argument(file.string() + ": hosts: a list of hosts is needed");
   std::set<std::string> names, addresses, nodes;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node n = list[i];
     const std::string at = "hosts[" + std::to_string(i) + "]";
     Host host;
     if (!n["name"] || !host_name(host.name = n["name"].as<std::string>())) {
-      throw std::runtime_error(where(file, n, at + ".name") + ": 1-20 of a-z, 0-9 and '-'");
+      throw std::invalid_argument(where(file, n, at + ".name") + ": 1-20 of a-z, 0-9 and '-'");
     }
     if (!n["address"] || !ipv4(host.address = n["address"].as<std::string>())) {
-      throw std::runtime_error(where(file, n, at + ".address") + ": an IPv4 address, e.g. 10.77.0.1");
+      throw std::invalid_argument(where(file, n, at + ".address") + ": an IPv4 address, e.g. 10.77.0.1");
     }
     for (const auto& kv : n) {
       const std::string key = kv.first.as<std::string>();
       if (key != "name" && key != "address" && key != "nodes" && key != "drop_percent" && key != "cut") {
-        throw std::runtime_error(where(file, kv.first, at + "." + key) + ": unknown key (name, address, nodes, drop_percent, cut)");
+        throw std::invalid_argument(where(file, kv.first, at + "." + key) + ": unknown key (name, address, nodes, drop_percent, cut)");
       }
     }
     if (n["nodes"]) host.nodes = n["nodes"].as<std::vector<std::string>>();
     if (n["drop_percent"]) {
       host.drop_percent = n["drop_percent"].as<double>();
       if (!(host.drop_percent >= 0.0 && host.drop_percent < 100.0)) {
-        throw std::runtime_error(where(file, n["drop_percent"], at + ".drop_percent") + ": 0 to below 100 %");
+        throw std::invalid_argument(where(file, n["drop_percent"], at + ".drop_percent") + ": 0 to below 100 %");
       }
     }
     if (const YAML::Node cut = n["cut"]) {
-      if (!cut["after_s"] || !cut["for_s"]) throw std::runtime_error(where(file, cut, at + ".cut") + ": needs after_s and for_s");
+      if (!cut["after_s"] || !cut["for_s"]) throw std::invalid_argument(where(file, cut, at + ".cut") + ": needs after_s and for_s");
       host.cut_after_s = cut["after_s"].as<double>();
       host.cut_for_s = cut["for_s"].as<double>();
       if (!(host.cut_after_s >= 0.0) || !(host.cut_for_s > 0.0))
-        throw std::runtime_error(where(file, cut, at + ".cut") + ": after_s >= 0, for_s > 0");
+        throw std::invalid_argument(where(file, cut, at + ".cut") + ": after_s >= 0, for_s > 0");
     }
     for (const auto& node : host.nodes) {
       if (node != names::kPlant && node != names::kReelController && node != names::kCrawler) {
-        throw std::runtime_error(where(file, n["nodes"], at + ".nodes") + ": no node " + node + " (plant, reel-controller, crawler)");
+        throw std::invalid_argument(where(file, n["nodes"], at + ".nodes") + ": no node " + node + " (plant, reel-controller, crawler)");
       }
-      if (!nodes.insert(node).second) throw std::runtime_error(where(file, n["nodes"], at + ".nodes") + ": " + node + " is on two hosts");
+      if (!nodes.insert(node).second) throw std::invalid_argument(where(file, n["nodes"], at + ".nodes") + ": " + node + " is on two hosts");
     }
-    if (!names.insert(host.name).second) throw std::runtime_error(where(file, n, at + ".name") + ": " + host.name + " twice");
-    if (!addresses.insert(host.address).second) throw std::runtime_error(where(file, n, at + ".address") + ": " + host.address + " twice");
+    if (!names.insert(host.name).second) throw std::invalid_argument(where(file, n, at + ".name") + ": " + host.name + " twice");
+    if (!addresses.insert(host.address).second) throw std::invalid_argument(where(file, n, at + ".address") + ": " + host.address + " twice");
     h.hosts.push_back(host);
   }
   return h;
@@ -173,7 +173,7 @@ const Host& host_of(const HostsFile& hosts, const std::string& node) {
   for (const auto& h : hosts.hosts) {
     if (std::find(h.nodes.begin(), h.nodes.end(), placed) != h.nodes.end()) return h;
   }
-  throw std::runtime_error(hosts.file.string() + ": no host runs " + placed + " (each host's nodes: plant, reel-controller, crawler)");
+  throw std::invalid_argument(hosts.file.string() + ": no host runs " + placed + " (each host's nodes: plant, reel-controller, crawler)");
 }
 
 NetworkHosts::NetworkHosts(const HostsFile& hosts, const std::string& tag, std::function<bool()> run_started)

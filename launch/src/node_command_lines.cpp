@@ -42,6 +42,8 @@ std::vector<std::string> node_start(const CommandLineInputs& in, const std::stri
                                 in.plan.partition,
                                 "--peer-timeout",
                                 std::to_string(in.options.peer_timeout_s),
+                                "--match-timeout",
+                                std::to_string(in.options.match_timeout_s),
                                 "--log-level",
                                 exec::log::console_level_name()};
   const std::vector<std::string> dds = dds_arguments(in);

@@ -12,6 +12,7 @@
 #include "tecs/core/run_result.hpp"
 #include "tecs/exec/launcher_watch.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/exec/say.hpp"
 #include "tecs/launch/spawn.hpp"
 
 namespace tecs::launch {
@@ -45,11 +46,20 @@ double PosixProcesses::now_s() const { return std::chrono::duration<double>(std:
 Supervisor::Supervisor(const LaunchPlan& plan, Processes& processes, LaunchRecord& record)
     : plan_(plan), processes_(processes), record_(record) {}
 
+// --without: the node's command line on stdout (and in launch.json), whatever the log level.
+void Supervisor::say_left_out(const PlannedNode& node) {
+  const bool controller = node.name == names::kReelController;
+  exec::say("tecs launch: without {}: start your own on DDS domain {}, partition {}{} within {} s, e.g.\n  {}", node.name, plan_.domain,
+            plan_.partition, controller ? ", writing tecs/ActuatorCommand with source \"reel-controller\"" : "", plan_.match_timeout_s,
+            command_line(node.argv));
+  record_.json()["without"].push_back(node.name);
+  record_.json()["left_out"][node.name] = command_line(node.argv);
+}
+
 void Supervisor::start_all() {
   for (const PlannedNode& node : plan_.nodes) {
     if (node.left_out) {
-      exec::log::info("without {}: start your own on the same topics, e.g.\n  {}", node.name, command_line(node.argv));
-      record_.json()["without"].push_back(node.name);
+      say_left_out(node);
       continue;
     }
     children_.push_back({&node, processes_.start(node.argv)});
@@ -121,11 +131,11 @@ void Supervisor::on_exit(Child& c, int status) {
     // counted as lost (the recorder cannot know how many ticks it missed).
     exec::log::error("the recorder had not caught up when it was stopped: {} ends before the final tick (see recording.json)",
                      (plan_.out / "recording.mcap").string());
-    exit_status_ = 1;
+    exit_status_ = core::exit_code(core::ExitStatus::lost_data);
   }
   if (c.node->policy.time_master && exit == core::ExitStatus::lost_data) {
     exec::log::error("the run completed, but its recording lost samples: see {}", (plan_.out / "recording.json").string());
-    exit_status_ = 1;
+    exit_status_ = core::exit_code(core::ExitStatus::lost_data);
     end_run(5.0);
     return;
   }
@@ -159,7 +169,7 @@ int Supervisor::run(const std::function<int()>& stop_signal) {
     if (sig != 0 && !stopping_) {
       exec::log::warn("{}: stopping every node", describe_signal(sig));
       stop_all(SIGTERM);
-      exit_status_ = 128 + sig;
+      exit_status_ = core::exit_code(core::ExitStatus::stopped);
       end_run(10.0);
     }
     if (auto exited = processes_.reap()) {

@@ -1,4 +1,5 @@
 #include "tecs/nodes/node_options.hpp"
+#include "tecs/nodes/cli_checks.hpp"
 
 #include "tecs/exec/cpu_placement.hpp"
 #include "tecs/exec/launcher_watch.hpp"
@@ -41,8 +42,8 @@ void add_node_options(CLI::App& app, NodeOptions& o, const std::string& identity
   scenario->check(CLI::ExistingFile);
   if (scenario_required) scenario->required();
   add_dds_options(app, o.dds, identity);
-  app.add_option("--peer-timeout", o.peer_timeout_s, "Seconds a silent peer is waited for before it is lost")->check(CLI::PositiveNumber);
-  app.add_option("--match-timeout", o.match_timeout_s, "Seconds to wait for peers at start-up")->check(CLI::PositiveNumber);
+  app.add_option("--peer-timeout", o.peer_timeout_s, "Seconds a silent peer is waited for before it is lost")->check(positive_number());
+  app.add_option("--match-timeout", o.match_timeout_s, "Seconds to wait for peers at start-up")->check(positive_number());
   app.add_option("--health-report", o.health_report, "Write the rate group's health to this JSON file when the node stops");
   add_cpus_flag(app, o.cpus);
   app.add_option("--rt-priority", o.rt_priority,
@@ -62,7 +63,7 @@ void add_node_options(CLI::App& app, NodeOptions& o, const std::string& identity
 
 void add_dds_options(CLI::App& app, DdsRun& run, const std::string& identity, const std::string& whose, bool required) {
   run.identity = identity;
-  auto* domain = app.add_option("--domain", run.domain, "DDS domain id " + whose + " (1-230)")->check(CLI::Range(0, 232));
+  auto* domain = app.add_option("--domain", run.domain, "DDS domain id " + whose)->check(domain_id_check());
   auto* partition = app.add_option("--partition", run.partition, "DDS partition " + whose);
   if (required) {
     domain->required();

@@ -1,15 +1,18 @@
 #include "tecs/nodes/recorder.hpp"
+#include "tecs/nodes/cli_checks.hpp"
 
 #include <chrono>
 #include <csignal>
 #include <thread>
 
 #include "tecs/core/node_names.hpp"
+#include "tecs/core/run_result.hpp"
 #include "tecs/core/scenario_loader.hpp"
 #include "tecs/core/text_file.hpp"
 #include "tecs/dds/endpoints.hpp"
 #include "tecs/dds/readers.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/exec/say.hpp"
 #include "tecs/exec/stop_signal.hpp"
 #include "tecs/nodes/node_options.hpp"
 #include "tecs/nodes/peer_wait.hpp"
@@ -43,14 +46,19 @@ void wait_for_writers(RecordingSession& session, const RecorderOptions& opt,
   }
 }
 
+constexpr const char* kNoWriter = "no writer of the run";
+
 // Step 3 on: drains every 10 ms until the final tick (and the writers leave), a signal or the duration.
 std::string record_until_done(RecordingSession& session, const RecorderOptions& opt, Clock::time_point wall_start) {
   RecordingPump pump(session, opt.flush_interval_s);
   auto final_deadline = Clock::time_point::max();
+  bool run_seen = false;  // a writer of a per-tick topic (a running stack) has been matched
   for (;;) {
     if (exec::stop_requested()) return "a signal";
     pump.beat();
     const auto now = Clock::now();
+    run_seen = run_seen || session.writers_left({});
+    if (!run_seen && opt.idle_timeout_s > 0 && now - wall_start > seconds(opt.idle_timeout_s)) return kNoWriter;
     if (session.final_seen()) {
       // The writers of the run leave after the final tick (the nodes stop, replay exits once
       // everything is acknowledged): until then, resent samples may still come in.
@@ -65,6 +73,15 @@ std::string record_until_done(RecordingSession& session, const RecorderOptions& 
   }
 }
 
+// A line for the user of `tecs record` on stdout; a recorder node started by a launcher logs it.
+void announce(const RecorderOptions& opt, const std::string& line) {
+  if (opt.announce) {
+    exec::say("tecs record: {}", line);
+  } else {
+    exec::log::info("{}", line);
+  }
+}
+
 }  // namespace
 
 void add_recorder_options(CLI::App& app, RecorderOptions& o) {
@@ -74,19 +91,23 @@ void add_recorder_options(CLI::App& app, RecorderOptions& o) {
   app.add_option("--topics", o.choice.topics, "Topics to record (default: every TECS topic)");
   app.add_option("--record-every", o.choice.record_every,
                  "Of the per-tick topics (telemetry, commands, guidance) record only ticks that are multiples of N")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   app.add_option("--wait-for", o.wait_for,
                  "TOPIC[=N]: before opening the telemetry topics, wait until N (default 1) writers of TOPIC are matched; repeatable");
   app.add_option("--scenario", o.scenario, "Publish this scenario on tecs/Scenario (transient-local), so it is recorded")
       ->check(CLI::ExistingFile);
-  app.add_option("--match-timeout", o.match_timeout_s, "Seconds to wait for the --wait-for writers")->check(CLI::PositiveNumber);
+  app.add_option("--match-timeout", o.match_timeout_s, "Seconds to wait for the --wait-for writers")->check(positive_number());
   app.add_option("--compression", o.choice.compression, "Chunk compression: zstd, lz4 or none")
       ->check(CLI::IsMember({"zstd", "lz4", "none"}));
   app.add_option("--chunk-size", o.choice.chunk_size_bytes, "Uncompressed bytes per chunk")->check(CLI::Range(1024, 1 << 30));
-  app.add_option("--flush-interval", o.flush_interval_s, "Close a chunk at least this often [wall s]")->check(CLI::PositiveNumber);
-  app.add_option("--duration", o.max_duration_s, "Stop after this many wall seconds (default: no limit)")->check(CLI::NonNegativeNumber);
+  app.add_option("--flush-interval", o.flush_interval_s, "Close a chunk at least this often [wall s]")->check(positive_number());
+  app.add_option("--duration", o.max_duration_s, "Stop after this many wall seconds (default: no limit)")->check(non_negative_number());
+  app.add_option("--idle-timeout", o.idle_timeout_s,
+                 "Give up (exit 2) when no writer of the run's per-tick topics is matched within this many seconds (0: wait on)")
+      ->check(non_negative_number())
+      ->capture_default_str();
   app.add_option("--linger", o.linger_s, "After the final tick: record until the writers are gone, at most this long [s]")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   app.add_option("--first-tick", o.choice.first_tick,
                  "The run's first tick (tecs launch: 0): samples of earlier ticks missing count as lost");
   app.add_flag("--commands-every-tick", o.choice.commands_every_tick,
@@ -106,8 +127,8 @@ int run_recorder(const RecorderOptions& opt) {
   session.unmatched(waits);     // refuses a --wait-for topic that is not recorded
   session.open_readers(false);  // 1. everything but telemetry
   const auto scenario_writer = publish_scenario(domain, opt.scenario);
-  exec::log::info("recording {} topics on DDS domain {}, partition {} to {}", session.topic_count(), opt.dds.domain, opt.dds.partition,
-                  opt.out_file);
+  announce(opt, fmt::format("recording {} topics on DDS domain {}, partition {} to {}; waiting up to {} s (--idle-timeout) for the run",
+                            session.topic_count(), opt.dds.domain, opt.dds.partition, opt.out_file, opt.idle_timeout_s));
   wait_for_writers(session, opt, waits);  // 2.
   std::this_thread::sleep_for(std::chrono::duration<double>(opt.settle_s));
   session.open_readers(true);  // 3. telemetry, the time master's tick marker last
@@ -115,9 +136,17 @@ int run_recorder(const RecorderOptions& opt) {
   // What is in flight still comes in.
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   session.drain();
-  const RecordingResult r = session.finish(stopped_by, std::chrono::duration<double>(Clock::now() - wall_start).count(), opt.stats_file);
-  if (r.lost > 0) return 3;
-  return stopped_by == "a signal" ? 2 : 0;
+  const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  const RecordingResult r = session.finish(stopped_by, wall_s, opt.stats_file);
+  announce(opt, fmt::format("{}: {} messages, {} bytes in {:.1f} s, stopped by {}; {} lost", opt.out_file, r.messages, r.file_bytes, wall_s,
+                            stopped_by, r.lost));
+  if (stopped_by == kNoWriter) {
+    announce(opt, fmt::format("no writer of the run on DDS domain {}, partition {} within {} s: nothing recorded", opt.dds.domain,
+                              opt.dds.partition, opt.idle_timeout_s));
+    return core::exit_code(core::ExitStatus::bad_input);
+  }
+  if (r.lost > 0) return core::exit_code(core::ExitStatus::lost_data);
+  return core::exit_code(stopped_by == "a signal" ? core::ExitStatus::stopped : core::ExitStatus::success);
 }
 
 }  // namespace tecs::nodes

@@ -98,6 +98,12 @@ dds::ParticipantSecurity node_credentials(const fs::path& dir, const std::string
   check_node_name(node);
   const KeystoreLayout k{fs::absolute(dir)};
   if (!fs::is_directory(k.dir)) throw SecurityError("no keystore at " + k.dir.string() + " (tecs security init " + dir.string() + ")");
+  if (!fs::exists(k.identity_ca())) {
+    const KeystoreLayout root{k.dir.parent_path()};  // given one of its folders (DIR/nodes)?
+    throw SecurityError(k.dir.string() + " is not a keystore: it has no " + k.identity_ca().filename().string() +
+                        (fs::exists(root.identity_ca()) ? "; the keystore is " + root.dir.string() + " (--secure " + root.dir.string() + ")"
+                                                        : " (tecs security init DIR makes one)"));
+  }
   if (!fs::is_directory(k.node_dir(node))) {
     std::string known;
     for (const std::string& n : keystore_nodes(k.dir)) known += (known.empty() ? "" : ", ") + n;

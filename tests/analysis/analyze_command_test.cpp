@@ -113,7 +113,7 @@ TEST(TecsAnalyze, FailuresNameWhatFailed) {
   write_synthetic_run(dir / "good", true);
   write_synthetic_run(dir / "no_long", false);
 
-  EXPECT_EQ(run_tecs("analyze " + (dir / "no_long").string(), dir / "no_long.log"), 1);
+  EXPECT_EQ(run_tecs("analyze " + (dir / "no_long").string(), dir / "no_long.log"), 2) << "bad input";
   std::string log = read_text(dir / "no_long.log");
   EXPECT_NE(log.find((dir / "no_long" / "timeseries.csv").string()), std::string::npos) << log;
   EXPECT_NE(log.find("no column \"elevator.sf_long[m/s^2]\""), std::string::npos) << log;

@@ -59,19 +59,19 @@ TEST(MultiHost, ABadHostsFileIsRefusedNamingFileLineAndKey) {
   const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 1100.0);
   EXPECT_EQ(
       run_logged(kTecs + " launch " + scenario.string() + " --out " + (dir / "x").string() + " --hosts " + bad.string(), dir / "bad.log"),
-      1);
+      2);
   EXPECT_NE(read_text(dir / "bad.log").find(bad.string() + ":5:5: hosts[1].address: an IPv4 address"), std::string::npos)
       << read_text(dir / "bad.log");
   std::ofstream(bad) << "hosts:\n  - name: station\n    address: 10.77.0.1\n    nodes: [plant, reel-controller]\n";
   EXPECT_EQ(
       run_logged(kTecs + " launch " + scenario.string() + " --out " + (dir / "x").string() + " --hosts " + bad.string(), dir / "bad2.log"),
-      1);
+      2);
   EXPECT_NE(read_text(dir / "bad2.log").find("no host runs crawler"), std::string::npos) << read_text(dir / "bad2.log");
   // The text yaml-cpp 0.7 never returns on (docs/quality.md) is refused before it reads it, as in every YAML file.
   std::ofstream(bad) << ", b\n";
   EXPECT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --out " + (dir / "x").string() + " --hosts " + bad.string(),
                        dir / "bad3.log", 60),
-            1);
+            2);
   EXPECT_NE(read_text(dir / "bad3.log").find(bad.string() + ":1:1: ',' cannot begin a value"), std::string::npos)
       << read_text(dir / "bad3.log");
 }
@@ -87,7 +87,8 @@ TEST(MultiHost, TecsConfigWritesOneHostsConfiguration) {
   EXPECT_NE(xml.find("<Peer address=\"192.168.10.1\" />"), std::string::npos);
   EXPECT_NE(xml.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
   EXPECT_NE(run_logged(kTecs + " config --host 'eth0\"/><x' --peers 1.2.3.4", dir / "bad.log"), 0);
-  EXPECT_NE(read_text(dir / "bad.log").find("is not an interface name or address"), std::string::npos) << read_text(dir / "bad.log");
+  EXPECT_NE(read_text(dir / "bad.log").find("neither an address nor an interface of this machine"), std::string::npos)
+      << read_text(dir / "bad.log");
 }
 
 }  // namespace

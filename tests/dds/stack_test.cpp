@@ -359,7 +359,7 @@ TEST(Stack, ARecorderThatCannotCatchUpFailsTheLaunch) {
   kill(recorder, SIGCONT);
   ASSERT_TRUE(sent) << read_text(dir / "launch.log");
   ASSERT_TRUE(launcher.wait_for(30.0)) << read_text(dir / "launch.log");
-  EXPECT_EQ(launcher.exit_code(), 1);
+  EXPECT_EQ(launcher.exit_code(), 3) << "lost data";
   const std::string log = read_text(dir / "launch.log");
   EXPECT_NE(log.find("the recorder had not caught up when it was stopped"), std::string::npos) << log;
   EXPECT_NE(read_text(dir / "stack/summary.json").find("\"completed\""), std::string::npos);
@@ -369,7 +369,7 @@ TEST(Stack, ARecorderThatCannotCatchUpFailsTheLaunch) {
 TEST(Stack, ABadScenarioStartsNothing) {
   const fs::path dir = fresh_dir("stack_bad");
   const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 100.0, "mass_kg: 306000", "mass_kg: -1");
-  EXPECT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --out " + (dir / "stack").string(), dir / "launch.log"), 1);
+  EXPECT_EQ(run_logged(kTecs + " launch " + scenario.string() + " --out " + (dir / "stack").string(), dir / "launch.log"), 2);
   EXPECT_NE(read_text(dir / "launch.log").find("crawl_1km_to_5km.yaml:"), std::string::npos) << read_text(dir / "launch.log");
   EXPECT_FALSE(fs::exists(dir / "stack/launch.json"));
 }

@@ -160,16 +160,16 @@ TEST(Supervisor, BothOfAPairDeadEndsTheRun) {
   EXPECT_EQ(supervise(plan, p), 1);
 }
 
-TEST(Supervisor, APlantWhoseRecordingLostSamplesFailsTheLaunch) {
+TEST(Supervisor, APlantWhoseRecordingLostSamplesEndsTheLaunchAsLostData) {
   const LaunchPlan plan = plan_of({node("plant", time_master()), node("reel-controller")});
   ScriptedProcesses p({{1.0, "plant", exited(3)}, {1.1, "reel-controller", exited(0)}});
-  EXPECT_EQ(supervise(plan, p), 1);
+  EXPECT_EQ(supervise(plan, p), 3);
 }
 
-TEST(Supervisor, AStopSignalStopsEveryNodeAndIsTheExitStatus) {
+TEST(Supervisor, AStopSignalStopsEveryNodeAndExitsAsStopped) {
   const LaunchPlan plan = plan_of({node("plant", time_master()), node("reel-controller")});
   ScriptedProcesses p({});
-  EXPECT_EQ(supervise(plan, p, 3), 128 + SIGINT);
+  EXPECT_EQ(supervise(plan, p, 3), 2);
   EXPECT_EQ(p.signals.size(), 2u);
 }
 

@@ -132,7 +132,7 @@ TEST(TecsSim, RunsAShortScenarioAndRefusesABadOne) {
   std::ofstream(dir / "bad.yaml") << bad;
   EXPECT_EQ(run(tecs + " sim " + (dir / "bad.yaml").string() + " --out " + (dir / "bad_out").string() + " > " +
                 (dir / "bad_log.txt").string() + " 2>&1"),
-            1);
+            2);
   const std::string log = read_file(dir / "bad_log.txt");
   EXPECT_NE(log.find("bad.yaml:" + std::to_string(line) + ":"), std::string::npos) << log;
   EXPECT_NE(log.find("bodies[1].mass_kg"), std::string::npos) << log;

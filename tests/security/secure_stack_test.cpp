@@ -236,7 +236,10 @@ TEST_F(SecureStack, TheCommandPrintedForANodeLeftOutCarriesTheKeystore) {
       [&] {
         std::smatch m;
         const std::string log = read_text(dir / "secure.log");
-        if (!std::regex_search(log, m, std::regex("without crawler: start your own on the same topics, e\\.g\\.\\n  ([^\\n]+)")))
+        if (!std::regex_search(
+                log, m,
+                std::regex(
+                    "without crawler: start your own on DDS domain [0-9]+, partition [^ ]+ within [0-9]+ s, e\\.g\\.\\n  ([^\\n]+)")))
           return false;
         command = m[1];
         return true;

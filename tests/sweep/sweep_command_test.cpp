@@ -150,14 +150,14 @@ TEST(TecsSweep, ResumesAfterAKillWithoutRunningAFinishedCaseAgain) {
 TEST(TecsSweep, ABadSweepFileIsRefusedBeforeAnyCaseRuns) {
   const auto dir = fresh_test_dir("sweep_bad_file");
   const auto file = write_sweep_file(dir, "bad", "  - key: maneuver.alpha_per_s\n    values: [1.0e-3, -1]\n");
-  EXPECT_EQ(run_tecs("sweep " + file.string() + " --out " + (dir / "sweep").string(), dir / "sweep.log"), 1);
+  EXPECT_EQ(run_tecs("sweep " + file.string() + " --out " + (dir / "sweep").string(), dir / "sweep.log"), 2);
   const std::string log = read_text(dir / "sweep.log");
   EXPECT_NE(log.find(file.string() + ":5:22: axes[0].values[1]: maneuver.alpha_per_s = -1 on "), std::string::npos) << log;
   EXPECT_NE(log.find("must be > 0"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(dir / "sweep")) << "nothing is written for a refused sweep";
 
   const auto unknown = write_sweep_file(dir, "unknown", "  - key: maneuver.gama\n    values: [2]\n");
-  EXPECT_EQ(run_tecs("sweep " + unknown.string() + " --out " + (dir / "sweep").string(), dir / "unknown.log"), 1);
+  EXPECT_EQ(run_tecs("sweep " + unknown.string() + " --out " + (dir / "sweep").string(), dir / "unknown.log"), 2);
   EXPECT_NE(read_text(dir / "unknown.log").find(unknown.string() + ":4:10: axes[0].key: maneuver.gama = 2 on "), std::string::npos)
       << read_text(dir / "unknown.log");
   EXPECT_NE(read_text(dir / "unknown.log").find("did you mean 'gamma'?"), std::string::npos);
@@ -174,12 +174,12 @@ TEST(TecsSweep, ABlockOfCasesAndCollectNameWhatIsMissing) {
   EXPECT_TRUE(fs::exists(out / "cases" / "00002.json"));
   EXPECT_FALSE(fs::exists(out / "results.csv")) << "a block leaves merging to collect";
   EXPECT_EQ(run_tecs("sweep collect " + out.string(), dir / "collect.log"), 3) << read_text(dir / "collect.log");
-  EXPECT_NE(read_text(dir / "collect.log").find("4 cases: 2 completed, 0 failed or refused, 2 missing"), std::string::npos)
+  EXPECT_NE(read_text(dir / "collect.log").find("4 cases: 2 completed, 0 failed or refused, 2 missing (cases 0, 3)"), std::string::npos)
       << read_text(dir / "collect.log");
   const std::string csv = read_text(out / "results.csv");
   EXPECT_NE(csv.find("\n0,1.0e-3,2,10,missing,"), std::string::npos) << csv;  // with its inputs, from the sweep file
   EXPECT_NE(csv.find("\n3,1.4e-3,4,10,missing,"), std::string::npos) << csv;
-  EXPECT_EQ(run_tecs("sweep " + file.string() + " --out " + out.string() + " --case-range 3:9", dir / "range.log"), 1);
+  EXPECT_EQ(run_tecs("sweep " + file.string() + " --out " + out.string() + " --case-range 3:9", dir / "range.log"), 2);
   EXPECT_NE(read_text(dir / "range.log").find("--case-range 3:9: needs FIRST < END <= 4"), std::string::npos)
       << read_text(dir / "range.log");
 

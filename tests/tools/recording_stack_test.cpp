@@ -555,7 +555,7 @@ TEST_F(RecordedStack, PeersDoNotLoseAReplayWhileItMakesItsWriters) {
   };
   while (!replay.wait_for(0.02)) watch();
   watch();
-  EXPECT_EQ(replay.exit_code(), 1) << read_text(dir / "probe_replay.log");
+  EXPECT_EQ(replay.exit_code(), 2) << "nothing to work on: " << read_text(dir / "probe_replay.log");
   EXPECT_NE(read_text(dir / "probe_replay.log").find("not matched within 4 s"), std::string::npos) << read_text(dir / "probe_replay.log");
   ASSERT_EQ(seen_new.size(), 1u) << "the watcher saw " << seen_new.size() << " participants of the replay (pid " << replay_pid << ")";
   EXPECT_EQ(seen_new.begin()->second, 1) << "the replay's participant was dropped and found again while it ran";

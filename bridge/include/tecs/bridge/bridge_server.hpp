@@ -34,10 +34,12 @@ struct BridgeOptions {
   std::size_t max_buffered_bytes = 4u << 20;  //!< a client's socket backlog above which its messages are dropped [bytes]
   double slow_client_s = 5.0;                 //!< a client above the backlog this long is closed [s]
   double duration_s = 0.0;                    //!< stop after this many wall seconds (0: with the run) [s]
+  double idle_timeout_s = 60.0;               //!< no sample of the run within this: stop, exit 2 (nothing to serve) [s]
   bool stop_on_final_tick = true;
 };
 
-//! Serves until the run ends, a signal or the duration. Exit status: 0, 1 error (the port taken, ...).
+//! Serves until the run ends, a signal or the duration. Exit status: 0; 1 error (the port taken,
+//! ...); 2 no sample of the run within idle_timeout_s.
 int run_bridge(const BridgeOptions& options);
 
 }  // namespace tecs::bridge

@@ -16,6 +16,12 @@ class ControlError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+//! A reel controller or crawler planner asked for by a name no implementation has: bad input.
+class UnknownImplementation : public ControlError {
+ public:
+  using ControlError::ControlError;
+};
+
 //! Throws ControlError "tick K: WHAT is not finite (VALUE)" unless value is finite.
 void require_finite(double value, std::int64_t tick, const std::string& what);
 //! The same for a name known at compile time: the string is made only for the error (a check

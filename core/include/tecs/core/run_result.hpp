@@ -24,15 +24,24 @@ struct RunResult {
   std::string text() const;
 };
 
-//! A process's exit status (README, "Exit status"). A node stopped by a signal and a command
-//! given bad input share 2: the one is never the other's child.
+//! A process's exit status: one table for every command and node (README, "Exit status").
+//!   0 success: it did what was asked; the check agreed
+//!   1 failed: the check did not hold (verify, replay, swap not applied), or the run failed
+//!     (a peer lost, a node died)
+//!   2 bad input or nothing to work on: an option, a file or a name refused before anything
+//!     ran, a wait for peers that timed out, or a stop by a signal before the end (every
+//!     file it wrote complete)
+//!   3 it ran, but lost data (a recording's samples, a full disk)
 enum class ExitStatus : int {
-  success = 0,    //!< the run completed; the check agreed
-  failed = 1,     //!< the run failed (a peer lost, a node died), or the check did not hold
-  stopped = 2,    //!< a node stopped by a signal (its files complete)
-  bad_input = 2,  //!< a command refused its input (a file, an option)
-  lost_data = 3,  //!< the run completed but its recording lost samples
+  success = 0,
+  failed = 1,
+  bad_input = 2,  //!< an option, a file or a name refused; nothing to work on (a wait timed out)
+  stopped = 2,    //!< stopped by a signal before the end (its files complete)
+  lost_data = 3,
 };
+
+//! A run's result as an exit status: completed 0, interrupted 2, failed 1.
+ExitStatus exit_status_of(const RunResult& result);
 
 constexpr int exit_code(ExitStatus status) { return static_cast<int>(status); }
 //! The status a node's exit code stands for (other codes: failed).

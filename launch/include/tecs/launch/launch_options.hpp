@@ -19,12 +19,15 @@ struct LaunchOptions {
   std::vector<std::string> without;  //!< nodes left out for the user's own
   dds::TimeMode mode = dds::TimeMode::lockstep;
   std::string dds_config;
-  std::string keystore;      //!< --secure DIR: every node runs with its identity in this keystore
-  std::string hosts;         //!< --hosts FILE: each node on a host of its own (network namespaces made for the run)
-  std::uint32_t domain = 0;  //!< 0: one of the run's own (from the launcher's pid and time)
-  std::string partition;     //!< empty: one of the run's own
-  std::string controller;    //!< the reel-controller node's implementation (empty: the scenario's)
-  double peer_timeout_s = 10.0;
+  std::string keystore;                        //!< --secure DIR: every node runs with its identity in this keystore
+  std::string hosts;                           //!< --hosts FILE: each node on a host of its own (network namespaces made for the run)
+  std::uint32_t domain = 0;                    //!< 0: one of the run's own (from the launcher's pid and time)
+  std::string partition;                       //!< empty: one of the run's own
+  std::string controller;                      //!< the reel-controller node's implementation (empty: the scenario's)
+  std::vector<std::string> known_controllers;  //!< the reel controllers the nodes have: --controller and --swap are checked
+                                               //!< against them before anything starts (empty: not checked)
+  double peer_timeout_s = 10.0;                //!< a peer silent this long during the run is lost [s]
+  double match_timeout_s = 30.0;               //!< the nodes wait this long for their peers at start-up [s]
   bool no_record = false;
   bool pin = false;
   std::vector<std::string> cpu;            //!< NODE=CPUS

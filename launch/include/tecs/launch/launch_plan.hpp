@@ -48,6 +48,7 @@ struct LaunchPlan {
   std::optional<HostsFile> hosts;  //!< --hosts: the hosts, made as network namespaces tecs-TAG-HOST
   std::string host_tag;            //!< TAG
   std::string keystore;            //!< absolute, with --secure
+  double match_timeout_s = 30.0;   //!< how long the nodes wait for their peers at start-up [s]
 
   bool records() const { return plant_records || recorder_process; }
   bool left_out(const std::string& node) const;

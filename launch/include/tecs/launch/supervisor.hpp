@@ -67,6 +67,7 @@ class Supervisor {
     int respawns = 0;
   };
   void start_all();
+  void say_left_out(const PlannedNode& node);
   void on_exit(Child& c, int status);
   bool respawn(Child& c, int status);
   bool backed(const Child& c) const;

@@ -42,13 +42,16 @@ struct RecorderOptions {
   double settle_s = 0.1;                //!< after they match, before the telemetry readers [s]
   double linger_s = 3.0;                //!< after the final tick, record until the writers are gone, at most this long [s]
   double max_duration_s = 0.0;          //!< stop after this many wall seconds (0: no limit) [s]
+  double idle_timeout_s = 60.0;         //!< no writer of the run matched within this: stop, exit 2 (0: wait on) [s]
+  bool announce = false;                //!< `tecs record`: what it does and its result on stdout (a node: in its log)
   double flush_interval_s = 1.0;        //!< close a chunk at least this often (wall time) [s]
   std::vector<int> cpus;                //!< run on these CPUs only (empty: wherever the OS puts it)
 };
 
 //! Records until the final tick (and then until the telemetry and command writers are gone,
 //! so that what they still resend comes in; at most linger_s), a signal, or the duration. Exit status:
-//! 0 recorded with no loss; 1 error; 2 stopped by a signal (the file is complete); 3 samples lost.
+//! 0 recorded with no loss; 1 error; 2 stopped by a signal (the file is complete) or no writer
+//! of the run within idle_timeout_s; 3 samples lost.
 int run_recorder(const RecorderOptions& options);
 
 //! Adds the recorder's options to a CLI11 app (shared by tecs-recorder and `tecs record`); the
