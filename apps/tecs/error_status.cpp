@@ -20,7 +20,8 @@ bool is(const std::exception& e) {
 
 core::ExitStatus exit_status_of_error(const std::exception& error) {
   const bool input = is<std::invalid_argument>(error) || is<core::YamlError>(error) || is<core::FileError>(error) ||
-                     is<controllers::UnknownImplementation>(error) || is<sweep::SettingError>(error) || is<analysis::RunDataError>(error);
+                     is<controllers::UnknownImplementation>(error) || is<sweep::SettingError>(error) || is<analysis::RunDataError>(error) ||
+                     is<security::SecurityError>(error);
   return input ? core::ExitStatus::bad_input : core::ExitStatus::failed;
 }
 

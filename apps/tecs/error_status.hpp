@@ -1,7 +1,8 @@
 #pragma once
 // The exit status of a command that ended with an exception (core::ExitStatus's table): input
 // refused — an option, a scenario, a file, a name no implementation has, a run folder that is
-// not one — is bad input (2); anything else is a failure (1).
+// not one, a keystore that is not one or lacks the identity — is bad input (2); anything else
+// is a failure (1).
 
 #include <exception>
 

@@ -59,8 +59,8 @@ void Comparison::check(std::int64_t tick, std::int64_t time_ns, const std::strin
                        std::optional<double> ours) {
   if (recorded && ours) {
     const double d = std::abs(*recorded - *ours);
-    auto& l = largest_[field];
-    if (d > l.first || (std::isnan(d) && !std::isnan(l.first))) l = {d, tick};
+    auto [l, first] = largest_.try_emplace(field, d, tick);  // the first compared tick, not tick 0
+    if (!first && (d > l->second.first || (std::isnan(d) && !std::isnan(l->second.first)))) l->second = {d, tick};
     if (agrees(field, *recorded, *ours)) return;
   }
   this_tick_.push_back({tick, time_ns, field, recorded, ours});
@@ -92,7 +92,8 @@ void Comparison::print(const std::string& what, const std::string& who, const st
   if (first_tick_) std::cout << " (" << *first_tick_ << ".." << *last_tick_ << ")";
   std::cout << ", " << (compared_ - diverging_) << " agree, " << diverging_ << " diverge" << notes << "\n";
   for (const auto& [field, l] : largest_) {
-    std::cout << "  largest |difference| " << field << ": " << number(l.first) << " at tick " << l.second << "\n";
+    std::cout << "  largest |difference| " << field << ": " << number(l.first)
+              << (l.first == 0.0 ? std::string(" (none on any tick)") : " at tick " + std::to_string(l.second)) << "\n";
   }
 }
 

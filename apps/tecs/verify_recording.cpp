@@ -110,6 +110,19 @@ core::Scenario recorded_scenario(recording::McapReader& reader, RecordingDecoder
   return *scenario;
 }
 
+// A decimated recording (--record-every N > 1) cannot be verified: the controllers and the
+// planner carry state from tick to tick (filters, the servo's integrators, the maneuver's
+// clock), so fed every Nth tick they would diverge from the very law that made it.
+void refuse_decimated(const recording::McapReader& reader, const std::string& file) {
+  for (const auto& [id, channel] : reader.channels()) {
+    const auto every = channel.metadata.find("tecs.record_every");
+    if (every == channel.metadata.end() || every->second == "1") continue;
+    throw UnusableRecording(file + ": decimated (" + channel.topic + " recorded every " + every->second +
+                            " ticks, --record-every): a controller or planner carries state from tick to tick and cannot be fed "
+                            "every " + every->second + "th tick; record with --record-every 1 (the default) to verify");
+  }
+}
+
 RecordedRun read_recorded_run(const std::string& file, const std::string& scenario_path, const std::string& source) {
   recording::McapReader reader = open_recording(file, "tecs verify");
   RecordingDecoders decoders(file);
@@ -144,6 +157,7 @@ RecordedRun read_recorded_run(const std::string& file, const std::string& scenar
     }
   });
   run.complete = reader.data_complete();
+  refuse_decimated(reader, file);  // its channels are all known now, also in a recording cut short
   if (read_error && run.complete) throw UnusableRecording(read_error->to_string());
   if (!counts["tecs/SensorFrame"]) throw UnusableRecording(file + ": no tecs/SensorFrame samples");
   return run;

@@ -21,6 +21,8 @@ tecs_add_test(handover_test handover_test.cpp LIBS tecs::core RESOURCE_LOCK reco
 tecs_add_test(launcher_gone_test launcher_gone_test.cpp LIBS tecs::core nlohmann_json::nlohmann_json RESOURCE_LOCK recorded_stack)
 # The same handovers with the recording on (the launch's default): nothing lost.
 tecs_add_test(recorded_handover_test recorded_handover_test.cpp LIBS tecs::core nlohmann_json::nlohmann_json RESOURCE_LOCK recorded_stack)
+# The newcomer's path: each command as the README gives it, its stdout, exit status and files.
+tecs_add_test(newcomer_path_test newcomer_path_test.cpp LIBS tecs::core nlohmann_json::nlohmann_json RESOURCE_LOCK recorded_stack)
 # The command line's refusals (an unknown command, an unknown log level).
 tecs_add_test(command_line_test command_line_test.cpp LIBS tecs::core)
 # Nodes on separate hosts (network namespaces the launcher makes; root): label multihost.

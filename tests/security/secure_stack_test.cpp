@@ -205,7 +205,7 @@ TEST_F(SecureStack, ANodeWhosePermissionsDoNotAllowItsJobStopsNamingNodeTopicAnd
 TEST_F(SecureStack, LaunchRefusesAnExpiredCertificateAndPermissionsOfAnotherCaBeforeAnyNodeStarts) {
   const PrivateRun r = private_run(5);
   security::add_node(keys.dir, {"crawler", {"tecs/Guidance"}, {"tecs/SensorFrame"}}, security::Validity{utc_midnight(2020, 1, 1), 30});
-  EXPECT_EQ(run_logged(launch_line(scenario, dir / "expired", secure(r)), dir / "expired.log", 60), 1);
+  EXPECT_EQ(run_logged(launch_line(scenario, dir / "expired", secure(r)), dir / "expired.log", 60), 2) << "bad input";
   std::string log = read_text(dir / "expired.log");
   EXPECT_NE(log.find("DDS Security identity crawler: certificate " + keys.certificate("crawler").string() + " expired on 2020-01-31"),
             std::string::npos)
@@ -216,7 +216,7 @@ TEST_F(SecureStack, LaunchRefusesAnExpiredCertificateAndPermissionsOfAnotherCaBe
   fs::remove_all(keys.dir);
   fs::copy(fresh_keystore("secure_stack_keys_again").dir, keys.dir, fs::copy_options::recursive);
   fs::copy_file(other.permissions("plant"), keys.permissions("plant"), fs::copy_options::overwrite_existing);
-  EXPECT_EQ(run_logged(launch_line(scenario, dir / "other_ca", secure(r)), dir / "other_ca.log", 60), 1);
+  EXPECT_EQ(run_logged(launch_line(scenario, dir / "other_ca", secure(r)), dir / "other_ca.log", 60), 2) << "bad input";
   log = read_text(dir / "other_ca.log");
   EXPECT_NE(log.find("DDS Security identity plant: " + keys.permissions("plant").string() + " is not signed by the permissions CA " +
                      keys.permissions_ca().string()),
