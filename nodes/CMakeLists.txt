@@ -38,6 +38,7 @@ add_library(tecs_plant_node
   src/plant_drivers.cpp
   src/plant_recording.cpp
   src/plant_node.cpp
+  src/disk_reserve.cpp
 )
 add_library(tecs::plant_node ALIAS tecs_plant_node)
 target_link_libraries(tecs_plant_node PUBLIC tecs::nodes tecs::recorder_node tecs::engine tecs::plant)

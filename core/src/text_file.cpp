@@ -24,7 +24,9 @@ void write_text_file_atomically(const std::filesystem::path& path, const std::st
   {
     const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(tmp.c_str(), "wb"), &std::fclose);
     if (!file || std::fwrite(text.data(), 1, text.size(), file.get()) != text.size() || std::fflush(file.get()) != 0) {
-      throw std::runtime_error(tmp.string() + ": cannot be written: " + std::generic_category().message(errno));
+      const std::string reason = std::generic_category().message(errno);
+      std::remove(tmp.c_str());  // nothing half-written left beside PATH (a full disk)
+      throw std::runtime_error(tmp.string() + ": cannot be written: " + reason + " (" + path.string() + " left as it was)");
     }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {

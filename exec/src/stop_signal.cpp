@@ -22,4 +22,9 @@ bool stop_requested() { return g_signal.load(std::memory_order_relaxed) != 0; }
 int stop_signal() { return g_signal.load(std::memory_order_relaxed); }
 const StopFlag* stop_flag() { return &g_signal; }
 
+void request_stop() {
+  int none = 0;
+  g_signal.compare_exchange_strong(none, kStopAskedByTheNode, std::memory_order_relaxed);
+}
+
 }  // namespace tecs::exec

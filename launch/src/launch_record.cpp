@@ -1,6 +1,7 @@
 #include "tecs/launch/launch_record.hpp"
 
 #include "tecs/core/text_file.hpp"
+#include "tecs/exec/log.hpp"
 
 namespace tecs::launch {
 
@@ -14,6 +15,15 @@ LaunchRecord::LaunchRecord(const LaunchPlan& plan, const LaunchOptions& opt) : f
   if (!plan.keystore.empty()) json_["secure"] = plan.keystore;
 }
 
-void LaunchRecord::save() const { core::write_text_file_atomically(file_, json_.dump(2) + "\n"); }
+void LaunchRecord::save() {
+  try {
+    core::write_text_file_atomically(file_, json_.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    // A full disk: the supervision goes on (its nodes run), the last whole launch.json stays,
+    // and the launch ends saying so. Logged once.
+    if (!failure_) exec::log::error("{}", e.what());
+    failure_ = e.what();
+  }
+}
 
 }  // namespace tecs::launch

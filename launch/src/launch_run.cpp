@@ -91,22 +91,22 @@ std::string written_files(const fs::path& out) {
   return files.empty() ? "nothing" : files;
 }
 
-std::string verdict(int exit_status) {
+std::string verdict(int exit_status, const fs::path& out, const LaunchRecord& record) {
   switch (core::node_exit_status(exit_status)) {
     case core::ExitStatus::success:
       return "completed";
     case core::ExitStatus::stopped:
       return "stopped by a signal";
     case core::ExitStatus::lost_data:
-      return "completed, but its recording lost samples (recording.json)";
+      return "ran, but lost data: " + (record.failure() ? *record.failure() : lost_data_reason(out));
     default:
       return "ended with errors";
   }
 }
 
-void say_result(const LaunchPlan& plan, int exit_status, double wall_s) {
-  exec::say("tecs launch: {}: {} in {:.1f} s wall; wrote {} ({})", plan.scenario.name, verdict(exit_status), wall_s, plan.out.string(),
-            written_files(plan.out));
+void say_result(const LaunchPlan& plan, int exit_status, double wall_s, const LaunchRecord& record) {
+  exec::say("tecs launch: {}: {} in {:.1f} s wall; wrote {} ({})", plan.scenario.name, verdict(exit_status, plan.out, record), wall_s,
+            plan.out.string(), written_files(plan.out));
 }
 
 }  // namespace
@@ -133,13 +133,14 @@ int run_launch(const LaunchOptions& opt) {
   int exit_status = supervisor.run([] { return exec::stop_requested() ? exec::stop_signal() : 0; });
   if (hosts) count_dropped(plan, *hosts, record);
   if (plan.records() && exit_status == 0 && recording_lost(plan.out)) exit_status = core::exit_code(core::ExitStatus::lost_data);
-  gather_rate_groups(plan.out);
+  if (!gather_rate_groups(plan.out) && exit_status == 0) exit_status = core::exit_code(core::ExitStatus::lost_data);
   record.json()["handovers"] = handovers_of(plan.out / "rate_group.json");
   record.save();
+  if (record.failure() && exit_status == 0) exit_status = core::exit_code(core::ExitStatus::lost_data);
   if (opt.mode == dds::TimeMode::realtime && !plan.left_out(std::string(core::names::kPlant))) {
     report_real_time(plan.out / "rate_group.json", opt.idle_poll);
   }
-  say_result(plan, exit_status, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+  say_result(plan, exit_status, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(), record);
   return exit_status;
 }
 

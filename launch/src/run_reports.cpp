@@ -30,16 +30,31 @@ std::string period_errors_line(const nlohmann::json& g) {
 
 }  // namespace
 
-void gather_rate_groups(const fs::path& out) {
+bool gather_rate_groups(const fs::path& out) {
   const fs::path rate_group = out / "rate_group.json";
   nlohmann::json rg = read_json(rate_group);
-  if (rg.is_discarded()) return;  // the plant did not get as far as writing it: its own message says why
+  if (rg.is_discarded()) return true;  // the plant did not get as far as writing it: its own message says why
   std::error_code no_matter;
   for (const auto& entry : fs::directory_iterator(out / "rate_groups", no_matter)) {
     const nlohmann::json node = read_json(entry.path());
     if (!node.is_discarded() && node.contains("node")) rg["nodes"][node["node"].get<std::string>()] = node;
   }
-  core::write_text_file_atomically(rate_group, rg.dump(2) + "\n");
+  try {
+    core::write_text_file_atomically(rate_group, rg.dump(2) + "\n");
+    return true;
+  } catch (const std::exception& e) {  // a full disk: the plant's own rate_group.json stays
+    exec::log::error("{}", e.what());
+    return false;
+  }
+}
+
+std::string lost_data_reason(const fs::path& out) {
+  const nlohmann::json rec = read_json(out / "recording.json");
+  if (!rec.is_discarded() && rec.contains("write_error")) return "recording.mcap: " + rec["write_error"].get<std::string>();
+  if (!rec.is_discarded() && rec.value("lost", 0) > 0) return "its recording lost samples (recording.json)";
+  const nlohmann::json summary = read_json(out / "summary.json");
+  if (!summary.is_discarded()) return summary.value("status", std::string("?"));
+  return "a file could not be written (logs/plant.log)";
 }
 
 nlohmann::json handovers_of(const fs::path& rate_group) {

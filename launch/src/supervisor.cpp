@@ -134,9 +134,15 @@ void Supervisor::on_exit(Child& c, int status) {
     exit_status_ = core::exit_code(core::ExitStatus::lost_data);
   }
   if (c.node->policy.time_master && exit == core::ExitStatus::lost_data) {
-    exec::log::error("the run completed, but its recording lost samples: see {}", (plan_.out / "recording.json").string());
+    exec::log::error("the plant ran, but lost data: see {} and logs/plant.log", (plan_.out / "recording.json").string());
     exit_status_ = core::exit_code(core::ExitStatus::lost_data);
     end_run(5.0);
+    return;
+  }
+  if (exit == core::ExitStatus::lost_data && !c.node->policy.time_master) {
+    // It ran to its end but could not write a file (a full disk): not a death.
+    exec::log::error("node {} (pid {}) ended, but lost data (see its log)", node, c.pid);
+    if (exit_status_ == 0) exit_status_ = core::exit_code(core::ExitStatus::lost_data);
     return;
   }
   if (respawn(c, status)) return;

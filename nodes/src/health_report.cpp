@@ -3,6 +3,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "tecs/core/text_file.hpp"
+#include "tecs/exec/log.hpp"
 #include "tecs/exec/real_time_priority.hpp"
 
 namespace tecs::nodes {
@@ -27,11 +29,15 @@ nlohmann::json health_json(const std::string& node, dds::TimeMode mode, std::int
   return j;
 }
 
-void write_health_report(const std::string& path, const nlohmann::json& report) {
-  if (path.empty()) return;
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot write the health report");
-  out << report.dump(2) << "\n";
+bool write_health_report(const std::string& path, const nlohmann::json& report) {
+  if (path.empty()) return true;
+  try {
+    core::write_text_file_atomically(path, report.dump(2) + "\n");  // whole or not at all
+    return true;
+  } catch (const std::exception& e) {  // a full disk: said, and the node's exit status says data was lost
+    exec::log::error("{}", e.what());
+    return false;
+  }
 }
 
 }  // namespace tecs::nodes

@@ -18,6 +18,7 @@
 #include "tecs/exec/clock.hpp"
 #include "tecs/exec/log.hpp"
 #include "tecs/exec/stop_signal.hpp"
+#include "tecs/nodes/disk_reserve.hpp"
 #include "tecs/nodes/health_report.hpp"
 #include "tecs/nodes/peer_wait.hpp"
 #include "tecs/nodes/plant_authority.hpp"
@@ -113,6 +114,9 @@ class PlantNode {
   bool wait_for_peers();
   std::string missing() const;
   core::RunResult run_ticks(PlantCycle& cycle, PlantAuthority& authority, exec::PeriodErrorHistogram& period_errors_ns);
+  std::optional<std::string> lost_data() const;
+  bool write_reports(const PlantCycle& cycle, const PlantAuthority& authority, const exec::PeriodErrorHistogram& period_errors_ns,
+                     double wall_s, const core::RunResult& result);
   void report(const PlantCycle& cycle, const PlantAuthority& authority, const exec::PeriodErrorHistogram& period_errors_ns,
               double wall_s) const;
 
@@ -120,6 +124,7 @@ class PlantNode {
   const core::Scenario scenario_;
   plant::Plant plant_;
   engine::FolderSink sink_;
+  DiskReserve reserve_;  //!< room for the last files when the disk fills up
   engine::TickEngine engine_;
   const bool want_commands_;
   dds::Domain domain_;
@@ -140,6 +145,7 @@ PlantNode::PlantNode(const PlantNodeOptions& opt, const std::string& yaml)
       scenario_(core::parse_scenario(yaml, opt.node.scenario_path)),
       plant_(scenario_),
       sink_(opt.out_dir, scenario_),
+      reserve_(opt.out_dir),
       engine_(plant_, &sink_),
       want_commands_(!opt.without_reel_controller),
       domain_(join_run(opt.node.dds)),
@@ -204,8 +210,30 @@ void PlantNode::report(const PlantCycle& cycle, const PlantAuthority& authority,
   nlohmann::json rg = rate_group_json(opt_, plant_, cycle, wall_s, period_errors_ns);
   rg["handovers"] = engine::handovers_json(authority.policy().handovers());
   rg["retransmitted_bytes"] = telemetry_.frame.retransmitted_bytes();  // tecs/SensorFrame sent again: lost datagrams
-  write_health_report((std::filesystem::path(opt_.out_dir) / "rate_group.json").string(), rg);
-  write_health_report(opt_.node.health_report, rg);
+  const bool written = write_health_report((std::filesystem::path(opt_.out_dir) / "rate_group.json").string(), rg);
+  if (!(write_health_report(opt_.node.health_report, rg) && written)) throw std::runtime_error("the plant's health report was not written");
+}
+
+// Why the run lost data, if it did: its recording or its timeseries.csv could not be written.
+std::optional<std::string> PlantNode::lost_data() const {
+  const std::string at = " (the run stopped at tick " + std::to_string(plant_.tick()) + ")";
+  if (const auto r = recording_ ? recording_->failure() : std::nullopt) return "recording: " + *r + at;
+  if (sink_.write_error()) return "output: " + *sink_.write_error() + at;
+  return std::nullopt;
+}
+
+// summary.json and rate_group.json, each whole or not at all; false (logged, naming the file)
+// when one could not be written.
+bool PlantNode::write_reports(const PlantCycle& cycle, const PlantAuthority& authority, const exec::PeriodErrorHistogram& period_errors_ns,
+                              double wall_s, const core::RunResult& result) {
+  try {
+    engine_.finish(wall_s, result);
+    report(cycle, authority, period_errors_ns, wall_s);
+    return true;
+  } catch (const std::exception& e) {
+    exec::log::error("{}", e.what());
+    return false;
+  }
 }
 
 core::ExitStatus PlantNode::run() {
@@ -218,24 +246,29 @@ core::ExitStatus PlantNode::run() {
   PlantAuthority& authority = authority_;
   schedule_handovers(opt_.handovers, authority.policy());
   exec::PeriodErrorHistogram period_errors_ns;
-  const core::RunResult result = run_ticks(cycle, authority, period_errors_ns);
+  const core::RunResult ticks = run_ticks(cycle, authority, period_errors_ns);
+  const std::optional<std::string> data_lost = lost_data();
+  if (data_lost) reserve_.release();  // before anyone writes the last files (the peers too, on the run's end)
+  // A full disk is an expected end: the run stops at a tick boundary, every file left valid.
+  const core::RunResult result = data_lost ? core::RunResult::failed(*data_lost) : ticks;
   cycle.finish_progress();
   // The final state, tick N, as a frame too (the output folder's last row): in every recording
   // and live view; no node answers it.
   if (result.ok()) cycle.publish();
   // The end of the run: the nodes stop on it.
+  const bool stopped = data_lost || exec::stop_requested();  // the peers end cleanly
   run_control_.write(plant_.tick(), plant_.time_ns(),
-                     result.ok() ? dds::RunState::finished : (exec::stop_requested() ? dds::RunState::stopped : dds::RunState::failed),
+                     result.ok() ? dds::RunState::finished : (stopped ? dds::RunState::stopped : dds::RunState::failed),
                      result.ok() ? "" : result.text());
   cycle.publish_health();
   const double wall_s = static_cast<double>(exec::monotonic_ns() - start_ns) * 1e-9;
   sink_.add_to_summary("handovers", engine::handovers_json(authority.policy().handovers()));
-  engine_.finish(wall_s, result);
-  report(cycle, authority, period_errors_ns, wall_s);
+  const bool reports_written = write_reports(cycle, authority, period_errors_ns, wall_s, result);
   status_.write(plant_.tick(), result.ok() ? dds::NodeState::finished : dds::NodeState::failed, result.text());
   exec::log::info("{}: {}; last tick {}, {:.3f} s wall", scenario_.name, result.text(), plant_.tick(), wall_s);
-  const bool recording_lost = recording_ && recording_->finish(opt_.record_linger_s, wall_s).lost > 0;
-  if (result.ok()) return recording_lost ? core::ExitStatus::lost_data : core::ExitStatus::success;
+  const RecordingResult recorded = recording_ ? recording_->finish(opt_.record_linger_s, wall_s) : RecordingResult{};
+  if (data_lost || !reports_written || recorded.write_error) return core::ExitStatus::lost_data;
+  if (result.ok()) return recorded.lost > 0 ? core::ExitStatus::lost_data : core::ExitStatus::success;
   return exec::stop_requested() ? core::ExitStatus::stopped : core::ExitStatus::failed;
 }
 

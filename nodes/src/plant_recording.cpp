@@ -10,6 +10,7 @@
 #include "tecs/dds/topic_registry.hpp"
 #include "tecs/exec/cpu_placement.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/exec/stop_signal.hpp"
 
 namespace tecs::nodes {
 
@@ -47,7 +48,22 @@ void PlantRecording::run() {
     exec::log::warn("recording: {}; the recording thread stays on the plant's CPUs", e.what());
   }
   RecordingPump pump(session_);
-  while (!stop_.load(std::memory_order_acquire)) pump.beat();
+  try {
+    while (!stop_.load(std::memory_order_acquire)) pump.beat();
+  } catch (const std::exception& e) {
+    // A full disk (or any write that fails) is an expected end, not a crash: the run stops at
+    // the next tick boundary and the file is closed valid at its last whole chunk.
+    failure_ = e.what();
+    session_.close_after_failure();  // frees the failed chunk's bytes for the run's last rows and reports
+    failed_.store(true, std::memory_order_release);
+    exec::log::error("recording: {}: ending the run at the next tick boundary", failure_);
+    exec::request_stop();
+  }
+}
+
+std::optional<std::string> PlantRecording::failure() const {
+  if (!failed_.load(std::memory_order_acquire)) return std::nullopt;
+  return failure_;
 }
 
 RecordingResult PlantRecording::finish(double linger_s, double wall_s) {
@@ -60,8 +76,11 @@ RecordingResult PlantRecording::finish(double linger_s, double wall_s) {
   if (session_.writers_left(own)) exec::log::warn("recording: writers still matched {} s after the final tick; stopping", linger_s);
   stop_ = true;
   if (thread_.joinable()) thread_.join();
-  session_.drain();
-  return session_.finish(session_.final_seen() ? "the final tick" : "the end of the run", wall_s, "");
+  if (!failure()) session_.drain();
+  return session_.finish(failure()               ? "a write that failed: " + *failure()
+                         : session_.final_seen() ? "the final tick"
+                                                 : "the end of the run",
+                         wall_s, "");
 }
 
 }  // namespace tecs::nodes

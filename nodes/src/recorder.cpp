@@ -47,6 +47,7 @@ void wait_for_writers(RecordingSession& session, const RecorderOptions& opt,
 }
 
 constexpr const char* kNoWriter = "no writer of the run";
+constexpr const char* kWriteFailed = "a write that failed";
 
 // Step 3 on: drains every 10 ms until the final tick (and the writers leave), a signal or the duration.
 std::string record_until_done(RecordingSession& session, const RecorderOptions& opt, Clock::time_point wall_start) {
@@ -55,7 +56,12 @@ std::string record_until_done(RecordingSession& session, const RecorderOptions& 
   bool run_seen = false;  // a writer of a per-tick topic (a running stack) has been matched
   for (;;) {
     if (exec::stop_requested()) return "a signal";
-    pump.beat();
+    try {
+      pump.beat();
+    } catch (const std::exception& e) {  // a full disk: the file is closed valid at its last whole chunk
+      exec::log::error("recording: {}", e.what());
+      return kWriteFailed;
+    }
     const auto now = Clock::now();
     run_seen = run_seen || session.writers_left({});
     if (!run_seen && opt.idle_timeout_s > 0 && now - wall_start > seconds(opt.idle_timeout_s)) return kNoWriter;
@@ -135,7 +141,7 @@ int run_recorder(const RecorderOptions& opt) {
   const std::string stopped_by = record_until_done(session, opt, wall_start);
   // What is in flight still comes in.
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  session.drain();
+  if (stopped_by != kWriteFailed) session.drain();
   const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   const RecordingResult r = session.finish(stopped_by, wall_s, opt.stats_file);
   announce(opt, fmt::format("{}: {} messages, {} bytes in {:.1f} s, stopped by {}; {} lost", opt.out_file, r.messages, r.file_bytes, wall_s,
@@ -145,7 +151,7 @@ int run_recorder(const RecorderOptions& opt) {
                               opt.dds.partition, opt.idle_timeout_s));
     return core::exit_code(core::ExitStatus::bad_input);
   }
-  if (r.lost > 0) return core::exit_code(core::ExitStatus::lost_data);
+  if (r.lost > 0 || r.write_error || stopped_by == kWriteFailed) return core::exit_code(core::ExitStatus::lost_data);
   return core::exit_code(stopped_by == "a signal" ? core::ExitStatus::stopped : core::ExitStatus::success);
 }
 

@@ -12,6 +12,7 @@
 
 #include "tecs/cdr/cdr_decoder.hpp"
 #include "tecs/cdr/idl_schema.hpp"
+#include "tecs/core/text_file.hpp"
 #include "tecs/dds/raw_endpoints.hpp"
 #include "tecs/dds/topic_registry.hpp"
 #include "tecs/exec/log.hpp"
@@ -118,6 +119,7 @@ struct RecordingSession::State {
   cdr::IdlSchema schema;
   rec::Bytes schema_data;
   std::unique_ptr<rec::McapWriter> writer;
+  std::optional<std::string> write_error;  //!< closing after a failed write: what was kept
   std::vector<TopicState> topics;
   std::uint64_t total_messages = 0;
   bool final_seen = false;
@@ -333,6 +335,16 @@ void RecordingSession::State::count_losses() {
   }
 }
 
+void RecordingSession::close_after_failure() {
+  if (!state_->writer->is_open()) return;
+  try {
+    state_->writer->close();
+  } catch (const rec::RecordingError& e) {
+    state_->write_error = e.what();
+    exec::log::error("recording: {}", e.what());
+  }
+}
+
 RecordingResult RecordingSession::finish(const std::string& stopped_by, double wall_s, const std::string& stats_file) {
   State& s = *state_;
   s.count_losses();
@@ -376,7 +388,11 @@ RecordingResult RecordingSession::finish(const std::string& stopped_by, double w
           t.info.name, t.slot_gaps);
     }
   }
-  s.writer->close();
+  close_after_failure();  // closes it; after a failed write, cut at its last whole chunk and valid
+  if (s.write_error) {
+    result.write_error = s.write_error;
+    stats["write_error"] = *s.write_error;
+  }
   const rec::WriterStats ws = s.writer->stats();
   result.messages = s.total_messages;
   result.file_bytes = ws.file_bytes;
@@ -393,12 +409,17 @@ RecordingResult RecordingSession::finish(const std::string& stopped_by, double w
   stats["domain"] = s.domain.id();
   stats["partition"] = s.domain.partition();
   const fs::path stats_path = stats_file.empty() ? fs::path(s.file).replace_extension(".json") : fs::path(stats_file);
-  std::ofstream(stats_path) << stats.dump(2) << "\n";
+  try {
+    core::write_text_file_atomically(stats_path, stats.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    result.write_error = result.write_error.value_or(e.what());
+    exec::log::error("recording: {}", e.what());
+  }
   const std::string summary = fmt::format("recording: {}: {} messages on {} topics, {} bytes ({}{}), stopped by {}; {}", s.file.string(),
                                           s.total_messages, s.topics.size(), ws.file_bytes, s.choice.compression,
                                           s.choice.record_every > 1 ? ", every " + std::to_string(s.choice.record_every) + " ticks" : "",
                                           stopped_by, result.lost == 0 ? "no sample lost" : std::to_string(result.lost) + " samples LOST");
-  if (result.lost > 0) {
+  if (result.lost > 0 || result.write_error) {
     exec::log::error("{}", summary);
   } else {
     exec::log::info("{}", summary);

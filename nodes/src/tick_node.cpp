@@ -157,7 +157,7 @@ core::ExitStatus TickNode::lockstep() {
   }
   report["retransmitted_bytes"] = output_.retransmitted_bytes();
   supervision_.publish_health(state_.last_tick);
-  write_health_report(opt_.health_report, report);
+  if (!write_health_report(opt_.health_report, report) && status == core::ExitStatus::success) return core::ExitStatus::lost_data;
   return status;
 }
 

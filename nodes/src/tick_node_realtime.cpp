@@ -31,7 +31,7 @@ core::ExitStatus TickNode::realtime() {
   report["retransmitted_bytes"] = output_.retransmitted_bytes();
   supervision_.publish_health(state_.last_tick);
   supervision_.set_health(nullptr, nullptr, period_ns_);
-  write_health_report(opt_.health_report, report);
+  if (!write_health_report(opt_.health_report, report) && status == core::ExitStatus::success) return core::ExitStatus::lost_data;
   return status;
 }
 

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "tecs/core/constants.hpp"
+#include "tecs/core/text_file.hpp"
 
 namespace tecs::plant {
 
@@ -74,6 +75,8 @@ RunOutput::RunOutput(const std::filesystem::path& dir, const core::Scenario& sce
   for (std::size_t i = 0; i < columns_.size(); ++i) csv_ << (i ? "," : "") << columns_[i];
   csv_ << '\n' << std::setprecision(std::numeric_limits<double>::max_digits10);
   csv_.flush();
+  if (!csv_) throw std::runtime_error("cannot write " + path.string() + ": " + std::generic_category().message(errno));
+  complete_bytes_ = static_cast<std::uint64_t>(csv_.tellp());
 }
 
 void RunOutput::write(const Measurements& m) {
@@ -87,11 +90,24 @@ void RunOutput::write(const Measurements& m) {
   }
   csv_ << '\n';
   csv_.flush();
+  if (!csv_) cut_at_last_row(m.tick, std::generic_category().message(errno));
+  complete_bytes_ = static_cast<std::uint64_t>(csv_.tellp());
   for (const auto& s : m.segments) {
     if (s.tension_N == 0.0) ++slack_samples_;
   }
   ++rows_;
-  if (!csv_) throw std::runtime_error("write to " + (dir_ / "timeseries.csv").string() + " failed at tick " + std::to_string(m.tick));
+}
+
+// A row that could not be written whole (a full disk): the file is cut back to its last whole
+// row, so that it stays a valid CSV, and the error names the file and the tick.
+void RunOutput::cut_at_last_row(std::int64_t tick, const std::string& reason) {
+  const auto path = dir_ / "timeseries.csv";
+  csv_.close();
+  std::error_code ec;
+  std::filesystem::resize_file(path, complete_bytes_, ec);
+  write_error_ = path.string() + ": cannot write the row of tick " + std::to_string(tick) + ": " + reason +
+                 (ec ? " (and cannot cut it back to its last whole row: " + ec.message() + ")" : " (cut back to its last whole row)");
+  throw std::runtime_error(*write_error_);
 }
 
 void RunOutput::finish(const Measurements& last, const IntegratorStats& stats, const RadialEquilibrium& eq, double wall_s,
@@ -127,10 +143,7 @@ void RunOutput::finish(const Measurements& last, const IntegratorStats& stats, c
     j["terminator_events"].push_back({{"time_s", e.time_s}, {"crossing", std::string(to_string(e.crossing))}});
   }
   if (extra) j.update(*extra);
-  const auto path = dir_ / "summary.json";
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string() + ": " + std::generic_category().message(errno));
-  out << j.dump(2) << '\n';
+  core::write_text_file_atomically(dir_ / "summary.json", j.dump(2) + "\n");  // whole or not at all
 }
 
 }  // namespace tecs::plant

@@ -43,6 +43,11 @@ void OutputFile::write(std::span<const std::byte> bytes) {
   }
 }
 
+void OutputFile::truncate(std::uint64_t size) {
+  if (::ftruncate(fd_, static_cast<off_t>(size)) != 0) fail(path_, "truncate the file");
+  if (::lseek(fd_, static_cast<off_t>(size), SEEK_SET) < 0) fail(path_, "seek");
+}
+
 void OutputFile::sync() {
   if (::fdatasync(fd_) != 0) fail(path_, "sync");
 }

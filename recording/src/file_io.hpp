@@ -17,6 +17,9 @@ class OutputFile {
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
   void write(std::span<const std::byte> bytes);  //!< all of it, or throws RecordingError
+  //! Cuts the file to `size` bytes and writes on from there (what a failed write left beyond
+  //! it goes). Throws RecordingError.
+  void truncate(std::uint64_t size);
   void sync();
   void close();
 

@@ -26,6 +26,7 @@ struct McapWriter::Impl {
   detail::OutputFile file;
   detail::Compressor compressor;
   bool open = true;
+  std::optional<std::string> failed;  //!< a write failed: what the system said
 
   std::uint64_t file_pos = 0;  //!< [byte] written so far
   Crc32 data_crc;              //!< over every byte of the data section written so far
@@ -58,13 +59,37 @@ struct McapWriter::Impl {
 
   //! Hands bytes of the data section to the file, counting them in the data CRC.
   void emit_data(std::span<const std::byte> bytes) {
-    if (options.compute_crcs) data_crc.update(bytes);
     emit(bytes);
+    if (options.compute_crcs) data_crc.update(bytes);
   }
+  //! All of `bytes` or a RecordingError; after an error (a full disk) the file holds whole
+  //! records up to file_pos and garbage beyond, until close() cuts it there.
   void emit(std::span<const std::byte> bytes) {
-    file.write(bytes);
+    if (failed) throw RecordingError(path.string() + ": an earlier write failed (" + *failed + ")");
+    try {
+      file.write(bytes);
+    } catch (const RecordingError& e) {
+      failed = e.what();
+      throw;
+    }
     file_pos += bytes.size();
     writer_stats.file_bytes = file_pos;
+  }
+
+  //! After a failed write: cut the file at its last whole record, end it with Data End, a
+  //! footer without summary and the magic (a valid MCAP file, read chunk by chunk), close it.
+  //! The chunk being filled is lost with the space it would need. Throws RecordingError when
+  //! even that cannot be written (the file then ends at a whole record: readable, no footer).
+  void close_after_failure() {
+    file.truncate(file_pos);
+    out.clear();
+    ByteWriter w(out);
+    detail::write_data_end(w, 0);  // 0: no CRC (the failed bytes were never counted, but be plain)
+    detail::write_footer(w, detail::Footer{0, 0, 0});
+    w.raw(kMagic);
+    failed.reset();
+    emit(out);
+    file.close();
   }
 
   void write_message(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time, std::uint64_t publish_time,
@@ -155,9 +180,27 @@ struct McapWriter::Impl {
     }
   }
 
+  //! Ends the file; after a failed write (now or earlier), ends it as close_after_failure()
+  //! does and throws RecordingError saying what was kept.
   void close() {
     if (!open) return;
     open = false;
+    if (!failed) {
+      try {
+        write_end();
+        return;
+      } catch (const RecordingError&) {
+        if (!failed) throw;  // not a write (a compressor): nothing to salvage
+      }
+    }
+    const std::string why = *failed;
+    close_after_failure();
+    throw RecordingError(why + "; the file is cut at its last whole chunk (" + std::to_string(file_pos) +
+                         " bytes, no summary) and ends valid");
+  }
+
+  //! The last chunk, Data End, the summary, the footer and the magic.
+  void write_end() {
     flush_chunk();
 
     out.clear();

@@ -23,6 +23,8 @@ tecs_add_test(launcher_gone_test launcher_gone_test.cpp LIBS tecs::core nlohmann
 tecs_add_test(recorded_handover_test recorded_handover_test.cpp LIBS tecs::core nlohmann_json::nlohmann_json RESOURCE_LOCK recorded_stack)
 # The newcomer's path: each command as the README gives it, its stdout, exit status and files.
 tecs_add_test(newcomer_path_test newcomer_path_test.cpp LIBS tecs::core nlohmann_json::nlohmann_json RESOURCE_LOCK recorded_stack)
+# A full disk (a tmpfs it mounts, root; a file-size limit): the run ends cleanly, every file valid.
+tecs_add_test(full_disk_test full_disk_test.cpp LIBS tecs::core nlohmann_json::nlohmann_json RESOURCE_LOCK recorded_stack)
 # The command line's refusals (an unknown command, an unknown log level).
 tecs_add_test(command_line_test command_line_test.cpp LIBS tecs::core)
 # Nodes on separate hosts (network namespaces the launcher makes; root): label multihost.

@@ -28,7 +28,7 @@ std::string read_text_file(const std::filesystem::path& path);
 
 //! Writes the text whole to PATH.new, then renames it over PATH, so that a reader sees the old
 //! file or the new one, never a part. Throws std::runtime_error "PATH.new: cannot be written:
-//! REASON" or "PATH: cannot be replaced: REASON".
+//! REASON" (PATH.new removed, PATH as it was) or "PATH: cannot be replaced: REASON".
 void write_text_file_atomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace tecs::core

@@ -3,6 +3,7 @@
 // tecs sim, run and the plant node; memory for a sweep's case.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -39,6 +40,7 @@ class FolderSink final : public RunSink {
   }
   void add_to_summary(const std::string& key, const nlohmann::json& value) override { extra_[key] = value; }
   const std::filesystem::path& dir() const { return output_.dir(); }
+  const std::optional<std::string>& write_error() const { return output_.write_error(); }
 
  private:
   plant::RunOutput output_;

@@ -34,4 +34,10 @@ int stop_signal();
 //! The flag itself, for code that is handed a pointer to it (non-zero: stop).
 const StopFlag* stop_flag();
 
+//! What stop_signal() says when no signal came but a part of the node asked its loops to end
+//! the run at the next tick boundary (request_stop: its recording cannot write, say).
+inline constexpr int kStopAskedByTheNode = -1;
+//! Asks the loops to stop as a signal would (any thread; lock-free); a signal's number stays.
+void request_stop();
+
 }  // namespace tecs::exec

@@ -10,7 +10,10 @@
 namespace tecs::launch {
 
 //! Every node's health report (OUT/rate_groups/NODE.json) into OUT/rate_group.json, under `nodes`.
-void gather_rate_groups(const std::filesystem::path& out);
+//! False (logged) when rate_group.json could not be written (a full disk).
+bool gather_rate_groups(const std::filesystem::path& out);
+//! Why a run exited with the lost-data status, from what its folder holds.
+std::string lost_data_reason(const std::filesystem::path& out);
 //! The plant's record of its handovers (rate_group.json `handovers`); [] when there is none.
 nlohmann::json handovers_of(const std::filesystem::path& rate_group);
 //! Whether OUT/recording.json counts lost samples.

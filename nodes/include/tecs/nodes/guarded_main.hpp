@@ -2,7 +2,10 @@
 // A program's main with nothing escaping it: the command line is built and parsed, and the
 // program run, inside `run`; an exception that escapes even so (an option CLI11 refuses to
 // build, memory exhausted) is printed with the program's name and exits with status 1, where
-// std::terminate would abort without a word.
+// std::terminate would abort without a word. A write past a file-size limit (RLIMIT_FSIZE,
+// `ulimit -f`) fails with EFBIG and is handled as a full disk is, instead of SIGXFSZ killing the
+// program with a core dump.
+#include <csignal>
 #include <cstdio>
 #include <exception>
 
@@ -10,6 +13,7 @@ namespace tecs::nodes {
 
 template <typename Run>
 int guarded_main(const char* program, Run&& run) noexcept {
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     return run();
   } catch (const std::exception& e) {

@@ -17,7 +17,8 @@ namespace tecs::nodes {
 //! period_errors: null when the group had no deadlines.
 nlohmann::json health_json(const std::string& node, dds::TimeMode mode, std::int64_t period_ns, const exec::RateGroupHealth& health,
                            const exec::PeriodErrorHistogram* period_errors);
-//! Writes it (nothing when path is empty); throws naming the path when it cannot.
-void write_health_report(const std::string& path, const nlohmann::json& report);
+//! Writes it whole or not at all (nothing when path is empty); false, logged naming the path,
+//! when it cannot (a full disk): the node then ends with the lost-data status.
+bool write_health_report(const std::string& path, const nlohmann::json& report);
 
 }  // namespace tecs::nodes

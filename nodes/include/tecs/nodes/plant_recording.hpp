@@ -39,6 +39,10 @@ class PlantRecording {
   //! After the plant's last RunControl: records until the final tick is in and the other nodes'
   //! writers are gone (at most linger_s), stops the thread, closes the file.
   RecordingResult finish(double linger_s, double wall_s);
+  //! Why the recording stopped writing (a full disk: the file, the system's reason), if it did.
+  //! Then the thread has asked the run to stop (exec::request_stop) and recording.mcap ends at
+  //! its last whole chunk, valid (McapWriter::close).
+  std::optional<std::string> failure() const;
 
  private:
   void run();
@@ -46,6 +50,8 @@ class PlantRecording {
   RecordingSession session_;
   std::vector<int> cpus_;
   std::atomic<bool> stop_{false};
+  std::atomic<bool> failed_{false};
+  std::string failure_;  //!< written by the thread before failed_ is set (release), read after (acquire)
   std::thread thread_;
   std::vector<std::string> own_topics_;
 };

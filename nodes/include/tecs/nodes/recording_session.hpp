@@ -49,6 +49,7 @@ struct RecordingResult {
   std::uint64_t messages = 0;
   std::uint64_t lost = 0;
   std::uint64_t file_bytes = 0;
+  std::optional<std::string> write_error;  //!< the file could not be written to its end (a full disk): why
 };
 
 class RecordingSession {
@@ -73,6 +74,9 @@ class RecordingSession {
   bool writers_left(const std::set<std::string>& own) const;
   //! Closes the current chunk, so that what is recorded is in the file.
   void flush();
+  //! Closes the file now: after a write that failed (a full disk), cut at its last whole chunk
+  //! and ended valid, freeing what the failed chunk took. finish() then writes the account.
+  void close_after_failure();
   //! Counts losses, closes the file and writes the statistics JSON (`stats_file`, or beside the
   //! file as <stem>.json), logging each loss; `stopped_by` goes into the statistics.
   RecordingResult finish(const std::string& stopped_by, double wall_s, const std::string& stats_file);
