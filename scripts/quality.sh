@@ -132,6 +132,12 @@ step_tidy() {
   bash "$top/scripts/tidy.sh" "$top/build-asan"
 }
 
+# The newcomer's path: every command of the README's "Using tecs" table, as written, in a
+# network namespace of its own (scripts/walkthrough.sh).
+step_walkthrough() {
+  bash "$top/scripts/walkthrough.sh"
+}
+
 step_format() {
   local files
   mapfile -t files < <(cd "$top" && git ls-files '*.cpp' '*.hpp' '*.h' '*.c' | grep -v '^tests/bridge/node_modules/')
@@ -141,7 +147,7 @@ step_format() {
 
 run_quality_steps() {  # [STEP...]
   local steps=("$@") step start
-  [ ${#steps[@]} -gt 0 ] || steps=(format asan tidy tsan fuzz)
+  [ ${#steps[@]} -gt 0 ] || steps=(walkthrough format asan tidy tsan fuzz)
   for step in "${steps[@]}"; do
     start=$(date +%s)
     echo "== quality: $step"

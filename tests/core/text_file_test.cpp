@@ -30,7 +30,8 @@ TEST(TextFile, FailuresNameTheFileAndTheReason) {
     write_text_file_atomically(dir / "missing" / "x.json", "{}");
     FAIL() << "wrote into a folder that does not exist";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "missing" / "x.json.new").string() + ": cannot be written: No such file or directory");
+    EXPECT_EQ(std::string(e.what()), (dir / "missing" / "x.json.new").string() + ": cannot be written: No such file or directory (" +
+                                         (dir / "missing" / "x.json").string() + " left as it was)");
   }
   try {
     read_text_file(dir / "absent.yaml");
