@@ -69,7 +69,7 @@ wait_for() {  # NAME STATUS
 }
 
 sed -e 's/^\(  duration_s:\).*/\1 300/' -e 's/^\(  start_s:\).*/\1 100/' "$top/scenarios/crawl_1km_to_5km.yaml" > crawl.yaml
-sed -e 's/^\(  duration_s:\).*/\1 3000/' -e 's/^\(  start_s:\).*/\1 100/' "$top/scenarios/crawl_1km_to_5km.yaml" > long.yaml
+sed -e 's/^\(  duration_s:\).*/\1 20/' -e 's/^\(  start_s:\).*/\1 5/' "$top/scenarios/crawl_1km_to_5km.yaml" > paced.yaml
 run=(--domain 7 --partition walkthrough)
 
 # tecs sim, tecs run (with a swap), tecs analyze
@@ -108,16 +108,16 @@ step own-node 0 bash -c "$line"
 wait_for without 0
 files without out/without/summary.json
 
-# A running stack: record it, watch it (bridge), swap its controller
-background swap "$tecs" swap "${run[@]}" --to passive --at-tick 10000 --timeout 120 --scenario long.yaml --log swapped.log
+# A running stack, in real time (20 s): record it, watch it (bridge), swap its controller
+background swap "$tecs" swap "${run[@]}" --to passive --at-tick 100 --timeout 120 --scenario paced.yaml --log swapped.log
 background record "$tecs" record "${run[@]}" --out out/recorded.mcap
 background bridge "$tecs" bridge "${run[@]}" --port 18765
-step launch-long 0 "$tecs" launch long.yaml --out out/long --no-record "${run[@]}"  # tecs record records it
+step launch-paced 0 "$tecs" launch paced.yaml --mode realtime --out out/paced --no-record "${run[@]}"  # tecs record records it
 wait_for swap 0
 wait_for record 0
 wait_for bridge 0
 files record out/recorded.mcap out/recorded.json
-grep -q '"passive"\|reel-controller-passive' out/long/launch.json || fail "swap: launch.json has no handover to passive"
+grep -q 'reel-controller-passive' out/paced/launch.json || fail "swap: launch.json has no handover to passive"
 
 # The lab's files: a keystore, a host's DDS configuration
 step security-init 0 "$tecs" security init ks

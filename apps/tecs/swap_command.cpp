@@ -12,6 +12,7 @@
 #include <csignal>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -74,11 +75,20 @@ struct PlantAnswer {
   std::optional<std::int64_t> applied_from;
   std::optional<std::string> went_back_to;
 };
-PlantAnswer await_answer(const dds::ControlAuthorityReader& authority, const std::string& source, std::int64_t request_id,
-                         double timeout_s) {
+// The request is sent again every 0.5 s until the plant answers: requests are volatile, and a
+// reader of them matched first (a recorder's, a bridge's) may not be the plant's. The plant takes
+// a request id once.
+PlantAnswer await_answer(const dds::ControlAuthorityReader& authority, const std::string& source, std::int64_t request_id, double timeout_s,
+                         const std::function<void()>& send) {
   PlantAnswer a;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (!a.applied_from && !a.went_back_to && std::chrono::steady_clock::now() < deadline) {
+  const auto now = [] { return std::chrono::steady_clock::now(); };
+  const auto deadline = now() + std::chrono::duration<double>(timeout_s);
+  auto next_send = now();
+  while (!a.applied_from && !a.went_back_to && now() < deadline) {
+    if (now() >= next_send) {
+      send();
+      next_send = now() + std::chrono::milliseconds(500);
+    }
     authority.take([&](const dds::AuthorityChange& c) {
       if (c.request_id == request_id && c.active == source)
         a.applied_from = c.tick;
@@ -100,7 +110,11 @@ int run_swap(const SwapOptions& opt) {
   dds::HandoverRequestWriter requests(domain);
   if (!opt.to.empty()) start_controller(opt, source);
   const auto started = std::chrono::steady_clock::now();
-  const auto plant_missing = [&] { return requests.matched_readers() == 0 ? std::string(" the plant") : std::string(); };
+  // The plant: the one writer of tecs/ControlAuthority (a recorder also reads requests, and a
+  // request written when only its reader is there never reaches the plant: they are volatile).
+  const auto plant_missing = [&] {
+    return authority.matched_writers() == 0 || requests.matched_readers() == 0 ? std::string(" the plant") : std::string();
+  };
   exec::say("tecs swap: waiting up to {} s (--timeout) for the plant on DDS domain {}, partition {}", opt.timeout_s, opt.dds.domain,
             opt.dds.partition);
   if (nodes::wait_for_peers(plant_missing, opt.timeout_s) != nodes::PeerWait::matched) {
@@ -109,11 +123,12 @@ int run_swap(const SwapOptions& opt) {
     return core::exit_code(core::ExitStatus::bad_input);
   }
   const std::int64_t request_id = static_cast<std::int64_t>(getpid()) * 1000 + 1;
-  requests.write({request_id, source, opt.at_tick});
-  exec::say("tecs swap: asked the plant to apply {}{}", source,
+  exec::say("tecs swap: asking the plant to apply {}{}", source,
             opt.at_tick >= 0 ? " from tick " + std::to_string(opt.at_tick) : std::string(" at once"));
   const double left_s = opt.timeout_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  const PlantAnswer answer = await_answer(authority, source, request_id, left_s);
+  const PlantAnswer answer = await_answer(authority, source, request_id, left_s, [&] {
+    requests.write({request_id, source, opt.at_tick});
+  });
   if (answer.applied_from) {
     exec::say("tecs swap: applied: the plant applies {} from tick {}", source, *answer.applied_from);
     return core::exit_code(core::ExitStatus::success);

@@ -34,6 +34,7 @@ std::optional<ControlAuthority::Takeover> ControlAuthority::on_overdue(const std
 }
 
 void ControlAuthority::request(std::string to, std::int64_t at_tick, std::int64_t request_id) {
+  if (request_id >= 0 && !requested_.insert(request_id).second) return;  // sent again (tecs swap resends until answered)
   pending_.push_back({std::move(to), at_tick, request_id});
 }
 

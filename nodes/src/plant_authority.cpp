@@ -5,7 +5,7 @@
 namespace tecs::nodes {
 
 PlantAuthority::PlantAuthority(const dds::Domain& domain, std::int64_t period_ns, std::string active, std::vector<std::string> standbys)
-    : writer_(domain, period_ns), requests_(domain), policy_(std::move(active), std::move(standbys), this) {}
+    : requests_(domain), writer_(domain, period_ns), policy_(std::move(active), std::move(standbys), this) {}
 
 std::optional<std::string> PlantAuthority::due_at(std::int64_t k) {
   requests_.take([&](const dds::HandoverRequestSample& r) {

@@ -36,6 +36,18 @@ TEST(ControlAuthority, TheStartIsAnnouncedAtTickZero) {
   EXPECT_TRUE(a.handovers().empty());
 }
 
+// tecs swap sends its request again until the plant answers: the same id is one request.
+TEST(ControlAuthority, ARequestSentAgainIsTakenOnce) {
+  ControlAuthority a("reel-controller", {});
+  for (int i = 0; i < 3; ++i) a.request("reel-controller-passive", 10, 7001);
+  EXPECT_EQ(a.due_at(10), "reel-controller-passive");
+  a.request("reel-controller", 20, 7002);
+  a.request("reel-controller-passive", 30, 7001);  // a late copy of the first: not a third handover
+  EXPECT_EQ(a.due_at(20), "reel-controller");
+  EXPECT_EQ(a.due_at(30), std::nullopt);
+  EXPECT_EQ(a.handovers().size(), 2u);
+}
+
 TEST(ControlAuthority, ARequestIsDueAtItsTickAndAnnouncedWhenTheNewSourceAnswers) {
   Recorder r;
   ControlAuthority a("reel-controller", {}, &r);

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -81,6 +82,7 @@ class ControlAuthority {
     std::int64_t request_id = -1;
   };
   std::vector<Pending> pending_;
+  std::set<std::int64_t> requested_;  //!< request ids taken: one sent again is the same request
   std::vector<Handover> handovers_;
   bool awaiting_first_answer_ = false;
 };

@@ -29,6 +29,8 @@ class ControlAuthorityReader {
   int take(Each&& each) const {
     return reader_.take([&](const tecs_msg_ControlAuthority& m) { each(from_msg(m)); });
   }
+  //! Writers matched: the plant (the one writer of tecs/ControlAuthority).
+  std::uint32_t matched_writers() const { return reader_.matched_writers(); }
 
  private:
   Reader<tecs_msg_ControlAuthority> reader_;

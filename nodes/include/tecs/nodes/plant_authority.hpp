@@ -32,8 +32,11 @@ class PlantAuthority final : public engine::AuthorityAnnouncer {
                 std::int64_t request_id) override;
 
  private:
-  dds::ControlAuthorityWriter writer_;
+  // The request reader first: an operator that sees the plant's ControlAuthority writer (tecs
+  // swap) then finds this reader there too, and does not take another reader of requests (a
+  // recorder's) for the plant's.
   dds::HandoverRequestReader requests_;
+  dds::ControlAuthorityWriter writer_;
   engine::ControlAuthority policy_;  // last: it announces the start through writer_
 };
 
