@@ -119,7 +119,8 @@ void refuse_decimated(const recording::McapReader& reader, const std::string& fi
     if (every == channel.metadata.end() || every->second == "1") continue;
     throw UnusableRecording(file + ": decimated (" + channel.topic + " recorded every " + every->second +
                             " ticks, --record-every): a controller or planner carries state from tick to tick and cannot be fed "
-                            "every " + every->second + "th tick; record with --record-every 1 (the default) to verify");
+                            "every " +
+                            every->second + "th tick; record with --record-every 1 (the default) to verify");
   }
 }
 

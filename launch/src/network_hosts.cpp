@@ -158,10 +158,12 @@ HostsFile load_hosts(const fs::path& file) {
       if (node != names::kPlant && node != names::kReelController && node != names::kCrawler) {
         throw std::invalid_argument(where(file, n["nodes"], at + ".nodes") + ": no node " + node + " (plant, reel-controller, crawler)");
       }
-      if (!nodes.insert(node).second) throw std::invalid_argument(where(file, n["nodes"], at + ".nodes") + ": " + node + " is on two hosts");
+      if (!nodes.insert(node).second)
+        throw std::invalid_argument(where(file, n["nodes"], at + ".nodes") + ": " + node + " is on two hosts");
     }
     if (!names.insert(host.name).second) throw std::invalid_argument(where(file, n, at + ".name") + ": " + host.name + " twice");
-    if (!addresses.insert(host.address).second) throw std::invalid_argument(where(file, n, at + ".address") + ": " + host.address + " twice");
+    if (!addresses.insert(host.address).second)
+      throw std::invalid_argument(where(file, n, at + ".address") + ": " + host.address + " twice");
     h.hosts.push_back(host);
   }
   return h;
