@@ -36,6 +36,7 @@
 #include "tecs/dds/readers.hpp"
 #include "tecs/dds/topic_registry.hpp"
 #include "tecs/exec/log.hpp"
+#include "tecs/exec/say.hpp"
 #include "tecs/nodes/cli_checks.hpp"
 #include "tecs/nodes/node_options.hpp"
 #include "tecs/nodes/stand_in_plant.hpp"
@@ -59,6 +60,7 @@ struct VerifyOptions {
   int show = 1;
   std::string report;
   double answer_timeout_s = 10.0;
+  double match_timeout_s = 30.0;  // --node: how long to wait for it
 };
 
 void compare_commands(Comparison& c, std::int64_t tick, std::int64_t time_ns, const core::ActuatorCommand& recorded,
@@ -278,9 +280,11 @@ void ExternalNode::wait() const {
     const bool writer = controller_ ? commands_.matched_writers() > 0 : answers_.matched_writers() > 0;
     return frames_.matched_readers() > 0 && writer ? std::string() : " the node";
   };
-  if (plant_.wait_for_node(missing, 30.0) != nodes::PeerWait::matched) {
-    throw UnusableRecording("no " + opt_.node + " on domain " + std::to_string(opt_.dds.domain) + ", partition " + opt_.dds.partition +
-                            " within 30 s");
+  exec::say("tecs verify: waiting up to {} s (--match-timeout) for {} on DDS domain {}, partition {}", opt_.match_timeout_s, opt_.node,
+            opt_.dds.domain, opt_.dds.partition);
+  if (plant_.wait_for_node(missing, opt_.match_timeout_s) != nodes::PeerWait::matched) {
+    throw UnusableRecording(fmt::format("no {} on DDS domain {}, partition {} within {} s: nothing verified", opt_.node, opt_.dds.domain,
+                                        opt_.dds.partition, opt_.match_timeout_s));
   }
 }
 
@@ -377,6 +381,9 @@ CommandRunner add_verify_command(CLI::App& app) {
   cmd->add_option("--show", opt->show, "Divergences to print (default 1: the first)")->check(nodes::non_negative_number());
   cmd->add_option("--report", opt->report, "Also write the result as JSON to this file");
   cmd->add_option("--answer-timeout", opt->answer_timeout_s, "--node: seconds to wait for each answer")->check(nodes::positive_number());
+  cmd->add_option("--match-timeout", opt->match_timeout_s, "--node: seconds to wait for the node to join (then exit 2)")
+      ->check(nodes::positive_number())
+      ->capture_default_str();
   return [opt] {
     try {
       return run_verify(*opt);

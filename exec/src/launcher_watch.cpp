@@ -10,7 +10,7 @@
 namespace tecs::exec {
 
 bool stop_when_launcher_dies() {
-  const char* named = std::getenv(kLauncherPidVariable);
+  const char* named = std::getenv(kLauncherPidVariable);  // NOLINT(concurrency-mt-unsafe): at start-up, one thread
   if (named == nullptr || *named == '\0') return false;
   pid_t launcher = 0;
   try {

@@ -80,6 +80,14 @@ TEST(NewcomerPath, WaitsForPeersSayWhereAndGiveUp) {
   EXPECT_EQ(swap.status, 2) << swap.out << swap.err;
   EXPECT_TRUE(has(swap.out, "waiting up to 2 s (--timeout) for the plant on DDS domain ")) << swap.out;
   EXPECT_TRUE(has(swap.out, "no plant on DDS domain ")) << swap.out;
+  const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 300.0, "start_s: 1000", "start_s: 100");
+  ASSERT_EQ(run_apart("launch " + scenario.string() + " --out " + (dir / "stack").string(), dir, "launch").status, 0);
+  const Ran verify =
+      run_apart("verify " + (dir / "stack/recording.mcap").string() + " --node reel-controller" + private_run(4) + " --match-timeout 2",
+                dir, "verify", 30);
+  EXPECT_EQ(verify.status, 2) << verify.out << verify.err;
+  EXPECT_TRUE(has(verify.out, "waiting up to 2 s (--match-timeout) for reel-controller on DDS domain ")) << verify.out;
+  EXPECT_TRUE(has(verify.err, "nothing verified")) << verify.err;
 }
 
 // Item 3: --without says where the node must join, on stdout and in launch.json; --match-timeout
