@@ -13,9 +13,12 @@ StopOnSignal::StopOnSignal() {
   previous_term_ = std::signal(SIGTERM, on_signal);
 }
 
+// An earlier handler comes back; the default action does not: a SIGTERM that comes after the
+// run has ended (a launcher's death seen by every node at once, one of them already past its
+// last tick) must not kill a node in its teardown, between its last files and its exit status.
 StopOnSignal::~StopOnSignal() {
-  std::signal(SIGINT, previous_int_ == SIG_ERR ? SIG_DFL : previous_int_);
-  std::signal(SIGTERM, previous_term_ == SIG_ERR ? SIG_DFL : previous_term_);
+  if (previous_int_ != SIG_ERR && previous_int_ != SIG_DFL) std::signal(SIGINT, previous_int_);
+  if (previous_term_ != SIG_ERR && previous_term_ != SIG_DFL) std::signal(SIGTERM, previous_term_);
 }
 
 bool stop_requested() { return g_signal.load(std::memory_order_relaxed) != 0; }
