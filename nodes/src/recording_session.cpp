@@ -335,6 +335,19 @@ void RecordingSession::State::count_losses() {
   }
 }
 
+namespace {
+// recording.json, whole or not at all; why not, if not (logged).
+std::optional<std::string> write_account(const fs::path& path, const nlohmann::json& stats) {
+  try {
+    core::write_text_file_atomically(path, stats.dump(2) + "\n");
+    return std::nullopt;
+  } catch (const std::exception& e) {
+    exec::log::error("recording: {}", e.what());
+    return e.what();
+  }
+}
+}  // namespace
+
 void RecordingSession::close_after_failure() {
   if (!state_->writer->is_open()) return;
   try {
@@ -409,12 +422,7 @@ RecordingResult RecordingSession::finish(const std::string& stopped_by, double w
   stats["domain"] = s.domain.id();
   stats["partition"] = s.domain.partition();
   const fs::path stats_path = stats_file.empty() ? fs::path(s.file).replace_extension(".json") : fs::path(stats_file);
-  try {
-    core::write_text_file_atomically(stats_path, stats.dump(2) + "\n");
-  } catch (const std::exception& e) {
-    result.write_error = result.write_error.value_or(e.what());
-    exec::log::error("recording: {}", e.what());
-  }
+  if (auto error = write_account(stats_path, stats); error && !result.write_error) result.write_error = error;
   const std::string summary = fmt::format("recording: {}: {} messages on {} topics, {} bytes ({}{}), stopped by {}; {}", s.file.string(),
                                           s.total_messages, s.topics.size(), ws.file_bytes, s.choice.compression,
                                           s.choice.record_every > 1 ? ", every " + std::to_string(s.choice.record_every) + " ticks" : "",
