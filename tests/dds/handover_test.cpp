@@ -12,14 +12,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "launch_helpers.hpp"
 #include "process_helpers.hpp"
 
 namespace tecs::testing {
 namespace {
 
 const std::string kTecs = (bin_dir() / "tecs").string();
-
-nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(read_text(p)); }
 
 // `tecs run` of the scenario with these extra options into dir/NAME; its time series.
 std::string in_process(const fs::path& dir, const fs::path& scenario, const std::string& name, const std::string& options = "") {
@@ -101,13 +100,6 @@ TEST(Handover, ALiveSwapAtNamedTicksIsBitIdenticalToItsTwin) {
   EXPECT_EQ(without_ids(read_json(dir / "stack/launch.json")["handovers"]),
             (nlohmann::json{handover(30000, "reel-controller", "reel-controller-passive", "requested"),
                             handover(40000, "reel-controller-passive", "reel-controller", "requested")}));
-}
-
-// Waits until the launch in dir/stack has run past `rows` output rows; its launch.json then.
-nlohmann::json running(const fs::path& dir, std::size_t rows) {
-  const fs::path csv = dir / "stack/timeseries.csv";
-  EXPECT_TRUE(eventually([&] { return fs::exists(dir / "stack/launch.json") && fs::exists(csv) && line_count(csv) > rows; }, 60.0));
-  return read_json(dir / "stack/launch.json");
 }
 
 // A hot standby computes every tick; the active controller killed (SIGKILL) mid-run: in

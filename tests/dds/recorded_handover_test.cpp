@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "launch_helpers.hpp"
 #include "process_helpers.hpp"
 
 namespace tecs::testing {
@@ -18,21 +19,12 @@ namespace {
 
 const std::string kTecs = (bin_dir() / "tecs").string();
 
-nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(read_text(p)); }
-
 // Every topic of the recording's account: none lost, and the run's total none.
 void expect_nothing_lost(const fs::path& recording_json) {
   const nlohmann::json r = read_json(recording_json);
   EXPECT_EQ(r["lost"], 0) << r.dump(2);
   ASSERT_TRUE(r.contains("topics")) << r.dump(2);
   for (const auto& [topic, t] : r["topics"].items()) EXPECT_EQ(t.value("lost", -1), 0) << topic << ": " << t.dump();
-}
-
-// Waits until the launch in dir/stack has written more than `rows` rows; its launch.json then.
-nlohmann::json running(const fs::path& dir, std::size_t rows) {
-  const fs::path csv = dir / "stack/timeseries.csv";
-  EXPECT_TRUE(eventually([&] { return fs::exists(dir / "stack/launch.json") && fs::exists(csv) && line_count(csv) > rows; }, 60.0));
-  return read_json(dir / "stack/launch.json");
 }
 
 // Two live swaps, the first at a named tick, the second at once: the launch records them and
