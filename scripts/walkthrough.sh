@@ -39,7 +39,7 @@ fail() {
 step() {
   local name=$1 want=$2 got=0
   shift 2
-  timeout 300 "$@" > "$name.log" 2>&1 || got=$?
+  timeout -k 30 300 "$@" > "$name.log" 2>&1 || got=$?
   [ "$got" = "$want" ] || fail "$name: exit status $got, the README says $want: $*"
   steps=$((steps + 1))
   echo "walkthrough: $name: exit $got as the README says"

@@ -64,7 +64,7 @@ pid_t start_controller(const SwapOptions& opt, const std::string& source) {
   if (opt.at_tick >= 0) argv.insert(argv.end(), {"--from-tick", std::to_string(opt.at_tick)});
   if (opt.dds.config) argv.insert(argv.end(), {"--dds-config", *opt.dds.config});
   if (opt.dds.keystore) argv.insert(argv.end(), {"--secure", fs::absolute(*opt.dds.keystore).string()});  // its identity: reel-controller
-  const pid_t pid = launch::spawn(argv, {.new_session = true, .output_file = opt.log});
+  const pid_t pid = launch::spawn(argv, {.new_session = true, .output_file = opt.log, .environment = {}});
   exec::say("tecs swap: started {} (pid {}): {}", source, pid, launch::command_line(argv));
   return pid;
 }

@@ -1,3 +1,4 @@
+#include <cerrno>
 #include "tecs/launch/spawn.hpp"
 
 #include <stdexcept>
@@ -50,6 +51,9 @@ int run_to_end(const std::vector<std::string>& argv) {
   const pid_t pid = spawn(argv);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
+    // Only a signal may interrupt the wait; any other error (ECHILD: someone else reaped it)
+    // would repeat for ever.
+    if (errno != EINTR) throw std::runtime_error("waiting for '" + command_line(argv) + "': " + std::generic_category().message(errno));
   }
   return status;
 }

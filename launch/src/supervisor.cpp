@@ -1,8 +1,10 @@
 #include "tecs/launch/supervisor.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <system_error>
 #include <thread>
 
 #include <sys/wait.h>
@@ -30,13 +32,29 @@ PosixProcesses::PosixProcesses(bool watched) {
   if (watched) options_.environment = {std::string(exec::kLauncherPidVariable) + "=" + std::to_string(getpid())};
 }
 
-pid_t PosixProcesses::start(const std::vector<std::string>& argv) { return spawn(argv, options_); }
+pid_t PosixProcesses::start(const std::vector<std::string>& argv) {
+  const pid_t pid = spawn(argv, options_);
+  started_.push_back(pid);
+  return pid;
+}
 
+// Only the processes it started, each by its pid: a wait for any child (-1) would also take the
+// `ip` and `iptables` commands that another thread of the launcher runs and waits for (a run's
+// hosts, their cuts), and leave that thread waiting for a child that is gone.
 std::optional<std::pair<pid_t, int>> PosixProcesses::reap() {
-  int status = 0;
-  const pid_t pid = waitpid(-1, &status, WNOHANG);
-  if (pid <= 0) return std::nullopt;
-  return std::make_pair(pid, status);
+  for (auto it = started_.begin(); it != started_.end(); ++it) {
+    const pid_t pid = *it;
+    int status = 0;
+    const pid_t got = waitpid(pid, &status, WNOHANG);
+    if (got == 0 || (got < 0 && errno == EINTR)) continue;
+    started_.erase(it);
+    if (got < 0) {  // not a child any more (ECHILD): gone, its status unknown; counted as failed
+      exec::log::error("node pid {}: cannot wait for it: {}", pid, std::generic_category().message(errno));
+      status = 1 << 8;
+    }
+    return std::make_pair(pid, status);
+  }
+  return std::nullopt;
 }
 
 void PosixProcesses::signal(pid_t pid, int signal) { kill(pid, signal); }
@@ -86,12 +104,20 @@ void Supervisor::end_run(double grace_s) {
   stop_deadline_s_ = processes_.now_s() + grace_s;
 }
 
+// The end of a grace period: a node still running is sent SIGTERM, and one that was sent it a
+// grace ago is killed (SIGKILL): a node stuck in its teardown, or one that does not heed SIGTERM,
+// cannot keep the launch from ending. Its exit ("killed by signal 9") fails the run.
 void Supervisor::force_stragglers() {
-  stop_all(SIGTERM);
-  stop_deadline_s_ = processes_.now_s() + 5.0;
+  stop_deadline_s_ = processes_.now_s() + kForcedStopGrace_s;
   for (auto& c : children_) {
     if (!c.running) continue;
+    if (c.forced) {
+      exec::log::error("node {} (pid {}) did not stop {} s after SIGTERM; killing it (SIGKILL)", c.node->name, c.pid, kForcedStopGrace_s);
+      processes_.signal(c.pid, SIGKILL);
+      continue;
+    }
     exec::log::warn("node {} (pid {}) did not stop; sent SIGTERM", c.node->name, c.pid);
+    processes_.signal(c.pid, SIGTERM);
     c.forced = true;
   }
 }

@@ -67,10 +67,11 @@ inline fs::path station_keeping_at_100_hz(const fs::path& dir, double duration_s
   return scenario;
 }
 
-//! Runs a shell command line, stdout and stderr to log, killed after timeout_s. Returns the
+//! Runs a shell command line, stdout and stderr to log, sent SIGTERM after timeout_s and SIGKILL
+//! 30 s later (a launcher that will not stop cannot hang the test). Returns the
 //! exit status (124 on timeout, as coreutils timeout).
 inline int run_logged(const std::string& command, const fs::path& log, int timeout_s = 120) {
-  const std::string line = "timeout " + std::to_string(timeout_s) + " " + command + " > '" + log.string() + "' 2>&1";
+  const std::string line = "timeout -k 30 " + std::to_string(timeout_s) + " " + command + " > '" + log.string() + "' 2>&1";
   const int s = std::system(line.c_str());
   return WIFEXITED(s) ? WEXITSTATUS(s) : 128 + WTERMSIG(s);
 }

@@ -6,6 +6,8 @@
 #include <deque>
 #include <filesystem>
 #include <map>
+#include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -21,7 +23,8 @@ int exited(int code) { return (code & 0xff) << 8; }
 int killed(int signal) { return signal & 0x7f; }
 
 // Processes that end when the script says: at a time, with a status; a node sent SIGTERM ends
-// at once with exit status 2 (stopped), as ours do.
+// at once with exit status 2 (stopped), as ours do, unless it is deaf to it (stuck in its
+// teardown); SIGKILL ends any node at once.
 class ScriptedProcesses final : public Processes {
  public:
   struct End {
@@ -56,16 +59,24 @@ class ScriptedProcesses final : public Processes {
   }
   void signal(pid_t pid, int sig) override {
     signals.emplace_back(node_of_.count(pid) ? node_of_[pid] : "?", sig);
-    if (sig == SIGTERM && node_of_.count(pid)) {
-      pending_.emplace_back(pid, exited(2));
+    if (node_of_.count(pid) == 0) return;
+    if (sig == SIGKILL || (sig == SIGTERM && deaf_to_sigterm.count(node_of_[pid]) == 0)) {
+      pending_.emplace_back(pid, sig == SIGKILL ? killed(SIGKILL) : exited(2));
       node_of_.erase(pid);
+      ended_at_s[pid] = now_s_;
     }
   }
-  void pause() override { now_s_ += 0.02; }
+  // Made-up time; a supervisor still polling after 10 made-up minutes never ends.
+  void pause() override {
+    now_s_ += 0.02;
+    if (now_s_ > 600.0) throw std::runtime_error("the supervisor still waits after 600 s");
+  }
   double now_s() const override { return now_s_; }
 
   std::vector<std::string> started;
   std::vector<std::pair<std::string, int>> signals;
+  std::set<std::string> deaf_to_sigterm;
+  std::map<pid_t, double> ended_at_s;  // of the nodes ended by a signal
 
  private:
   pid_t newest_pid_of(const std::string& node) const {
@@ -189,6 +200,32 @@ TEST(Supervisor, ANodeThatWillNotStopIsSentSigtermAfterTheGracePeriod) {
   ASSERT_EQ(p.signals.size(), 1u);
   EXPECT_EQ(p.signals[0].first, "reel-controller");
   EXPECT_GE(p.now_s(), 6.0) << "5 s of grace after the plant's end";
+}
+
+// A node stuck in its teardown does not heed SIGTERM: 5 s after it, it is killed, and the run,
+// whose plant completed, fails (the launch ends, bounded, and says which node it had to kill).
+TEST(Supervisor, ANodeDeafToSigtermIsKilledFiveSecondsAfterIt) {
+  const LaunchPlan plan = plan_of({node("plant", time_master()), node("reel-controller")});
+  ScriptedProcesses p({{1.0, "plant", exited(0)}});
+  p.deaf_to_sigterm = {"reel-controller"};
+  EXPECT_EQ(supervise(plan, p), 1) << "a node that had to be killed fails the run";
+  ASSERT_EQ(p.signals.size(), 2u);
+  EXPECT_EQ(p.signals[0], std::make_pair(std::string("reel-controller"), SIGTERM));
+  EXPECT_EQ(p.signals[1], std::make_pair(std::string("reel-controller"), SIGKILL));
+  ASSERT_EQ(p.ended_at_s.size(), 1u);
+  EXPECT_NEAR(p.ended_at_s.begin()->second, 1.0 + 5.0 + 5.0, 0.1) << "5 s of grace, SIGTERM, 5 s more, SIGKILL";
+}
+
+// A launch stopped by a signal whose node will not stop ends too: SIGTERM at once, again after
+// the 10 s grace, then SIGKILL; the launch's status is still "stopped".
+TEST(Supervisor, AStoppedLaunchEndsEvenWhenANodeWillNotStop) {
+  const LaunchPlan plan = plan_of({node("plant", time_master()), node("crawler")});
+  ScriptedProcesses p({});
+  p.deaf_to_sigterm = {"crawler"};
+  EXPECT_EQ(supervise(plan, p, 3), 2);
+  ASSERT_FALSE(p.signals.empty());
+  EXPECT_EQ(p.signals.back(), std::make_pair(std::string("crawler"), SIGKILL));
+  EXPECT_LT(p.now_s(), 25.0);
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 #pragma once
 // SIGINT and SIGTERM ask the process to stop: a StopOnSignal installs the handlers (and clears
 // an earlier request), the loops poll stop_requested() and end cleanly. Its end puts back an
-// earlier handler but not the default action: a signal during a node's teardown only sets the
-// flag, so a node that ended its run is not killed between its last files and its exit.
+// earlier handler but not at once the default action: the first signal during a node's
+// teardown only sets the flag, so a node that ended its run is not killed between its last
+// files and its exit; a second one has the default action (a teardown that hangs still ends).
 // One flag for the whole process, as a signal is.
 
 #include <atomic>

@@ -18,7 +18,8 @@ struct SpawnOptions {
 
 //! Starts the program; throws std::runtime_error naming it and the reason when it cannot.
 pid_t spawn(const std::vector<std::string>& argv, const SpawnOptions& options = {});
-//! Starts the program and waits for it; returns its wait status.
+//! Starts the program and waits for it; returns its wait status. Throws when the wait fails
+//! (not for a signal's interruption).
 int run_to_end(const std::vector<std::string>& argv);
 //! The words of a command line, joined by spaces (what a user would type).
 std::string command_line(const std::vector<std::string>& argv);

@@ -3,7 +3,8 @@
 // (launch_plan.hpp NodePolicy): a node that may be restarted is, while the run goes on; a
 // controller with a running peer (a standby pair) may die and the run goes on; the time
 // master's end, or any other death, ends the run: the others stop on the final tick, or are sent
-// SIGTERM after a grace period. Every start, exit and restart is in launch.json.
+// SIGTERM after a grace period, and SIGKILL 5 s after that. Every start, exit and restart is in
+// launch.json.
 
 #include <cstdint>
 #include <functional>
@@ -48,14 +49,16 @@ class PosixProcesses final : public Processes {
 
  private:
   SpawnOptions options_;
+  std::vector<pid_t> started_;  // not yet reaped
 };
 
 class Supervisor {
  public:
   Supervisor(const LaunchPlan& plan, Processes& processes, LaunchRecord& record);
   //! Until every node started has ended. stop(): a stop asked for (SIGINT/SIGTERM), and which
-  //! signal; then every node is sent SIGTERM. Returns the launcher's exit status: 0, 1 (a node
-  //! died, the recording is incomplete), or 128 + the signal that stopped it.
+  //! signal; then every node is sent SIGTERM. Returns the launcher's exit status by the one
+  //! table (core/run_result.hpp): 0, 1 (a node died or had to be killed), 2 (stopped by a
+  //! signal), 3 (lost data).
   int run(const std::function<int()>& stop_signal);
 
  private:
@@ -63,7 +66,7 @@ class Supervisor {
     const PlannedNode* node = nullptr;
     pid_t pid = 0;
     bool running = true;
-    bool forced = false;  // still running at the end of the grace period: sent SIGTERM
+    bool forced = false;  // still running at the end of the grace period: sent SIGTERM (then SIGKILL)
     int respawns = 0;
   };
   void start_all();
@@ -83,7 +86,8 @@ class Supervisor {
   int exit_status_ = 0;
   bool stopping_ = false;
   bool signalled_ = false;        // a stop was asked for
-  double stop_deadline_s_ = 0.0;  // while stopping: when the stragglers are sent SIGTERM
+  double stop_deadline_s_ = 0.0;  // while stopping: when the stragglers are sent SIGTERM, then SIGKILL
+  static constexpr double kForcedStopGrace_s = 5.0;  // from SIGTERM to SIGKILL
 };
 
 }  // namespace tecs::launch
