@@ -100,6 +100,19 @@ PlantAnswer await_answer(const dds::ControlAuthorityReader& authority, const std
   return a;
 }
 
+// The plant's latest tecs/ControlAuthority: transient-local, so a reader that has just matched
+// gets it within moments; none within 1 s: unknown.
+std::optional<dds::AuthorityChange> current_authority(const dds::ControlAuthorityReader& authority) {
+  std::optional<dds::AuthorityChange> last;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+  while (!last && std::chrono::steady_clock::now() < deadline) {
+    authority.take([&](const dds::AuthorityChange& c) { last = c; });
+    if (!last) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  authority.take([&](const dds::AuthorityChange& c) { last = c; });  // a change that came with it
+  return last;
+}
+
 int run_swap(const SwapOptions& opt) {
   if (opt.to.empty() == opt.to_source.empty()) throw std::invalid_argument("give one of --to NAME and --to-source NAME");
   if (!opt.to.empty()) controllers::make_reel_controller(opt.to);  // an unknown name refused before anything starts
@@ -121,6 +134,13 @@ int run_swap(const SwapOptions& opt) {
     exec::say("tecs swap: no plant on DDS domain {}, partition {} within {} s: nothing swapped", opt.dds.domain, opt.dds.partition,
               opt.timeout_s);
     return core::exit_code(core::ExitStatus::bad_input);
+  }
+  if (!opt.to_source.empty() && opt.at_tick < 0) {  // (for a later tick the plant answers: see below)
+    if (const auto now = current_authority(authority); now && now->active == source) {
+      exec::say("tecs swap: already applied: the plant applies {} since tick {} ({}): nothing to swap", source, now->tick,
+                core::to_string(now->reason));
+      return core::exit_code(core::ExitStatus::success);
+    }
   }
   const std::int64_t request_id = static_cast<std::int64_t>(getpid()) * 1000 + 1;
   exec::say("tecs swap: asking the plant to apply {}{}", source,

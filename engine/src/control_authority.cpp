@@ -11,15 +11,20 @@ ControlAuthority::ControlAuthority(std::string active, std::vector<std::string> 
   announce(0, HandoverReason::start, -1);
 }
 
+// Only a declared standby: a source that merely answers (one started by hand for a later
+// `tecs swap --to-source`, or anyone on the domain) is never given the actuators unasked.
 std::string ControlAuthority::failover_candidate(const std::vector<std::string>& answered) const {
   for (const auto& s : standbys_) {
     if (s != active_ && std::find(answered.begin(), answered.end(), s) != answered.end()) return s;
   }
-  if (!standbys_.empty()) return {};
-  for (const auto& s : answered) {
-    if (s != active_) return s;
-  }
   return {};
+}
+
+bool ControlAuthority::named(const std::string& source) const {
+  const auto is = [&](const std::string& s) { return s == source; };
+  return is(active_) || std::any_of(standbys_.begin(), standbys_.end(), is) ||
+         std::any_of(pending_.begin(), pending_.end(), [&](const Pending& p) { return is(p.to); }) ||
+         std::any_of(handovers_.begin(), handovers_.end(), [&](const Handover& h) { return is(h.from) || is(h.to); });
 }
 
 std::optional<ControlAuthority::Takeover> ControlAuthority::on_lost(const std::vector<std::string>& answered) const {
@@ -43,7 +48,11 @@ std::optional<std::string> ControlAuthority::due_at(std::int64_t k) {
     if (it->at_tick > k) continue;
     const Pending p = *it;
     pending_.erase(it);
-    if (p.to.empty() || p.to == active_) return std::nullopt;
+    if (p.to.empty()) return std::nullopt;
+    if (p.to == active_) {  // already applied: answered so (no handover), so that its sender need not wait
+      if (p.request_id >= 0) announce(k, HandoverReason::requested, p.request_id);
+      return std::nullopt;
+    }
     previous_ = active_;
     active_ = p.to;
     awaiting_first_answer_ = true;  // announced when its first command is applied (answered())

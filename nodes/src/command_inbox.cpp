@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "tecs/exec/log.hpp"
+
 namespace tecs::nodes {
 
 CommandInbox::CommandInbox(const dds::ActuatorCommandReader& reader, std::size_t segment_count, std::string active_source,
@@ -19,6 +21,7 @@ CommandInbox::Source& CommandInbox::source(const std::string& name) {
   }
   Source s;
   s.name = name;
+  s.count.source = name;
   s.command.reel_rate_m_per_s.assign(segment_count_, 0.0);
   sources_.push_back(std::move(s));
   return sources_.back();
@@ -77,6 +80,10 @@ void CommandInbox::take() {
     if (c.tick() != expected_ || s.in) return;
     c.decode(s.command);
     s.in = true;
+    if (s.count.answers++ == 0) {
+      s.count.first_tick = expected_;
+      exec::log::info("tick {}: the first tecs/ActuatorCommand of source {}", expected_, s.name);
+    }
   });
   complete_if_in(held);
 }
@@ -89,6 +96,7 @@ void CommandInbox::complete_if_in(std::unique_lock<std::mutex>& held) {
   arrived_.notify_one();
   if (!on_complete_ || !all_in()) return;
   delivered_ = true;
+  ++source(active_).count.taken;
   delivering_ = a.command;
   held.unlock();
   on_complete_(delivering_);
@@ -110,8 +118,11 @@ bool CommandInbox::wait_until(std::int64_t until_monotonic_ns, core::ActuatorCom
   const std::chrono::steady_clock::time_point until{std::chrono::nanoseconds(until_monotonic_ns)};
   std::unique_lock<std::mutex> held(lock_);
   arrived_.wait_until(held, until, [&] { return error_ || source(active_).in; });
-  const Source& a = source(active_);
-  if (a.in) out = a.command;
+  Source& a = source(active_);
+  if (a.in) {
+    out = a.command;
+    ++a.count.taken;
+  }
   return a.in;
 }
 
@@ -134,6 +145,22 @@ bool CommandInbox::command_of(const std::string& name, core::ActuatorCommand& ou
   const Source& s = source(name);
   if (s.in) out = s.command;
   return s.in;
+}
+
+bool CommandInbox::take_command_of(const std::string& name, core::ActuatorCommand& out) {
+  std::lock_guard<std::mutex> hold(lock_);
+  Source& s = source(name);
+  if (!s.in) return false;
+  out = s.command;
+  ++s.count.taken;
+  return true;
+}
+
+std::vector<CommandInbox::SourceCount> CommandInbox::counts() {
+  std::lock_guard<std::mutex> hold(lock_);
+  std::vector<SourceCount> all;
+  for (const auto& s : sources_) all.push_back(s.count);
+  return all;
 }
 
 bool CommandInbox::source_alive(const std::string& name) {

@@ -8,6 +8,7 @@
 #include <exception>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <stdexcept>
 
 #include "tecs/exec/clock.hpp"
@@ -19,6 +20,19 @@ namespace tecs::nodes {
 namespace {
 
 using engine::ControlAuthority;
+
+// The active source is lost or late and no declared standby answers: a source that answers
+// but nobody named is said once (its commands are recorded, never applied).
+void say_unnamed_not_taken(const ControlAuthority& policy, const std::vector<std::string>& answered, std::int64_t k,
+                           std::set<std::string>& said) {
+  for (const auto& s : answered) {
+    if (s == policy.active() || policy.named(s) || !said.insert(s).second) continue;
+    exec::log::warn(
+        "tick {}: {} answers, but nobody named it (not a --standby, no tecs/HandoverRequest): not failing over to it; its "
+        "commands are recorded, never applied (tecs swap --to-source {} hands it the actuators)",
+        k, s, s);
+  }
+}
 
 // Lockstep with no command source (no reel controller): nothing answers a tick, so the main
 // thread runs the ticks back to back, open loop, every drive stopped.
@@ -75,6 +89,7 @@ class LockstepDriver {
   std::int64_t watched_tick_ = 0;
   std::int64_t watched_since_ns_ = 0;
   bool reported_ = false;
+  std::set<std::string> said_unnamed_;  // sources said to answer unnamed
 };
 
 // On DDS's receive thread, when the active source's command of the current tick has come in
@@ -122,6 +137,7 @@ core::RunResult LockstepDriver::run() {
     stopping_ = true;  // a callback waiting for the lock returns at once
   }
   inbox_->detach();  // outside the lock: a callback in progress may need it to return
+  if (c_.source_counts) *c_.source_counts = inbox_->counts();
   if (result.outcome == core::RunOutcome::failed) exec::log::error("{}", result.why);
   return result;
 }
@@ -164,6 +180,7 @@ bool LockstepDriver::take_over(std::unique_lock<std::mutex>& held, bool gone, do
   std::optional<ControlAuthority::Takeover> t;
   if (gone) {
     t = policy().on_lost(answered);
+    if (!t) say_unnamed_not_taken(policy(), answered, watched_tick_, said_unnamed_);
   } else if (waited_s > c_.handover_timeout_s && (t = policy().on_overdue(answered))) {
     exec::log::warn("tick {}: {} has not answered within {} s of its handover: staying with {}", watched_tick_, policy().active(),
                     std::to_string(c_.handover_timeout_s), t->to);
@@ -202,7 +219,7 @@ void LockstepDriver::say_waiting(std::unique_lock<std::mutex>& held, bool gone) 
 }
 
 // Real time: the plant's rate group paces the ticks; a command not in by 90 % of the period is
-// late, and after failover_ticks such ticks another source may take over.
+// late, and after failover_ticks such ticks a declared standby that answers may take over.
 class RealtimeDriver {
  public:
   explicit RealtimeDriver(const DriverContext& c)
@@ -223,6 +240,7 @@ class RealtimeDriver {
   CommandInbox inbox_;
   core::ActuatorCommand command_;
   int missed_ = 0;  // consecutive ticks the active source has not answered in time
+  std::set<std::string> said_unnamed_;  // sources said to answer unnamed
 };
 
 core::RunResult RealtimeDriver::run(exec::PeriodErrorHistogram& period_errors_ns) {
@@ -239,6 +257,7 @@ core::RunResult RealtimeDriver::run(exec::PeriodErrorHistogram& period_errors_ns
     result = core::RunResult::failed(e.what());
   }
   period_errors_ns = rate_group_.period_errors();
+  if (c_.source_counts) *c_.source_counts = inbox_.counts();
   return result;
 }
 
@@ -274,7 +293,8 @@ bool RealtimeDriver::take_over(std::int64_t k) {
   const std::vector<std::string> answered = inbox_.answered();
   std::optional<ControlAuthority::Takeover> t = policy.on_overdue(answered);
   if (!t) t = policy.on_lost(answered);
-  if (!t || !inbox_.command_of(t->to, command_)) return false;
+  if (!t) say_unnamed_not_taken(policy, answered, k, said_unnamed_);
+  if (!t || !inbox_.take_command_of(t->to, command_)) return false;
   policy.change(k, t->to, t->reason);
   inbox_.set_active(t->to);
   missed_ = 0;

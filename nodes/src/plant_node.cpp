@@ -73,6 +73,21 @@ nlohmann::json rate_group_json(const PlantNodeOptions& opt, const plant::Plant& 
   return rg;
 }
 
+// Each source of tecs/ActuatorCommand: its first tick, its answers, how many the plant took,
+// and whether it was named (control_authority.hpp). An unnamed one that answered is said.
+nlohmann::json command_sources_json(const std::vector<CommandInbox::SourceCount>& counts, const engine::ControlAuthority& policy) {
+  nlohmann::json all = nlohmann::json::object();
+  for (const auto& c : counts) {
+    const bool named = policy.named(c.source);
+    all[c.source] = {{"first_tick", c.first_tick}, {"answers", c.answers}, {"taken", c.taken}, {"named", named}};
+    if (!named && c.answers > 0) {
+      exec::log::warn("{} commands from {} (from tick {}), a source nobody named: recorded, never applied", c.answers, c.source,
+                      c.first_tick);
+    }
+  }
+  return all;
+}
+
 // --handover TICK:SOURCE, each as a request to the authority.
 void schedule_handovers(const std::vector<std::string>& asked, engine::ControlAuthority& authority) {
   for (const auto& h : asked) {
@@ -138,6 +153,7 @@ class PlantNode {
   dds::HealthWriter health_;
   dds::RunControlWriter run_control_;
   dds::ScenarioWriter scenario_topic_;
+  std::vector<CommandInbox::SourceCount> source_counts_;  // what each source sent, at the run's end
 };
 
 PlantNode::PlantNode(const PlantNodeOptions& opt, const std::string& yaml)
@@ -201,7 +217,8 @@ core::RunResult PlantNode::run_ticks(PlantCycle& cycle, PlantAuthority& authorit
                               opt_.failover_ticks,
                               plant_.timing().control_period_ns,
                               cycle.start_ns(),
-                              exec::stop_flag()};
+                              exec::stop_flag(),
+                              &source_counts_};
   return opt_.mode == dds::TimeMode::realtime ? run_realtime(context, period_errors_ns) : run_lockstep(context);
 }
 
@@ -210,6 +227,7 @@ void PlantNode::report(const PlantCycle& cycle, const PlantAuthority& authority,
   nlohmann::json rg = rate_group_json(opt_, plant_, cycle, wall_s, period_errors_ns);
   rg["handovers"] = engine::handovers_json(authority.policy().handovers());
   rg["retransmitted_bytes"] = telemetry_.frame.retransmitted_bytes();  // tecs/SensorFrame sent again: lost datagrams
+  rg["command_sources"] = command_sources_json(source_counts_, authority.policy());
   const bool written = write_health_report((std::filesystem::path(opt_.out_dir) / "rate_group.json").string(), rg);
   if (!(write_health_report(opt_.node.health_report, rg) && written)) throw std::runtime_error("the plant's health report was not written");
 }

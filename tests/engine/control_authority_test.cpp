@@ -77,6 +77,20 @@ TEST(ControlAuthority, ARequestForTheActiveSourceChangesNothing) {
   EXPECT_TRUE(a.handovers().empty());
 }
 
+// tecs swap --to-source X, X already applied when the request falls due: no handover, but an
+// answer naming the request, so that the operator is not left waiting for one.
+TEST(ControlAuthority, ARequestForTheActiveSourceIsAnsweredWithoutAHandover) {
+  Recorder r;
+  ControlAuthority a("reel-controller", {}, &r);
+  a.request("reel-controller", 40, 9);
+  EXPECT_FALSE(a.due_at(40));
+  EXPECT_TRUE(a.handovers().empty());
+  ASSERT_EQ(r.said.size(), 2u) << "the start, then the answer";
+  EXPECT_EQ(r.said[1].active, "reel-controller");
+  EXPECT_EQ(r.said[1].tick, 40);
+  EXPECT_EQ(r.said[1].request_id, 9);
+}
+
 TEST(ControlAuthority, FailoverGoesToTheFirstStandbyThatAnswered) {
   ControlAuthority a("reel-controller", {"standby-a", "standby-b"});
   EXPECT_EQ(a.on_lost({"other", "standby-b", "standby-a"})->to, "standby-a");
@@ -84,6 +98,25 @@ TEST(ControlAuthority, FailoverGoesToTheFirstStandbyThatAnswered) {
   EXPECT_FALSE(a.on_lost({"other"})) << "with standbys named, only one of them";
   EXPECT_FALSE(a.on_lost({}));
   EXPECT_EQ(a.on_lost({"standby-a"})->reason, HandoverReason::failover);
+}
+
+// The safety rule: without a declared standby there is no failover, whoever answers; a source
+// nobody named (started by hand for a later swap, or anyone on the domain) is never applied
+// unasked. A request names it, and a handover keeps both ends named.
+TEST(ControlAuthority, WithoutAStandbyNoSourceThatMerelyAnswersTakesOver) {
+  ControlAuthority a("reel-controller", {});
+  EXPECT_FALSE(a.on_lost({"intruder"})) << "an unnamed source got the actuators";
+  EXPECT_FALSE(a.on_lost({"intruder", "reel-controller-standby"})) << "no standby was declared";
+  EXPECT_TRUE(a.named("reel-controller"));
+  EXPECT_FALSE(a.named("intruder"));
+  a.request("intruder", 40);
+  EXPECT_TRUE(a.named("intruder")) << "asked for by a request";
+  ASSERT_TRUE(a.due_at(40));
+  EXPECT_TRUE(a.named("reel-controller")) << "the one before stays named (a revert goes back to it)";
+  EXPECT_FALSE(a.on_lost({"reel-controller"})) << "not a standby either: no failover back to it";
+  const ControlAuthority with_standby("reel-controller", {"reel-controller-standby"});
+  EXPECT_TRUE(with_standby.named("reel-controller-standby"));
+  EXPECT_FALSE(with_standby.named("intruder"));
 }
 
 TEST(ControlAuthority, ARevertGoesBackOnlyFromAHandoverThatHasNotAnswered) {

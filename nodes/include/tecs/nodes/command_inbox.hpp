@@ -54,6 +54,19 @@ class CommandInbox {
   std::vector<std::string> answered();
   //! Copies `source`'s command of the expected tick into `out`; false when it is not in.
   bool command_of(const std::string& source, core::ActuatorCommand& out);
+  //! command_of, for the command the tick takes (a failover's): counted as taken from it.
+  bool take_command_of(const std::string& source, core::ActuatorCommand& out);
+
+  //! What one source sent: its commands that answered an expected tick, and how many of them
+  //! the plant took as the tick's command (the active source's, delivered or waited for).
+  struct SourceCount {
+    std::string source;
+    std::int64_t first_tick = -1;  //!< of its first answer; -1: none yet
+    std::int64_t answers = 0;
+    std::int64_t taken = 0;
+  };
+  //! Every source heard or named, in the order first heard.
+  std::vector<SourceCount> counts();
   //! Whether `source`'s writer is still matched (true while it has sent nothing yet: unknown).
   bool source_alive(const std::string& source);
   //! The sources the expected tick waits for besides the active one (they answered the tick
@@ -74,6 +87,7 @@ class CommandInbox {
     bool in = false;                   //!< its command of the expected tick is in `command`
     bool required = false;             //!< lockstep: the expected tick waits for it (it answered the one before)
     bool from_start = false;           //!< lockstep: the first expected tick waits for it (a standby)
+    SourceCount count;
     core::ActuatorCommand command;
   };
   void take();

@@ -7,12 +7,14 @@
 //              gives up after the peer timeout.
 //   real time: the plant's rate group (exec/rate_group.hpp) paces the ticks on CLOCK_MONOTONIC;
 //              a command not in by 90 % of the period is late and the last one is held; after
-//              failover_ticks such ticks another source that answers takes over.
+//              failover_ticks such ticks a declared standby that answers takes over. A source
+//              nobody named (control_authority.hpp) is counted, never applied.
 // Handovers take effect at tick boundaries (control_authority.hpp).
 
 #include <csignal>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "tecs/core/run_result.hpp"
 #include "tecs/exec/period_error_histogram.hpp"
@@ -31,10 +33,11 @@ struct DriverContext {
   bool want_commands = true;  //!< false: open loop (no reel controller), every drive stopped
   double peer_timeout_s = 10.0;
   double handover_timeout_s = 5.0;  //!< lockstep: a source handed over to must answer within this [s]
-  int failover_ticks = 2;           //!< real time: ticks the active source may miss before another takes over
+  int failover_ticks = 2;           //!< real time: ticks the active source may miss before a standby takes over
   std::int64_t control_period_ns = 0;
   std::int64_t start_ns = 0;             //!< when tick 0 is due [CLOCK_MONOTONIC ns]
   const exec::StopFlag* stop = nullptr;  //!< set by a signal handler
+  std::vector<CommandInbox::SourceCount>* source_counts = nullptr;  //!< filled at the run's end: what each source sent
 };
 
 //! Both return how the run ended: completed, interrupted at a tick, or failed and why.

@@ -18,10 +18,10 @@ struct PlantNodeOptions {
   dds::TimeMode mode = dds::TimeMode::lockstep;
   bool without_reel_controller = false;              //!< open loop: no tecs/ActuatorCommand is waited for
   std::string source{core::names::kReelController};  //!< the controller applied from tick 0
-  std::vector<std::string> standby_sources;          //!< failover candidates, in order (empty: any other that answers)
+  std::vector<std::string> standby_sources;          //!< failover candidates, in order (empty: no failover)
   std::vector<std::string> handovers;                //!< TICK:SOURCE, applied as handover requests
   double handover_timeout_s = 5.0;                   //!< lockstep: a source handed over to must answer within this [s]
-  int failover_ticks = 2;                            //!< real time: ticks the active source may miss before another takes over
+  int failover_ticks = 2;                            //!< real time: ticks the active source may miss before a standby takes over
   int expected_frame_readers = -1;                   //!< tecs/SensorFrame readers before tick 0; -1: the scenario's nodes
   int expected_instance_readers = 0;                 //!< readers of the per-instance telemetry topics before tick 0
   PlantRecordingOptions recording;                   //!< the plant's own recording (file empty: none)
