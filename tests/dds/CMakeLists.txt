@@ -17,6 +17,8 @@ tecs_add_test(binary_contents_test binary_contents_test.cpp LIBS tecs::core)
 add_dependencies(binary_contents_test tecs-plant tecs-reel-controller tecs-crawler tecs-recorder tecs)
 # Controllers swapped while the loop runs: full-speed stacks, one at a time with the others.
 tecs_add_test(handover_test handover_test.cpp LIBS tecs::core RESOURCE_LOCK recorded_stack)
+# Who may drive the actuators: an unnamed controller beside a frozen active one, never applied.
+tecs_add_test(authority_test authority_test.cpp LIBS tecs::core nlohmann_json::nlohmann_json RESOURCE_LOCK recorded_stack)
 # A launcher killed mid-run: its nodes end the run cleanly (or, --detach, run on).
 tecs_add_test(launcher_gone_test launcher_gone_test.cpp LIBS tecs::core nlohmann_json::nlohmann_json RESOURCE_LOCK recorded_stack)
 # The same handovers with the recording on (the launch's default): nothing lost.
