@@ -118,6 +118,9 @@ std::vector<std::string> reel_controller_command_line(const CommandLineInputs& i
     a.insert(a.end(), {"--controller", in.options.controller});
   }
   if (node == names::kStandbyController) a.emplace_back("--standby");
+  // The source the plant applies, said (it is the default): a line printed for --without then
+  // names what a replacement must write (docs/dds.md, the authority rule).
+  if (node == names::kReelController) a.insert(a.end(), {"--source", node});
   node_end(in, node, a);
   return a;
 }

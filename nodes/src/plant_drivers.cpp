@@ -74,6 +74,7 @@ class LockstepDriver {
   bool take_over(std::unique_lock<std::mutex>& held, bool gone, double waited_s, const std::vector<std::string>& answered);
   void drop_lagging(std::unique_lock<std::mutex>& held, double waited_s);
   void say_waiting(std::unique_lock<std::mutex>& held, bool gone);
+  std::string others_answered();
 
   const DriverContext& c_;
   ControlAuthority& policy() { return c_.authority.policy(); }
@@ -171,7 +172,7 @@ std::optional<core::RunResult> LockstepDriver::watch_stuck_tick(std::unique_lock
   if ((gone || waited_s > 1.0) && !reported_) say_waiting(held, gone);
   if (waited_s > c_.peer_timeout_s) {
     return core::RunResult::failed("lost peer " + active + ": no tecs/ActuatorCommand for tick " + std::to_string(watched_tick_) +
-                                   fmt::format(" within {:g} s", c_.peer_timeout_s));
+                                   fmt::format(" within {:g} s", c_.peer_timeout_s) + others_answered());
   }
   return std::nullopt;
 }
@@ -207,9 +208,21 @@ void LockstepDriver::drop_lagging(std::unique_lock<std::mutex>& held, double wai
   }
 }
 
+// The sources whose command of the watched tick is in, the active one not among them: a
+// controller of your own writing under another source than the plant applies.
+std::string LockstepDriver::others_answered() {
+  std::string names;
+  for (const auto& s : inbox_->answered()) {
+    if (s != policy().active()) names += (names.empty() ? "" : ", ") + s;
+  }
+  if (names.empty()) return names;
+  return "; this tick's commands came from " + names + " only, not the source applied (" + policy().active() +
+         "): a controller of your own must write tecs/ActuatorCommand with source \"" + policy().active() + "\"";
+}
+
 void LockstepDriver::say_waiting(std::unique_lock<std::mutex>& held, bool gone) {
   const std::string what = "waiting for the tecs/ActuatorCommand of tick " + std::to_string(watched_tick_) + " (" + policy().active() +
-                           ")" + (gone ? ": its writer is gone (waiting for a replacement)" : "");
+                           ")" + (gone ? ": its writer is gone (waiting for a replacement)" : "") + others_answered();
   exec::log::warn("{}", what);
   // Said with the lock released: the peer's answer may be waiting for it.
   held.unlock();

@@ -174,5 +174,55 @@ TEST(Authority, ASwapToTheSourceAlreadyAppliedAnswersSo) {
   EXPECT_TRUE(read_json(dir / "stack/launch.json")["handovers"].empty());
 }
 
+// The command line `tecs launch --without reel-controller` prints on stdout (the default log
+// level, stderr no terminal), once it is printed.
+std::string printed_line(const fs::path& log) {
+  std::string line;
+  EXPECT_TRUE(eventually(
+      [&] {
+        const std::string out = read_text(log);
+        const auto at = out.find("e.g.\n  ");
+        if (at == std::string::npos || out.find('\n', at + 7) == std::string::npos) return false;
+        line = out.substr(at + 7, out.find('\n', at + 7) - at - 7);
+        return true;
+      },
+      30.0))
+      << read_text(log);
+  return line;
+}
+
+// --without reel-controller: the line printed, run as it is, completes the run; the same line
+// with another source makes the plant say which source it must write, naming the one it got.
+TEST(Authority, TheLinePrintedForALeftOutControllerCompletesTheRunAndAnotherSourceIsNamed) {
+  const fs::path dir = fresh_dir("authority_without");
+  const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 1500.0);
+  const std::string quiet = "env -u SPDLOG_LEVEL ";
+  {
+    Background launcher(quiet + kTecs + " launch " + scenario.string() + " --without reel-controller --no-record --out " +
+                            (dir / "stack").string(),
+                        dir / "launch.log");
+    const std::string line = printed_line(dir / "launch.log");
+    ASSERT_FALSE(line.empty());
+    EXPECT_NE(line.find(" --source reel-controller"), std::string::npos) << line;
+    EXPECT_EQ(run_logged(line, dir / "mine.log", 120), 0) << read_text(dir / "mine.log");
+    ASSERT_TRUE(launcher.wait_for(60.0)) << read_text(dir / "launch.log");
+    EXPECT_EQ(launcher.exit_code(), 0) << read_text(dir / "launch.log");
+  }
+  Background launcher(quiet + kTecs + " launch " + scenario.string() + " --without reel-controller --peer-timeout 3 --no-record --out " +
+                          (dir / "wrong").string(),
+                      dir / "wrong.log");
+  std::string line = printed_line(dir / "wrong.log");
+  ASSERT_NE(line.find("--source reel-controller"), std::string::npos) << line;
+  line.replace(line.find("--source reel-controller"), 24, "--source mine");
+  Background mine(line, dir / "mine_wrong.log");
+  ASSERT_TRUE(launcher.wait_for(60.0)) << read_text(dir / "wrong.log");
+  EXPECT_EQ(launcher.exit_code(), 1) << read_text(dir / "wrong.log");
+  EXPECT_NE(read_text(dir / "wrong.log")
+                .find("this tick's commands came from mine only, not the source applied (reel-controller): a controller of your own must "
+                      "write tecs/ActuatorCommand with source \"reel-controller\""),
+            std::string::npos)
+      << read_text(dir / "wrong.log");
+}
+
 }  // namespace
 }  // namespace tecs::testing
