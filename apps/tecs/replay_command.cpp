@@ -15,7 +15,7 @@
 //       (default the sensor frame, which the nodes read).
 //   --mode scaled: every sample at its recorded sim time, scaled by --rate (1 = real time).
 //   --mode fast: as fast as DDS takes them (throughput).
-// --start/--stop select ticks (by each sample's Stamp); --topics the topics.
+// --start/--stop select ticks (by each sample's TickStamp); --topics the topics.
 // Exit status: 0 done (lockstep: every answer identical); 1 an answer differs or is missing;
 // 2 bad input.
 #include <algorithm>

@@ -25,7 +25,7 @@ dds_sequence_double as_sequence(const std::vector<double>& v) {
           ._release = false};
 }
 void assign(std::vector<double>& out, const dds_sequence_double& s) { out.assign(s._buffer, s._buffer + s._length); }
-tecs_msg_Stamp stamp(std::int64_t tick, std::int64_t time_ns) { return {.tick = tick, .time_ns = time_ns}; }
+tecs_msg_TickStamp stamp(std::int64_t tick, std::int64_t time_ns) { return {.tick = tick, .time_ns = time_ns}; }
 }  // namespace
 
 TelemetryWriters::TelemetryWriters(const Domain& d, std::size_t segment_count, std::size_t body_count)
@@ -45,7 +45,7 @@ void publish_telemetry(const TelemetryWriters& w, const core::SensorFrame& f, co
   const bool segments_read = w.segments.matched_readers() > 0;
   const bool accel_read = w.accel.matched_readers() > 0;
   const bool nav_read = w.nav.matched_readers() > 0;
-  const tecs_msg_Stamp at = stamp(f.tick, f.time_ns);
+  const tecs_msg_TickStamp at = stamp(f.tick, f.time_ns);
   for (std::size_t j = 0; segments_read && j < f.segments.size(); ++j) {
     const auto& s = f.segments[j];
     w.segments.write({.stamp = at,

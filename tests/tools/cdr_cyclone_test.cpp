@@ -1,6 +1,6 @@
 // The decoder against the reference: samples of every TECS type written by Cyclone DDS (our
 // typed Writer<T>), taken as CDR bytes (RawReader: dds_takecdr), decoded by tecs::cdr from the
-// built-in IDL text. Every field must come back with the value written. Also: the Stamp sits
+// built-in IDL text. Every field must come back with the value written. Also: the TickStamp sits
 // at its fixed offset, and RawWriter (dds_writecdr) sends bytes that arrive unchanged.
 // One private domain and partition, loopback only (the built-in configuration).
 #include <gtest/gtest.h>
@@ -74,7 +74,7 @@ std::string num(double v) {
 }
 
 // The registry the recorder and replay go by holds every topic type of the IDL (every struct
-// that starts with a Stamp), under its IDL name.
+// that starts with a TickStamp), under its IDL name.
 TEST(TopicRegistry, HoldsEveryStampedTypeOfTheIdl) {
   const cdr::IdlSchema idl = cdr::IdlSchema::parse(dds::idl_text(), "tecs.idl");
   std::set<std::string> registered;

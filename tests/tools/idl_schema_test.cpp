@@ -18,6 +18,15 @@ std::string read_tecs_idl() {
   return ss.str();
 }
 
+std::string strict_error_of(const std::string& idl) {
+  try {
+    IdlSchema::parse(idl, "t.idl", IdlNames::idl4_strict);
+  } catch (const SchemaError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 std::string error_of(const std::string& idl) {
   try {
     IdlSchema::parse(idl, "t.idl");
@@ -29,21 +38,21 @@ std::string error_of(const std::string& idl) {
 
 TEST(IdlSchema, ReadsEveryTypeOfTecsIdl) {
   const IdlSchema s = IdlSchema::parse(read_tecs_idl(), "tecs.idl");
-  for (const char* t : {"tecs::msg::Stamp", "tecs::msg::SegmentTelemetry", "tecs::msg::AccelSample", "tecs::msg::NavSample",
+  for (const char* t : {"tecs::msg::TickStamp", "tecs::msg::SegmentTelemetry", "tecs::msg::AccelSample", "tecs::msg::NavSample",
                         "tecs::msg::SensorFrame", "tecs::msg::Guidance", "tecs::msg::ActuatorCommand", "tecs::msg::RateGroupHealth",
                         "tecs::msg::RunControl", "tecs::msg::ManeuverRequest", "tecs::msg::NodeStatus", "tecs::msg::ScenarioText"}) {
     const StructDef* d = s.find_struct(t);
     ASSERT_NE(d, nullptr) << t;
     EXPECT_EQ(d->extensibility, Extensibility::final_type) << t;
-    // Every topic but Stamp itself starts with the Stamp, resolved to its full name.
-    if (std::string(t) != "tecs::msg::Stamp") {
+    // Every topic but TickStamp itself starts with the TickStamp, resolved to its full name.
+    if (std::string(t) != "tecs::msg::TickStamp") {
       EXPECT_EQ(d->members.front().name, "stamp");
       EXPECT_EQ(d->members.front().type.kind, TypeKind::structure);
-      EXPECT_EQ(d->members.front().type.name, "tecs::msg::Stamp");
+      EXPECT_EQ(d->members.front().type.name, "tecs::msg::TickStamp");
     }
   }
-  EXPECT_EQ(s.find_struct("::tecs::msg::Stamp"), s.find_struct("tecs::msg::Stamp"));
-  EXPECT_EQ(s.find_struct("Stamp"), nullptr);
+  EXPECT_EQ(s.find_struct("::tecs::msg::TickStamp"), s.find_struct("tecs::msg::TickStamp"));
+  EXPECT_EQ(s.find_struct("TickStamp"), nullptr);
 
   const StructDef& seg = *s.find_struct("tecs::msg::SegmentTelemetry");
   ASSERT_EQ(seg.members.size(), 7u);
@@ -149,6 +158,27 @@ TEST(IdlSchema, RefusalsNameTheLineAndColumn) {
   EXPECT_EQ(error_of("@extensibility(SOMETIMES) struct S { long a; };"),
             "t.idl:1:1: @extensibility(SOMETIMES): expected FINAL, APPENDABLE or MUTABLE");
   EXPECT_EQ(error_of("struct S { long a; }; struct S { long b; };"), "t.idl:1:30: S is defined twice");
+}
+
+// tecs.idl for a strict IDL 4 compiler (another vendor's generator, such as Fast DDS's, refuses
+// identifiers that differ only in case): it passes; the collisions such a compiler refuses are
+// refused, naming both names, and only under the strict rules (Cyclone's idlc, and the schemas
+// stored in recordings of earlier builds, have `Stamp stamp`).
+TEST(IdlSchema, TecsIdlIsValidIdl4WithNoIdentifiersThatDifferOnlyInCase) {
+  EXPECT_NO_THROW(IdlSchema::parse(read_tecs_idl(), "tecs.idl", IdlNames::idl4_strict));
+  const std::string earlier = "module tecs { module msg { struct Stamp { long long tick; }; struct F { Stamp stamp; }; }; };";
+  EXPECT_EQ(strict_error_of(earlier),
+            "t.idl:1:79: struct tecs::msg::F: member stamp collides with the type Stamp used in the same struct (IDL 4: identifiers "
+            "that differ only in case collide; rename one)");
+  EXPECT_NO_THROW(IdlSchema::parse(earlier, "t.idl")) << "a recording's schema of an earlier build is still read";
+  EXPECT_EQ(strict_error_of("struct S { long speed; double Speed; };"),
+            "t.idl:1:31: struct S: member Speed declared twice (IDL 4: identifiers that differ only in case collide)");
+  EXPECT_EQ(strict_error_of("struct Mode { long a; }; enum MODE { A, B };"), "t.idl:1:31: MODE collides with Mode (IDL 4: identifiers that differ only in case collide)");
+  EXPECT_EQ(strict_error_of("enum E { IDLE, RUN }; struct Idle { long a; };"), "t.idl:1:30: Idle collides with IDLE (IDL 4: identifiers that differ only in case collide)");
+  EXPECT_EQ(strict_error_of("module m { struct T { long a; }; struct U { sequence<T> t; }; };"),
+            "t.idl:1:57: struct m::U: member t collides with the type T used in the same struct (IDL 4: identifiers that differ only in "
+            "case collide; rename one)");
+  EXPECT_EQ(strict_error_of("module a { struct T { long x; }; }; module b { struct t { long y; }; };"), "") << "other scopes do not collide";
 }
 
 }  // namespace

@@ -319,7 +319,7 @@ Encapsulation read_encapsulation(std::span<const std::byte> sample) {
 StampValue read_stamp(std::span<const std::byte> sample) {
   const Encapsulation e = read_encapsulation(sample);
   if (sample.size() < 20) {
-    throw DecodeError("byte 4 of " + std::to_string(sample.size()) + ": too short for the leading Stamp (tick, time_ns: 16 bytes)");
+    throw DecodeError("byte 4 of " + std::to_string(sample.size()) + ": too short for the leading TickStamp (tick, time_ns: 16 bytes)");
   }
   return {load<std::int64_t>(sample.data() + 4, e.little_endian), load<std::int64_t>(sample.data() + 12, e.little_endian)};
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <optional>
+#include <map>
 #include <set>
 
 namespace tecs::cdr {
@@ -182,6 +183,24 @@ class Lexer {
   int line_ = 1, column_ = 1;
 };
 
+// IDL 4 identifiers collide when they differ only in case (IDL 4.2, 7.2.3): compared folded.
+std::string folded(std::string_view name) {
+  std::string f(name);
+  for (char& c : f) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return f;
+}
+
+// The first identifier of each type name written in a member's type (a sequence's element's
+// too): using it introduces that name into the struct's scope (IDL 4.2, 7.5.2), where no
+// member may then collide with it.
+void written_type_names(const TypeSpec& t, std::vector<std::string>& out) {
+  if (t.kind == TypeKind::sequence && t.element) written_type_names(*t.element, out);
+  if (t.kind != TypeKind::structure && t.kind != TypeKind::enumeration) return;
+  std::string_view n = t.name;
+  if (n.rfind("::", 0) == 0) n.remove_prefix(2);
+  out.emplace_back(n.substr(0, n.find("::")));
+}
+
 struct Annotation {
   std::string name;
   std::vector<std::string> args;  //!< the parameter tokens, joined per comma
@@ -192,7 +211,9 @@ struct Annotation {
 
 class IdlParser {
  public:
-  IdlParser(std::string_view text, const std::string& source) : lexer_(text, source), source_(source) { tokens_ = lexer_.tokens(); }
+  IdlParser(std::string_view text, const std::string& source, IdlNames names) : lexer_(text, source), source_(source), names_(names) {
+    tokens_ = lexer_.tokens();
+  }
 
   IdlSchema parse() {
     IdlSchema schema;
@@ -345,7 +366,8 @@ class IdlParser {
     if (is(";")) fail(peek(), "forward declarations are not supported (struct " + s.name + ")");
     if (is(":")) fail(peek(), "struct inheritance is not supported (struct " + s.name + ")");
     expect("{");
-    std::set<std::string> names;
+    std::set<std::string> names;            // the members', folded
+    std::vector<std::string> used_types;    // the type names written in the struct
     std::vector<std::pair<int, int>> type_at;  // where each member's type was written
     while (!is("}")) {
       if (peek().kind == Token::end) fail(peek(), "struct " + s.name + " is not closed ('}' missing)");
@@ -359,6 +381,7 @@ class IdlParser {
       }
       const std::pair<int, int> where{peek().line, peek().column};
       TypeSpec type = type_spec();
+      written_type_names(type, used_types);
       for (;;) {
         Member m;
         const Token& decl = peek();
@@ -371,7 +394,16 @@ class IdlParser {
           m.array_dims.push_back(positive_number("an array dimension"));
           expect("]");
         }
-        if (!names.insert(m.name).second) fail(decl, "struct " + s.name + ": member " + m.name + " declared twice");
+        if (!names.insert(key_of(m.name)).second) {
+          fail(decl, "struct " + s.name + ": member " + m.name + " declared twice" +
+                         (names_ == IdlNames::idl4_strict ? " (IDL 4: identifiers that differ only in case collide)" : ""));
+        }
+        for (const auto& used : names_ == IdlNames::idl4_strict ? used_types : std::vector<std::string>{}) {
+          if (folded(used) == folded(m.name)) {
+            fail(decl, "struct " + s.name + ": member " + m.name + " collides with the type " + used +
+                           " used in the same struct (IDL 4: identifiers that differ only in case collide; rename one)");
+          }
+        }
         s.members.push_back(std::move(m));
         type_at.push_back(where);
         if (is(",")) {
@@ -386,6 +418,7 @@ class IdlParser {
     expect(";");
     if (s.members.empty()) fail(name_tok, "struct " + s.name + " has no members");
     if (schema.structs_.count(s.name) || schema.enums_.count(s.name)) fail(name_tok, s.name + " is defined twice");
+    declare(name_tok, s.name);
     const std::string n = s.name;
     schema.structs_.emplace(n, std::move(s));
     // Member type references point into the map's node, which stays put.
@@ -422,6 +455,8 @@ class IdlParser {
     expect("}");
     expect(";");
     if (schema.structs_.count(e.name) || schema.enums_.count(e.name)) fail(name_tok, e.name + " is defined twice");
+    declare(name_tok, e.name);
+    for (const auto& enumerator : e.enumerators) declare(name_tok, scoped_prefix() + enumerator);  // in the enclosing scope
     schema.enums_.emplace(e.name, std::move(e));
   }
 
@@ -553,10 +588,22 @@ class IdlParser {
   std::vector<Token> tokens_;
   std::size_t pos_ = 0;
   std::vector<std::string> scope_;
+  IdlNames names_;
+  std::map<std::string, std::string> declared_;  // every scoped name defined, folded (strict) -> as written
+  std::string key_of(std::string_view name) const { return names_ == IdlNames::idl4_strict ? folded(name) : std::string(name); }
+
+  // A name defined in a scope (a struct, an enum, an enumerator): none may differ from another
+  // of the same scope only in case.
+  void declare(const Token& at, const std::string& scoped) {
+    const auto [it, fresh] = declared_.emplace(key_of(scoped), scoped);
+    if (!fresh) fail(at, scoped + " collides with " + it->second + " (IDL 4: identifiers that differ only in case collide)");
+  }
   std::vector<PendingRef> refs_;
 };
 
-IdlSchema IdlSchema::parse(std::string_view text, const std::string& source_name) { return IdlParser(text, source_name).parse(); }
+IdlSchema IdlSchema::parse(std::string_view text, const std::string& source_name, IdlNames names) {
+  return IdlParser(text, source_name, names).parse();
+}
 
 namespace {
 std::string_view strip_global(std::string_view name) { return name.rfind("::", 0) == 0 ? name.substr(2) : name; }

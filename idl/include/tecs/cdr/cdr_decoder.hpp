@@ -70,7 +70,7 @@ struct Encapsulation {
 //! Reads the 4-byte header; throws DecodeError for a short sample or an encoding it cannot decode.
 Encapsulation read_encapsulation(std::span<const std::byte> sample);
 
-//! The tick and sim time of any TECS sample: the leading Stamp's two int64 (body bytes 0-16,
+//! The tick and sim time of any TECS sample: the leading TickStamp's two int64 (body bytes 0-16,
 //! i.e. sample bytes 4-20, in the header's byte order). Throws DecodeError for a short sample.
 struct StampValue {
   std::int64_t tick = 0;

@@ -15,7 +15,7 @@
 // A struct without an extensibility annotation is final, as Cyclone's idlc makes it (the
 // XTypes default would be appendable; for XCDR1 the encoding is the same). Type names are
 // resolved by IDL scoping (the enclosing modules, innermost first) once the whole text is read,
-// and stored fully qualified: "tecs::msg::Stamp".
+// and stored fully qualified: "tecs::msg::TickStamp".
 
 #include <cstdint>
 #include <map>
@@ -47,7 +47,7 @@ struct TypeSpec {
   std::string name;                         //!< structure, enumeration: fully qualified once resolved
   std::shared_ptr<const TypeSpec> element;  //!< sequence: the element type
   std::uint32_t bound = 0;                  //!< string, sequence: the bound (0: unbounded)
-  //! "double", "sequence<double>", "tecs::msg::Stamp", ...
+  //! "double", "sequence<double>", "tecs::msg::TickStamp", ...
   std::string describe() const;
 };
 
@@ -73,12 +73,18 @@ struct EnumDef {
   std::vector<std::string> enumerators;
 };
 
+//! How strictly names are held to IDL 4: as Cyclone's idlc takes them (case-sensitive: the
+//! schemas recordings carry, ours of earlier builds among them), or as IDL 4.2 says
+//! (identifiers that differ only in case collide, 7.2.3, also with a type name used in the same
+//! struct, 7.5.2): what a strict compiler of another vendor's DDS needs.
+enum class IdlNames { case_sensitive, idl4_strict };
+
 class IdlSchema {
  public:
   //! Reads `text`; `source_name` stands for the file in messages. Throws SchemaError.
-  static IdlSchema parse(std::string_view text, const std::string& source_name);
+  static IdlSchema parse(std::string_view text, const std::string& source_name, IdlNames names = IdlNames::case_sensitive);
 
-  //! The struct of that name ("tecs::msg::Stamp", with or without a leading "::"), or nullptr.
+  //! The struct of that name ("tecs::msg::TickStamp", with or without a leading "::"), or nullptr.
   const StructDef* find_struct(std::string_view name) const;
   const EnumDef* find_enum(std::string_view name) const;
   const std::map<std::string, StructDef>& structs() const { return structs_; }

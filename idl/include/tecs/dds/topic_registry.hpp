@@ -30,7 +30,7 @@ const TopicInfo& topic_info(std::string_view name);
 //! The text of idl/tecs.idl, built in.
 const std::string& idl_text();
 
-//! Offset of the Stamp (tick, time_ns) in every TECS sample's CDR bytes: after the 4-byte
+//! Offset of the TickStamp (tick, time_ns) in every TECS sample's CDR bytes: after the 4-byte
 //! encapsulation header, two little- or big-endian int64 (the header says which).
 inline constexpr std::size_t kStampTickOffset = 4;
 inline constexpr std::size_t kStampTimeOffset = 12;
