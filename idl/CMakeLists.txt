@@ -29,6 +29,7 @@ add_library(tecs_dds
   src/topic_registry.cpp
   src/raw_endpoints.cpp
   src/network_config.cpp
+  src/contract.cpp
 )
 add_library(tecs::dds ALIAS tecs_dds)
 target_include_directories(tecs_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -9,6 +9,7 @@ add_executable(tecs
   analyze_command.cpp
   security_command.cpp
   config_command.cpp
+  contract_command.cpp
   sweep_command.cpp
 )
 target_link_libraries(tecs PRIVATE tecs::nodes tecs::launch tecs::exec tecs::core tecs::plant tecs::loop tecs::engine tecs::launch tecs::controllers tecs::analysis tecs::sweep tecs::dds tecs::keystore nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)

@@ -6,13 +6,19 @@ Qos::Qos(QosProfile profile, Endpoint end) : qos_(dds_create_qos()) {
   switch (profile) {
     case QosProfile::telemetry:
     case QosProfile::command:
-    case QosProfile::guidance:
+    case QosProfile::request:
+    case QosProfile::guidance: {
+      const bool commanding = profile == QosProfile::command || profile == QosProfile::request;
       dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-      dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST,
-                       end == Endpoint::writer ? kWriterHistoryDepth : (profile == QosProfile::command ? 1 : kTickReaderDepth));
+      if (end == Endpoint::writer)
+        dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, kWriterHistoryDepth);
+      else if (profile == QosProfile::request)
+        dds_qset_history(qos_, DDS_HISTORY_KEEP_ALL, 0);  // two requests in one tick: both kept
+      else
+        dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, commanding ? 1 : kTickReaderDepth);
       // Sensors and guidance: a node that joins a run (a controller swapped in, a standby, a
       // respawned node) gets the writer's recent history, and with it the tick the plant waits on.
-      dds_qset_durability(qos_, profile == QosProfile::command ? DDS_DURABILITY_VOLATILE : DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_durability(qos_, commanding ? DDS_DURABILITY_VOLATILE : DDS_DURABILITY_TRANSIENT_LOCAL);
       // How much of that history: Cyclone keeps the durability service's depth per instance for
       // a reader that matches late (default 1: the last sample only). A planner plans a tick
       // ahead, so one that matches after the plant's first tick needs the frame before the last
@@ -20,12 +26,13 @@ Qos::Qos(QosProfile profile, Endpoint end) : qos_(dds_create_qos()) {
       // many as a tick reader holds. (A peer joining as the run starts, e.g. tecs swap's
       // controller, can fill the plant's count of frame readers before the planner has matched:
       // with depth 1 the planner then never saw frame 0, and the loop stopped at tick 1.)
-      if (profile != QosProfile::command) {
+      if (!commanding) {
         dds_qset_durability_service(qos_, 0, DDS_HISTORY_KEEP_LAST, kTickReaderDepth, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
                                     DDS_LENGTH_UNLIMITED);
       }
       dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, kLivelinessLease);
       break;
+    }
     case QosProfile::heartbeat:
       dds_qset_reliability(qos_, DDS_RELIABILITY_BEST_EFFORT, 0);
       dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, 1);

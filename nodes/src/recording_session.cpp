@@ -13,6 +13,7 @@
 #include "tecs/cdr/cdr_decoder.hpp"
 #include "tecs/cdr/idl_schema.hpp"
 #include "tecs/core/text_file.hpp"
+#include "tecs/dds/contract.hpp"
 #include "tecs/dds/raw_endpoints.hpp"
 #include "tecs/dds/topic_registry.hpp"
 #include "tecs/exec/log.hpp"
@@ -33,6 +34,8 @@ const char* profile_name(dds::QosProfile p) {
       return "telemetry";
     case dds::QosProfile::command:
       return "command";
+    case dds::QosProfile::request:
+      return "request";
     case dds::QosProfile::guidance:
       return "guidance";
     case dds::QosProfile::heartbeat:
@@ -43,18 +46,11 @@ const char* profile_name(dds::QosProfile p) {
   return "?";
 }
 
-const char* qos_text(dds::QosProfile p) {
-  switch (p) {
-    case dds::QosProfile::telemetry:
-    case dds::QosProfile::command:
-    case dds::QosProfile::guidance:
-      return "reliable, volatile; recorded KEEP_ALL";
-    case dds::QosProfile::heartbeat:
-      return "best effort, volatile; recorded KEEP_ALL";
-    case dds::QosProfile::config:
-      return "reliable, transient-local; recorded KEEP_ALL";
-  }
-  return "?";
+// The channel's QoS as its writers offer it (the contract, dds/contract.hpp), and how it was read.
+std::string qos_text(dds::QosProfile p) {
+  const dds::EndpointQos w = dds::endpoint_qos(p, dds::Endpoint::writer);
+  return std::string(w.reliability == DDS_RELIABILITY_RELIABLE ? "reliable" : "best effort") + ", " +
+         (w.durability == DDS_DURABILITY_TRANSIENT_LOCAL ? "transient-local" : "volatile") + "; recorded KEEP_ALL";
 }
 
 // Whether a topic's Stamp ticks one by one per instance (so that a skipped tick is a lost

@@ -8,6 +8,8 @@ tecs_add_test(writer_instance_test writer_instance_test.cpp LIBS tecs::dds LABEL
 # The plant's command inbox under its threads (DDS's receive thread, the rate group's, swaps).
 tecs_add_test(command_inbox_test command_inbox_test.cpp LIBS tecs::plant_node LABELS threads)
 tecs_add_test(node_contract_test node_contract_test.cpp LIBS tecs::dds LABELS threads)
+# The contract's QoS table: the endpoints as made, the profiles, docs/dds.md's copy.
+tecs_add_test(contract_test contract_test.cpp LIBS tecs::dds)
 # The per-tick path of a controller node allocates nothing (counted by a replaced operator new;
 # not under ThreadSanitizer, whose runtime defines operator new itself: its listener-to-mailbox
 # path is node_contract_test's, which is).

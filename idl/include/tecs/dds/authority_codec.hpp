@@ -59,7 +59,7 @@ HandoverRequestSample from_msg(const tecs_msg_HandoverRequest& m);
 //! The plant's reader of tecs/HandoverRequest: every request kept until taken.
 class HandoverRequestReader {
  public:
-  explicit HandoverRequestReader(const Domain& domain) : reader_(domain, /*keep_all=*/true) {}
+  explicit HandoverRequestReader(const Domain& domain) : reader_(domain) {}
   //! each(const HandoverRequestSample&) for every request come; returns how many.
   template <typename Each>
   int take(Each&& each) const {

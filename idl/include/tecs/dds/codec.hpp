@@ -97,7 +97,7 @@ struct ManeuverRequestSample {
 //! tick are both kept).
 class ManeuverRequestReader {
  public:
-  explicit ManeuverRequestReader(const Domain& domain) : reader_(domain, /*keep_all=*/true) {}
+  explicit ManeuverRequestReader(const Domain& domain) : reader_(domain) {}
   //! each(const ManeuverRequestSample&) for every request come; returns how many.
   template <typename Each>
   int take(Each&& each) const {

@@ -84,11 +84,9 @@ class Writer {
 template <typename T>
 class Reader {
  public:
-  //! keep_all: every sample that arrives is kept until taken (sporadic requests: two in one
-  //! tick must not overwrite each other, as KEEP_LAST 1 of a keyless topic would).
-  explicit Reader(const Domain& domain, bool keep_all = false) : subscriber_(create_subscriber(domain)), topic_(create_topic<T>(domain)) {
-    Qos qos(TopicTraits<T>::profile);
-    if (keep_all) dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
+  //! With the topic's profile (qos.hpp; requests are read KEEP_ALL).
+  explicit Reader(const Domain& domain) : subscriber_(create_subscriber(domain)), topic_(create_topic<T>(domain)) {
+    const Qos qos(TopicTraits<T>::profile);
     reader_ = Entity(
         domain.check_endpoint(dds_create_reader(subscriber_.get(), topic_, qos.get(), nullptr), "subscribe to", TopicTraits<T>::name));
   }

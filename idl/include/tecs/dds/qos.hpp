@@ -1,32 +1,33 @@
 #pragma once
 // The named QoS profiles of TECS, set explicitly on both ends (the library's reader and writer
-// defaults differ):
-//  - telemetry, command: reliable (max blocking 1 s), KEEP_LAST 1 per instance, automatic
-//    liveliness with a 2 s lease (a dead peer shows as a liveliness change). Commands are
-//    volatile; telemetry and guidance transient-local: a node that joins a running stack (one
-//    swapped in, a standby, a respawned node) gets the writers' recent history (up to
-//    kWriterHistoryDepth samples), and with it the tick the plant is waiting on.
-//    Writers keep the last kWriterHistoryDepth samples per instance instead of 1: a reliable
-//    writer resends lost samples only from its history, and a keep-last writer replaces a
-//    sample not yet acknowledged when the instance is written again. A reader that falls behind
-//    for a moment (the recorder, or one that learns of the writer a little after the writer
-//    learned of it, at start-up) would lose that sample for good, with no lost-sample status
-//    (DDS sends a GAP). Readers still keep only the newest sample: nodes want the latest tick.
-//  - telemetry and guidance readers keep the last kTickReaderDepth samples, not 1: guidance is
-//    planned a tick ahead, so in lockstep the loop may run a tick ahead of the planner (the
-//    sensors of tick k+1 can come before the planner has taken those of tick k), and the
-//    guidance of tick k+1 may come before the reel controller has taken the one of tick k.
-//    A node still takes the newest it needs (exec/tick_slot.hpp).
+// defaults differ). What each end gets, topic by topic, is the contract table: `tecs contract`
+// prints it from these profiles (contract.hpp), and docs/dds.md shows it (a test holds the two
+// equal). Why:
+//  - telemetry, guidance, command: reliable (max blocking 1 s), automatic liveliness with a 2 s
+//    lease (a dead peer shows as a liveliness change). Writers keep kWriterHistoryDepth samples
+//    per instance, not 1: a reliable writer resends lost samples only from its history, and a
+//    keep-last writer replaces a sample not yet acknowledged when the instance is written
+//    again, so a reader that falls behind for a moment (the recorder) would lose it for good,
+//    with no lost-sample status (DDS sends a GAP). Command readers keep the newest sample per
+//    instance (one instance per controller); telemetry and guidance readers kTickReaderDepth:
+//    guidance is planned a tick ahead, so in lockstep the loop may run a tick ahead of the
+//    planner. Telemetry and guidance are transient-local (a node joining a running stack gets
+//    the last kTickReaderDepth samples per instance, and with them the tick the plant waits
+//    on); commands volatile.
+//  - request (HandoverRequest, ManeuverRequest): as command, but read KEEP_ALL: keyless and
+//    sporadic, two sent within one tick must not overwrite each other.
 //  - heartbeat: best effort, KEEP_LAST 1.
 //  - config: reliable, KEEP_LAST 1 per instance, transient-local (a late joiner still gets
-//    the scenario, the run's state and each node's last health).
+//    the scenario, the run's state, the authority and each node's last health); liveliness
+//    left at its default (automatic, infinite lease): a reader asking for a finite lease does
+//    not match these writers.
 // No deadline is set (never a zero deadline).
 
 #include <dds/dds.h>
 
 namespace tecs::dds {
 
-enum class QosProfile { telemetry, command, guidance, heartbeat, config };
+enum class QosProfile { telemetry, command, request, guidance, heartbeat, config };
 
 //! How often a topic's samples come (topics.hpp): every tick of the run (a missing tick is a
 //! lost sample: the recorder counts it), or now and then (requests, run control, health,

@@ -28,8 +28,8 @@ struct TopicTraits;
   X(tecs_msg_SensorFrame, "tecs/SensorFrame", QosProfile::telemetry, Cadence::every_tick)           \
   X(tecs_msg_Guidance, "tecs/Guidance", QosProfile::guidance, Cadence::every_tick)                  \
   X(tecs_msg_ActuatorCommand, "tecs/ActuatorCommand", QosProfile::command, Cadence::every_tick)     \
-  X(tecs_msg_ManeuverRequest, "tecs/ManeuverRequest", QosProfile::command, Cadence::sporadic)       \
-  X(tecs_msg_HandoverRequest, "tecs/HandoverRequest", QosProfile::command, Cadence::sporadic)       \
+  X(tecs_msg_ManeuverRequest, "tecs/ManeuverRequest", QosProfile::request, Cadence::sporadic)       \
+  X(tecs_msg_HandoverRequest, "tecs/HandoverRequest", QosProfile::request, Cadence::sporadic)       \
   X(tecs_msg_ControlAuthority, "tecs/ControlAuthority", QosProfile::config, Cadence::sporadic)      \
   X(tecs_msg_RunControl, "tecs/RunControl", QosProfile::config, Cadence::sporadic)                  \
   X(tecs_msg_RateGroupHealth, "tecs/RateGroupHealth", QosProfile::config, Cadence::sporadic)        \
