@@ -49,7 +49,8 @@ std::string liveliness_of(const EndpointQos& q) {
 
 std::string limits_of(const EndpointQos& q) {
   const auto n = [](std::int32_t v) { return v == DDS_LENGTH_UNLIMITED ? std::string("unlimited") : std::to_string(v); };
-  if (q.max_samples == DDS_LENGTH_UNLIMITED && q.max_instances == DDS_LENGTH_UNLIMITED && q.max_samples_per_instance == DDS_LENGTH_UNLIMITED)
+  if (q.max_samples == DDS_LENGTH_UNLIMITED && q.max_instances == DDS_LENGTH_UNLIMITED &&
+      q.max_samples_per_instance == DDS_LENGTH_UNLIMITED)
     return "unlimited";
   return "samples " + n(q.max_samples) + ", instances " + n(q.max_instances) + ", per instance " + n(q.max_samples_per_instance);
 }
@@ -62,7 +63,9 @@ std::string keys_of(const dds_topic_descriptor_t& d) {
 }
 
 // "x" when both ends say the same, else "writer x, reader y".
-std::string both(const std::string& writer, const std::string& reader) { return writer == reader ? writer : "writer " + writer + "; reader " + reader; }
+std::string both(const std::string& writer, const std::string& reader) {
+  return writer == reader ? writer : "writer " + writer + "; reader " + reader;
+}
 
 }  // namespace
 
@@ -94,9 +97,8 @@ std::string contract_table() {
     const EndpointQos w = endpoint_qos(topic.profile, Endpoint::writer), r = endpoint_qos(topic.profile, Endpoint::reader);
     t += fmt::format("| `{}` | `{}` | {} | {} | {} | {} | {} | {} | {} | {} |\n", topic.name, topic.type_name, keys_of(*topic.descriptor),
                      topic.cadence == Cadence::every_tick ? "every tick" : "sporadic", both(reliability_of(w), reliability_of(r)),
-                     both(durability_of(w), durability_of(r)), both(history_of(w), history_of(r)),
-                     both(liveliness_of(w), liveliness_of(r)), both(seconds(w.deadline_ns), seconds(r.deadline_ns)),
-                     both(limits_of(w), limits_of(r)));
+                     both(durability_of(w), durability_of(r)), both(history_of(w), history_of(r)), both(liveliness_of(w), liveliness_of(r)),
+                     both(seconds(w.deadline_ns), seconds(r.deadline_ns)), both(limits_of(w), limits_of(r)));
   }
   return t;
 }

@@ -1,5 +1,5 @@
-#include <cerrno>
 #include "tecs/launch/spawn.hpp"
+#include <cerrno>
 
 #include <stdexcept>
 #include <system_error>

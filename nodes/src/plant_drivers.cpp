@@ -252,7 +252,7 @@ class RealtimeDriver {
   exec::RateGroup rate_group_;
   CommandInbox inbox_;
   core::ActuatorCommand command_;
-  int missed_ = 0;  // consecutive ticks the active source has not answered in time
+  int missed_ = 0;                      // consecutive ticks the active source has not answered in time
   std::set<std::string> said_unnamed_;  // sources said to answer unnamed
 };
 

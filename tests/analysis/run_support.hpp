@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 
 //! Runs `tecs ARGS` (the executable this build made), output to LOG; returns the exit status.
 inline int run_tecs(const std::string& args, const fs::path& log) {
-  const std::string command = "timeout -k 30 300 " + tecs::testing::tecs_exe().string() + " " + args + " > " + log.string() + " 2>&1";  // bounded
+  const std::string command =
+      "timeout -k 30 300 " + tecs::testing::tecs_exe().string() + " " + args + " > " + log.string() + " 2>&1";  // bounded
   return WEXITSTATUS(std::system(command.c_str()));
 }
 

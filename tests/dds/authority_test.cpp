@@ -87,9 +87,9 @@ TEST(Authority, InLockstepAGoneControllerIsWaitedForNotFailedOverToAnUnnamedSour
   const std::string controller = (bin_dir() / "tecs-reel-controller").string() + " " + scenario.string() + run;
   Background other = intruder(dir, scenario, run);
   std::optional<Background> active(std::in_place, controller, dir / "active.log");
-  Background launcher(kTecs + " launch " + scenario.string() + run + " --without reel-controller --no-record --out " +
-                          (dir / "stack").string(),
-                      dir / "launch.log");
+  Background launcher(
+      kTecs + " launch " + scenario.string() + run + " --without reel-controller --no-record --out " + (dir / "stack").string(),
+      dir / "launch.log");
   running(dir, 100);
   ASSERT_EQ(kill(active->pid(), SIGKILL), 0);
   active.reset();
@@ -198,9 +198,9 @@ TEST(Authority, TheLinePrintedForALeftOutControllerCompletesTheRunAndAnotherSour
   const fs::path scenario = scenario_copy(dir, "crawl_1km_to_5km.yaml", 1500.0);
   const std::string quiet = "env -u SPDLOG_LEVEL ";
   {
-    Background launcher(quiet + kTecs + " launch " + scenario.string() + " --without reel-controller --no-record --out " +
-                            (dir / "stack").string(),
-                        dir / "launch.log");
+    Background launcher(
+        quiet + kTecs + " launch " + scenario.string() + " --without reel-controller --no-record --out " + (dir / "stack").string(),
+        dir / "launch.log");
     const std::string line = printed_line(dir / "launch.log");
     ASSERT_FALSE(line.empty());
     EXPECT_NE(line.find(" --source reel-controller"), std::string::npos) << line;

@@ -15,7 +15,8 @@ namespace {
 
 //! Runs a shell command with the cluster's configuration; returns its exit status, output to LOG.
 int run_with_cluster(const fs::path& cluster, const std::string& command, const fs::path& log) {
-  const std::string line = "SLURM_CONF=" + (cluster / "slurm.conf").string() + " timeout -k 30 120 " + command + " > " + log.string() + " 2>&1";
+  const std::string line =
+      "SLURM_CONF=" + (cluster / "slurm.conf").string() + " timeout -k 30 120 " + command + " > " + log.string() + " 2>&1";
   return WEXITSTATUS(std::system(line.c_str()));
 }
 

@@ -173,12 +173,15 @@ TEST(IdlSchema, TecsIdlIsValidIdl4WithNoIdentifiersThatDifferOnlyInCase) {
   EXPECT_NO_THROW(IdlSchema::parse(earlier, "t.idl")) << "a recording's schema of an earlier build is still read";
   EXPECT_EQ(strict_error_of("struct S { long speed; double Speed; };"),
             "t.idl:1:31: struct S: member Speed declared twice (IDL 4: identifiers that differ only in case collide)");
-  EXPECT_EQ(strict_error_of("struct Mode { long a; }; enum MODE { A, B };"), "t.idl:1:31: MODE collides with Mode (IDL 4: identifiers that differ only in case collide)");
-  EXPECT_EQ(strict_error_of("enum E { IDLE, RUN }; struct Idle { long a; };"), "t.idl:1:30: Idle collides with IDLE (IDL 4: identifiers that differ only in case collide)");
+  EXPECT_EQ(strict_error_of("struct Mode { long a; }; enum MODE { A, B };"),
+            "t.idl:1:31: MODE collides with Mode (IDL 4: identifiers that differ only in case collide)");
+  EXPECT_EQ(strict_error_of("enum E { IDLE, RUN }; struct Idle { long a; };"),
+            "t.idl:1:30: Idle collides with IDLE (IDL 4: identifiers that differ only in case collide)");
   EXPECT_EQ(strict_error_of("module m { struct T { long a; }; struct U { sequence<T> t; }; };"),
             "t.idl:1:57: struct m::U: member t collides with the type T used in the same struct (IDL 4: identifiers that differ only in "
             "case collide; rename one)");
-  EXPECT_EQ(strict_error_of("module a { struct T { long x; }; }; module b { struct t { long y; }; };"), "") << "other scopes do not collide";
+  EXPECT_EQ(strict_error_of("module a { struct T { long x; }; }; module b { struct t { long y; }; };"), "")
+      << "other scopes do not collide";
 }
 
 }  // namespace

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
-#include <optional>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace tecs::cdr {
@@ -366,8 +366,8 @@ class IdlParser {
     if (is(";")) fail(peek(), "forward declarations are not supported (struct " + s.name + ")");
     if (is(":")) fail(peek(), "struct inheritance is not supported (struct " + s.name + ")");
     expect("{");
-    std::set<std::string> names;            // the members', folded
-    std::vector<std::string> used_types;    // the type names written in the struct
+    std::set<std::string> names;               // the members', folded
+    std::vector<std::string> used_types;       // the type names written in the struct
     std::vector<std::pair<int, int>> type_at;  // where each member's type was written
     while (!is("}")) {
       if (peek().kind == Token::end) fail(peek(), "struct " + s.name + " is not closed ('}' missing)");

@@ -25,8 +25,7 @@ struct EndpointQos {
   dds_liveliness_kind_t liveliness = DDS_LIVELINESS_AUTOMATIC;
   dds_duration_t lease_ns = DDS_INFINITY;
   dds_duration_t deadline_ns = DDS_INFINITY;
-  std::int32_t max_samples = DDS_LENGTH_UNLIMITED, max_instances = DDS_LENGTH_UNLIMITED,
-               max_samples_per_instance = DDS_LENGTH_UNLIMITED;
+  std::int32_t max_samples = DDS_LENGTH_UNLIMITED, max_instances = DDS_LENGTH_UNLIMITED, max_samples_per_instance = DDS_LENGTH_UNLIMITED;
   bool operator==(const EndpointQos&) const = default;
 };
 

@@ -85,8 +85,8 @@ class Supervisor {
   std::vector<Child> children_;
   int exit_status_ = 0;
   bool stopping_ = false;
-  bool signalled_ = false;        // a stop was asked for
-  double stop_deadline_s_ = 0.0;  // while stopping: when the stragglers are sent SIGTERM, then SIGKILL
+  bool signalled_ = false;                           // a stop was asked for
+  double stop_deadline_s_ = 0.0;                     // while stopping: when the stragglers are sent SIGTERM, then SIGKILL
   static constexpr double kForcedStopGrace_s = 5.0;  // from SIGTERM to SIGKILL
 };
 

@@ -35,8 +35,8 @@ struct DriverContext {
   double handover_timeout_s = 5.0;  //!< lockstep: a source handed over to must answer within this [s]
   int failover_ticks = 2;           //!< real time: ticks the active source may miss before a standby takes over
   std::int64_t control_period_ns = 0;
-  std::int64_t start_ns = 0;             //!< when tick 0 is due [CLOCK_MONOTONIC ns]
-  const exec::StopFlag* stop = nullptr;  //!< set by a signal handler
+  std::int64_t start_ns = 0;                                        //!< when tick 0 is due [CLOCK_MONOTONIC ns]
+  const exec::StopFlag* stop = nullptr;                             //!< set by a signal handler
   std::vector<CommandInbox::SourceCount>* source_counts = nullptr;  //!< filled at the run's end: what each source sent
 };
 
