@@ -75,6 +75,7 @@ add_subdirectory(idl)
 add_subdirectory(security)  # DDS Security: keystores and each node's credentials
 add_subdirectory(launch)    # launch plans, supervision, hosts
 add_subdirectory(nodes)     # the node runtime and each node's library
+add_subdirectory(conform)   # tecs conform: a node you bring, held to the contract
 add_subdirectory(bridge)    # the live view (Foxglove WebSocket)
 add_subdirectory(apps)
 add_subdirectory(tests)

@@ -61,6 +61,7 @@ add_subdirectory(security)
 add_subdirectory(sweep)
 add_subdirectory(launch)
 add_subdirectory(nodes)
+add_subdirectory(conform)
 
 # The tests ThreadSanitizer runs (label threads), to build them alone.
 get_property(threads_tests GLOBAL PROPERTY TECS_THREADS_TESTS)

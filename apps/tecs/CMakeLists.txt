@@ -10,9 +10,10 @@ add_executable(tecs
   security_command.cpp
   config_command.cpp
   contract_command.cpp
+  conform_command.cpp
   sweep_command.cpp
 )
-target_link_libraries(tecs PRIVATE tecs::nodes tecs::launch tecs::exec tecs::core tecs::plant tecs::loop tecs::engine tecs::launch tecs::controllers tecs::analysis tecs::sweep tecs::dds tecs::keystore nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(tecs PRIVATE tecs::nodes tecs::conform tecs::launch tecs::exec tecs::core tecs::plant tecs::loop tecs::engine tecs::launch tecs::controllers tecs::analysis tecs::sweep tecs::dds tecs::keystore nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)
 
 # The recording tools: record, export, verify, replay.
 target_sources(tecs PRIVATE record_command.cpp recording_decoders.cpp export_command.cpp verify_command.cpp verify_compare.cpp verify_recording.cpp replay_command.cpp mcap_run_reader.cpp bridge_command.cpp)

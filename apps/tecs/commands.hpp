@@ -40,6 +40,7 @@ CommandRunner add_replay_command(CLI::App& app);
 //! `tecs config --host ADDRESS --peers ADDRESS...`: a Cyclone configuration for one host of a lab.
 CommandRunner add_config_command(CLI::App& app);
 CommandRunner add_contract_command(CLI::App& app);
+CommandRunner add_conform_command(CLI::App& app);
 //! `tecs security init DIR` / `add-node NAME`: the keystore DDS Security runs with.
 CommandRunner add_security_command(CLI::App& app);
 

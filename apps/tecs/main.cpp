@@ -61,6 +61,7 @@ int run_main(int argc, char** argv) {
   runners["security"] = tecs::apps::add_security_command(app);
   runners["config"] = tecs::apps::add_config_command(app);
   runners["contract"] = tecs::apps::add_contract_command(app);
+  runners["conform"] = tecs::apps::add_conform_command(app);
   for (auto* sub : app.get_subcommands({})) {
     sub->fallthrough();
     for (auto* nested : sub->get_subcommands({})) nested->fallthrough();  // tecs security init, add-node; tecs sweep report, collect

@@ -50,7 +50,9 @@ std::optional<core::ExitStatus> Supervision::check_silence(std::unique_lock<std:
     exec::log::warn("the plant is back at tick {}", last_tick);
     silence_.end();
   }
-  const double silent_s = static_cast<double>(now - state_.last_heard_ns) * 1e-9;
+  // Lockstep, an answer owed (waiting for guidance): the plant waits for this node, not silent.
+  if (state_.owes_answer) return std::nullopt;
+  const double silent_s = static_cast<double>(now - std::max(state_.last_heard_ns, state_.answered_ns)) * 1e-9;
   const double limit_s = last_tick < 0 ? options_.match_timeout_s : options_.peer_timeout_s;
   if (silent_s > 1.0 && silence_.begin()) {
     const std::string what =

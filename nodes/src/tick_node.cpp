@@ -107,8 +107,10 @@ void TickNode::run_ready_ticks() {
       ++next_tick_;
       waiting_since_ns_ = 0;
       guidance_wait_.end();
+      state_.answered_ns = exec::monotonic_ns();
     }
-  } catch (const std::exception& e) {  // a write failed: DDS itself
+    state_.owes_answer = waiting_since_ns_ != 0;  // a frame in, its guidance awaited (watch_guidance bounds the wait)
+  } catch (const std::exception& e) {             // a write failed: DDS itself
     state_.error = e.what();
     state_.changed.notify_one();
   }

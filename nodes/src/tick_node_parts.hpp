@@ -29,6 +29,11 @@ struct TickNodeState {
   std::optional<dds::TimeMode> mode;
   std::int64_t last_tick = -1;     // the newest frame's tick
   std::int64_t last_heard_ns = 0;  // when it came
+  // Lockstep: the node owes the plant an answer (a frame in, its guidance awaited: that wait,
+  // bounded by the peer timeout, is in charge; the plant waits for this node and is not
+  // silent), and when it last answered (the plant's silence counts from then too).
+  bool owes_answer = false;
+  std::int64_t answered_ns = 0;
   bool finished = false;
   std::string finish_message;
   std::optional<std::string> error;

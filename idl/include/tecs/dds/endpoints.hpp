@@ -84,9 +84,12 @@ class Writer {
 template <typename T>
 class Reader {
  public:
-  //! With the topic's profile (qos.hpp; requests are read KEEP_ALL).
-  explicit Reader(const Domain& domain) : subscriber_(create_subscriber(domain)), topic_(create_topic<T>(domain)) {
+  //! With the topic's profile (qos.hpp; requests are read KEEP_ALL). keep_all: a tool's reader
+  //! that must see every sample, not the newest per instance (tecs conform: a late answer and
+  //! the next one in between two takes); the nodes use the profile.
+  explicit Reader(const Domain& domain, bool keep_all = false) : subscriber_(create_subscriber(domain)), topic_(create_topic<T>(domain)) {
     const Qos qos(TopicTraits<T>::profile);
+    if (keep_all) dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
     reader_ = Entity(
         domain.check_endpoint(dds_create_reader(subscriber_.get(), topic_, qos.get(), nullptr), "subscribe to", TopicTraits<T>::name));
   }

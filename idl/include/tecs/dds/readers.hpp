@@ -21,6 +21,7 @@ class Received {
  public:
   explicit Received(const Msg& m) : m_(m) {}
   std::int64_t tick() const { return m_.stamp.tick; }
+  std::int64_t time_ns() const { return m_.stamp.time_ns; }
   template <typename Out>
   void decode(Out& out) const {
     from_msg(m_, out);
@@ -45,7 +46,8 @@ class ReceivedCommand : public Received<tecs_msg_ActuatorCommand> {
 template <typename Msg, typename Sample>
 class TickReader {
  public:
-  explicit TickReader(const Domain& domain) : reader_(domain) {}
+  //! keep_all: every sample kept until taken (a tool's reader; endpoints.hpp Reader).
+  explicit TickReader(const Domain& domain, bool keep_all = false) : reader_(domain, keep_all) {}
   template <typename Each>
   int take(Each&& each) const {
     return reader_.take([&](const Msg& m) { each(Sample(m)); });

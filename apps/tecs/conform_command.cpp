@@ -1,0 +1,83 @@
+// tecs conform: a node someone brings, held to the node contract before it joins a run
+// (conform/controller_conformance.hpp): one line per check, pass or fail with its evidence, a
+// JSON report, exit status 0 only when every check passed.
+#include <fmt/format.h>
+
+#include <memory>
+#include <stdexcept>
+
+#include "commands.hpp"
+#include "tecs/conform/controller_conformance.hpp"
+#include "tecs/core/node_names.hpp"
+#include "tecs/core/run_result.hpp"
+#include "tecs/core/scenario_loader.hpp"
+#include "tecs/core/text_file.hpp"
+#include "tecs/exec/say.hpp"
+#include "tecs/nodes/cli_checks.hpp"
+#include "tecs/nodes/node_options.hpp"
+
+namespace tecs::apps {
+
+namespace {
+
+struct ConformCommandOptions {
+  std::string scenario;
+  std::string node;
+  nodes::DdsRun dds;
+  std::string mode = "lockstep";
+  std::string report = "conform.json";
+  conform::ConformOptions check;
+};
+
+int run_conform(ConformCommandOptions& opt) {
+  if (opt.node != core::names::kReelController) {
+    throw std::invalid_argument("--node " + opt.node + ": reel-controller (the crawler and the plant are not checked yet)");
+  }
+  opt.check.mode = opt.mode == "realtime" ? dds::TimeMode::realtime : dds::TimeMode::lockstep;
+  const core::Scenario scenario = core::load_scenario(opt.scenario);
+  const std::string yaml = core::read_text_file(opt.scenario);
+  const dds::Domain domain = nodes::join_run(opt.dds);
+  exec::say("tecs conform: checking {} (source {}) on DDS domain {}, partition {}: {} ticks of {} in {}; waiting up to {} s for it",
+            opt.node, opt.check.source, opt.dds.domain, opt.dds.partition, opt.check.ticks, scenario.name, opt.mode,
+            opt.check.match_timeout_s);
+  const conform::ConformReport report = conform::conform_reel_controller(domain, scenario, yaml, opt.check);
+  for (const auto& line : report.lines()) exec::say("  {}", line);
+  core::write_text_file_atomically(opt.report, report.json().dump(2) + "\n");
+  const conform::CheckResult* joined = report.find(conform::Check::endpoints);
+  const bool absent = joined && joined->verdict == conform::Verdict::fail && joined->evidence.rfind("not matched", 0) == 0;
+  exec::say("tecs conform: {}: {} in {:.1f} s; wrote {}", opt.node, report.passed() ? "every check passed" : "FAILED", report.wall_s,
+            opt.report);
+  if (report.passed()) return core::exit_code(core::ExitStatus::success);
+  return core::exit_code(absent ? core::ExitStatus::bad_input : core::ExitStatus::failed);
+}
+
+}  // namespace
+
+CommandRunner add_conform_command(CLI::App& app) {
+  auto opt = std::make_shared<ConformCommandOptions>();
+  auto* cmd =
+      app.add_subcommand("conform",
+                         "Hold a node of your own (hardware or software, any DDS) to the node contract before it joins a run: this\n"
+                         "command stands in for the rest of the stack (the scenario's plant stepped by the node's commands, the\n"
+                         "planner's guidance, the run control), feeds it a run with one faulty input of each kind, and checks every\n"
+                         "answer. One line per check, PASS or FAIL with the evidence; a JSON report.\n"
+                         "Exit status: 0 every check passed; 1 a check failed; 2 bad input, or the node never joined.\n"
+                         "Example: tecs conform scenarios/crawl_1km_to_5km.yaml --node reel-controller --domain 9 --partition hil");
+  cmd->add_option("scenario", opt->scenario, "Scenario YAML file of the run (the node gets it on tecs/Scenario too)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--node", opt->node, "The node to check: reel-controller")->required();
+  nodes::add_dds_options(*cmd, opt->dds, "replay", "of the node", false);
+  cmd->add_option("--source", opt->check.source, "The source it answers as (tecs/ActuatorCommand)");
+  cmd->add_option("--mode", opt->mode, "lockstep (real time: not yet)")->check(CLI::IsMember({"lockstep", "realtime"}));
+  cmd->add_option("--ticks", opt->check.ticks, "Ticks of the run (at least 40)")->check(nodes::positive_number());
+  cmd->add_option("--node-peer-timeout", opt->check.node_peer_timeout_s,
+                  "The node's own peer timeout: how long it waits for a missing input before it holds, and the longest answer allowed")
+      ->check(nodes::positive_number());
+  cmd->add_option("--match-timeout", opt->check.match_timeout_s, "Seconds to wait for the node to join (then exit 2)")
+      ->check(nodes::positive_number());
+  cmd->add_option("--report", opt->report, "Write the JSON report here");
+  return [opt] { return run_conform(*opt); };
+}
+
+}  // namespace tecs::apps

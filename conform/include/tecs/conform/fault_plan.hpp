@@ -1,0 +1,50 @@
+#pragma once
+// Which ticks of a conformance run carry a fault, and what an answer to a tick must be. No DDS:
+// the stand-in (controller_conformance.hpp) publishes what the plan says and asks the judge.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "tecs/core/signals.hpp"
+#include "tecs/dds/codec.hpp"
+
+namespace tecs::conform {
+
+//! What is wrong with a tick's inputs.
+enum class Fault {
+  none,
+  nan_measurement,  //!< the frame's first segment's tension is NaN
+  segment_too_few,  //!< the frame lacks its last segment
+  no_guidance,      //!< no tecs/Guidance for the tick
+  stale_guidance    //!< the guidance of the tick before, sent again in its place
+};
+
+//! One fault each, spread over the run: NaN at a quarter, a segment too few at half, and with
+//! guidance none at three quarters and a stale one at seven eighths. Ticks: at least kMinTicks.
+class FaultPlan {
+ public:
+  static constexpr std::int64_t kMinTicks = 40;
+  //! Throws std::invalid_argument naming --ticks when ticks < kMinTicks.
+  FaultPlan(std::int64_t ticks, bool guidance);
+  Fault at(std::int64_t tick) const;
+  std::int64_t tick_of(Fault fault) const;  //!< -1: not in this plan
+
+ private:
+  std::int64_t nan_, too_few_, no_guidance_ = -1, stale_ = -1;
+};
+
+//! An answer as the stand-in took it.
+struct Answer {
+  core::ActuatorCommand command;
+  std::int64_t time_ns = 0;
+  dds::CommandOrigin origin = dds::CommandOrigin::computed;
+};
+
+//! What is wrong with the answer to tick `tick` of sim time `time_ns` (none: it is right): the
+//! stamp, the size (one rate per segment), finite rates; computed for a tick without a fault,
+//! and for a faulted one held: COMMAND_HELD with the rates of `previous` (the last answer).
+std::optional<std::string> judge(const Answer& a, std::int64_t tick, std::int64_t time_ns, std::size_t segments, Fault fault,
+                                 const Answer* previous);
+
+}  // namespace tecs::conform
