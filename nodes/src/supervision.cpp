@@ -1,3 +1,5 @@
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "tecs/exec/clock.hpp"
@@ -65,7 +67,7 @@ std::optional<core::ExitStatus> Supervision::check_silence(std::unique_lock<std:
   }
   if (silent_s > limit_s) {
     const std::string what =
-        last_tick < 0 ? "no tecs/SensorFrame from the plant within " + std::to_string(limit_s) + " s"
+        last_tick < 0 ? fmt::format("no tecs/SensorFrame from the plant within {:g} s", limit_s)
                       : "lost the plant: silent since tick " + std::to_string(last_tick) + " for " + std::to_string(silent_s) + " s";
     exec::log::error("{}", what);
     status_.write(last_tick, dds::NodeState::failed, what);
